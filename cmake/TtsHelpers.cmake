@@ -1,0 +1,44 @@
+# One-line declarations of the project's targets.
+#
+#   tts_library(NAME SRCS a.cc b.cc DEPS other_lib Eigen3::Eigen)
+#   tts_test(NAME SRCS a_test.cc DEPS lib)      -> GoogleTest binary registered with CTest
+#   tts_benchmark(NAME SRCS a_bench.cc DEPS lib)
+#   tts_binary(NAME SRCS main.cc DEPS lib)
+
+function(_tts_common target)
+  target_compile_options(${target} PRIVATE ${TTS_WARNINGS})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
+
+function(tts_library name)
+  cmake_parse_arguments(ARG "" "" "SRCS;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SRCS})
+  _tts_common(${name})
+  target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  target_compile_definitions(${name} PRIVATE TTS_SOURCE_DATA_DIR="${TTS_SOURCE_DATA_DIR}")
+endfunction()
+
+function(tts_test name)
+  cmake_parse_arguments(ARG "" "" "SRCS;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SRCS})
+  _tts_common(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE TTS_SOURCE_DATA_DIR="${TTS_SOURCE_DATA_DIR}")
+  include(GoogleTest)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "TTS_DATA_DIR=${TTS_SOURCE_DATA_DIR}")
+endfunction()
+
+function(tts_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SRCS;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SRCS})
+  _tts_common(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+endfunction()
+
+function(tts_binary name)
+  cmake_parse_arguments(ARG "" "" "SRCS;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SRCS})
+  _tts_common(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+endfunction()

@@ -1,0 +1,3 @@
+tts_library(tts_config
+  SRCS yaml_config.cc
+  DEPS Eigen3::Eigen yaml-cpp)

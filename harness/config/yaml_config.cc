@@ -1,0 +1,132 @@
+#include "harness/config/yaml_config.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace tts::config {
+
+ConfigNode ConfigNode::LoadFile(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw ConfigError(path + ": cannot open the file");
+  std::stringstream text;
+  text << file.rdbuf();
+  return Parse(text.str(), path);
+}
+
+ConfigNode ConfigNode::Parse(const std::string& text, const std::string& source) {
+  try {
+    return ConfigNode(YAML::Load(text), source, "");
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source + ": not valid YAML at line " + std::to_string(e.mark.line + 1) +
+                      ": " + e.msg);
+  }
+}
+
+std::string ConfigNode::Describe() const {
+  if (!node_.IsDefined() || node_.IsNull()) return "nothing";
+  if (node_.IsScalar()) return "'" + node_.Scalar() + "'";
+  if (node_.IsSequence()) return "a list";
+  return "a map";
+}
+
+void ConfigNode::Fail(const std::string& expected) const {
+  throw ConfigError(source_ + ": key '" + (path_.empty() ? "<root>" : path_) + "': expected " +
+                    expected + ", got " + Describe());
+}
+
+bool ConfigNode::Has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined();
+}
+
+ConfigNode ConfigNode::operator[](const std::string& key) const {
+  const std::string child_path = path_.empty() ? key : path_ + "." + key;
+  if (!node_.IsMap()) Fail("a map with key '" + key + "'");
+  YAML::Node child = node_[key];
+  if (!child.IsDefined())
+    throw ConfigError(source_ + ": key '" + child_path + "' is missing");
+  return ConfigNode(child, source_, child_path);
+}
+
+ConfigNode ConfigNode::operator[](size_t index) const {
+  if (!node_.IsSequence() || index >= node_.size())
+    Fail("a list with at least " + std::to_string(index + 1) + " entries");
+  return ConfigNode(node_[index], source_, path_ + "[" + std::to_string(index) + "]");
+}
+
+size_t ConfigNode::size() const { return node_.IsSequence() ? node_.size() : 0; }
+
+std::vector<std::string> ConfigNode::Keys() const {
+  if (!node_.IsMap()) Fail("a map");
+  std::vector<std::string> keys;
+  for (const auto& kv : node_) keys.push_back(kv.first.as<std::string>());
+  return keys;
+}
+
+double ConfigNode::AsDouble() const {
+  if (!node_.IsScalar()) Fail("a number");
+  try {
+    return node_.as<double>();
+  } catch (const YAML::Exception&) {
+    Fail("a number");
+  }
+}
+
+int ConfigNode::AsInt() const {
+  if (!node_.IsScalar()) Fail("a whole number");
+  try {
+    return node_.as<int>();
+  } catch (const YAML::Exception&) {
+    Fail("a whole number");
+  }
+}
+
+bool ConfigNode::AsBool() const {
+  if (!node_.IsScalar()) Fail("true or false");
+  try {
+    return node_.as<bool>();
+  } catch (const YAML::Exception&) {
+    Fail("true or false");
+  }
+}
+
+std::string ConfigNode::AsString() const {
+  if (!node_.IsScalar()) Fail("a string");
+  return node_.Scalar();
+}
+
+std::vector<double> ConfigNode::AsDoubles(int expected_size) const {
+  const std::string what =
+      expected_size < 0 ? "a list of numbers" : "a list of " + std::to_string(expected_size) + " numbers";
+  if (!node_.IsSequence() || (expected_size >= 0 && static_cast<int>(node_.size()) != expected_size))
+    Fail(what);
+  std::vector<double> out;
+  for (size_t i = 0; i < node_.size(); ++i) out.push_back((*this)[i].AsDouble());
+  return out;
+}
+
+double ConfigNode::Get(const std::string& key, double fallback) const {
+  return Has(key) ? (*this)[key].AsDouble() : fallback;
+}
+int ConfigNode::Get(const std::string& key, int fallback) const {
+  return Has(key) ? (*this)[key].AsInt() : fallback;
+}
+bool ConfigNode::Get(const std::string& key, bool fallback) const {
+  return Has(key) ? (*this)[key].AsBool() : fallback;
+}
+std::string ConfigNode::Get(const std::string& key, const std::string& fallback) const {
+  return Has(key) ? (*this)[key].AsString() : fallback;
+}
+
+void ConfigNode::RequireOnlyKeys(const std::vector<std::string>& allowed) const {
+  if (!node_.IsDefined() || node_.IsNull()) return;
+  for (const std::string& key : Keys()) {
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string list;
+    for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    throw ConfigError(source_ + ": unknown key '" + (path_.empty() ? key : path_ + "." + key) +
+                      "' (expected one of: " + list + ")");
+  }
+}
+
+}  // namespace tts::config

@@ -1,0 +1,3 @@
+tts_library(tts_demo
+  SRCS pick_demo.cc
+  DEPS tts_world tts_sim_backend)

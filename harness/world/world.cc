@@ -1,0 +1,233 @@
+#include "harness/world/world.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include "robots/bullet/bullet_robot.h"
+#include "robots/bullet/collision_shapes.h"
+#include "robots/bullet/eigen_bullet.h"
+#include "robots/urdf_parser.h"
+
+namespace tts::world {
+
+using robots::ToBt;
+using robots::ToEigen;
+
+namespace {
+
+void ApplyMaterial(btCollisionObject* object, const ContactMaterial& m) {
+  object->setFriction(m.lateral_friction);
+  object->setSpinningFriction(m.spinning_friction);
+  object->setRollingFriction(m.rolling_friction);
+  object->setRestitution(m.restitution);
+  if (m.contact_stiffness > 0) object->setContactStiffnessAndDamping(m.contact_stiffness, m.contact_damping);
+  if (m.friction_anchor)
+    object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+}
+
+}  // namespace
+
+// Bullet's world and the bodies it does not own. Declaration order is destruction order in
+// reverse: bodies go before the world, the world before its dispatcher and solver.
+struct World::Impl {
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld dynamics{&dispatcher, &broadphase, &solver, &collision_config};
+  robots::ShapeStore shapes;
+  std::unique_ptr<btRigidBody> table;
+  std::unique_ptr<btRigidBody> floor;
+  std::vector<std::unique_ptr<btRigidBody>> objects;
+
+  std::unique_ptr<btRigidBody> AddStaticBox(const Eigen::Vector3d& size, const Eigen::Vector3d& centre,
+                                            const ContactMaterial& material) {
+    robots::Geometry box;
+    box.box_size_m = size;
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shapes.Make(box));
+    auto body = std::make_unique<btRigidBody>(info);
+    btTransform t;
+    t.setIdentity();
+    t.setOrigin(ToBt(centre));
+    body->setWorldTransform(t);
+    ApplyMaterial(body.get(), material);
+    dynamics.addRigidBody(body.get());
+    return body;
+  }
+
+  ~Impl() {
+    for (auto& o : objects) dynamics.removeRigidBody(o.get());
+    if (table) dynamics.removeRigidBody(table.get());
+    if (floor) dynamics.removeRigidBody(floor.get());
+  }
+};
+
+World::World(const WorldConfig& config) : config_(config), impl_(std::make_unique<Impl>()) {
+  const PhysicsConfig& p = config_.physics;
+  btMultiBodyDynamicsWorld& dyn = impl_->dynamics;
+  dyn.setGravity(btVector3(0, 0, -p.gravity_mps2));
+  btContactSolverInfo& info = dyn.getSolverInfo();
+  info.m_numIterations = p.solver_iterations;
+  info.m_erp = p.erp;
+  info.m_erp2 = p.contact_erp;
+  info.m_frictionERP = p.friction_erp;
+  info.m_splitImpulse = p.split_impulse;
+  info.m_splitImpulsePenetrationThreshold = p.split_impulse_threshold_m;
+  info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+
+  const Eigen::Vector3d table_size(config_.table_size_m.x(), config_.table_size_m.y(),
+                                   config_.table_thickness_m);
+  impl_->table = impl_->AddStaticBox(
+      table_size, Eigen::Vector3d(config_.table_centre_m.x(), config_.table_centre_m.y(),
+                                  -config_.table_thickness_m / 2),
+      p.table);
+  impl_->floor = impl_->AddStaticBox(Eigen::Vector3d(6, 6, 0.1),
+                                     Eigen::Vector3d(0, 0, config_.floor_z_m - 0.05), p.table);
+  entities_.push_back({1, "table", EntityKind::kTable, 0});
+
+  robots::BulletRobotOptions options;
+  options.world_T_base = config_.world_T_robot_base;
+  options.time_step_s = p.time_step_s;
+  robot_ = std::make_unique<robots::BulletRobot>(robots::LoadUrdfFile(config_.robot_urdf), &dyn,
+                                                 options);
+  const robots::RobotDescription& robot = robot_->description();
+  for (size_t l = 0; l < robot.links.size(); ++l) {
+    entities_.push_back({static_cast<uint16_t>(entities_.size() + 1), robot.links[l].name,
+                         EntityKind::kRobotLink, static_cast<int>(l)});
+    btMultiBodyLinkCollider* collider = robot_->Collider(static_cast<int>(l));
+    if (!collider) continue;
+    bool finger = false;
+    for (const std::string& name : config_.finger_links) finger |= name == robot.links[l].name;
+    ApplyMaterial(collider, finger ? p.finger_pads : p.robot_links);
+  }
+}
+
+World::~World() {
+  robot_.reset();  // removes itself from the Bullet world, which must still exist
+}
+
+int World::AddObject(const ObjectSpec& spec) {
+  if (spec.mass_kg < 0) throw std::invalid_argument("object '" + spec.name + "': negative mass");
+  for (const ObjectSpec& o : objects_)
+    if (o.name == spec.name) throw std::invalid_argument("object name '" + spec.name + "' is used twice");
+  btCollisionShape* shape = impl_->shapes.Make(spec.geometry);
+  btVector3 inertia(0, 0, 0);
+  if (spec.mass_kg > 0) shape->calculateLocalInertia(spec.mass_kg, inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(spec.mass_kg, nullptr, shape, inertia);
+  auto body = std::make_unique<btRigidBody>(info);
+  body->setWorldTransform(ToBt(spec.pose));
+  body->setActivationState(DISABLE_DEACTIVATION);  // sleeping bodies make traces depend on history
+  ApplyMaterial(body.get(), spec.material.value_or(config_.physics.object_default));
+  impl_->dynamics.addRigidBody(body.get());
+  impl_->objects.push_back(std::move(body));
+  objects_.push_back(spec);
+  const int index = static_cast<int>(objects_.size()) - 1;
+  entities_.push_back({static_cast<uint16_t>(entities_.size() + 1), spec.name, EntityKind::kObject, index});
+  return index;
+}
+
+void World::AddPreStepHook(std::function<void(double)> hook) { pre_step_hooks_.push_back(std::move(hook)); }
+
+void World::Step() {
+  const double dt = config_.physics.time_step_s;
+  for (auto& hook : pre_step_hooks_) hook(dt);
+  impl_->dynamics.stepSimulation(dt, 0, dt);
+  robot_->RefreshPoses();
+  ++step_count_;
+}
+
+const Entity& World::EntityById(uint16_t id) const {
+  if (id == 0 || id > entities_.size()) throw std::out_of_range("no entity with id " + std::to_string(id));
+  return entities_[id - 1];
+}
+
+const ObjectSpec& World::object_spec(int object) const { return objects_.at(object); }
+
+int World::ObjectIndex(const std::string& name) const {
+  for (size_t i = 0; i < objects_.size(); ++i)
+    if (objects_[i].name == name) return static_cast<int>(i);
+  throw std::out_of_range("the world has no object named '" + name + "'");
+}
+
+uint16_t World::ObjectEntityId(int object) const {
+  for (const Entity& e : entities_)
+    if (e.kind == EntityKind::kObject && e.index == object) return e.id;
+  throw std::out_of_range("no object " + std::to_string(object));
+}
+
+uint16_t World::RobotLinkEntityId(int link) const {
+  return static_cast<uint16_t>(2 + link);  // the table is 1, links follow in URDF order
+}
+
+Eigen::Isometry3d World::ObjectPose(int object) const {
+  return ToEigen(impl_->objects.at(object)->getWorldTransform());
+}
+
+Eigen::Vector3d World::ObjectLinearVelocity(int object) const {
+  return ToEigen(impl_->objects.at(object)->getLinearVelocity());
+}
+
+void World::SetObjectPose(int object, const Eigen::Isometry3d& world_T_object) {
+  btRigidBody* body = impl_->objects.at(object).get();
+  body->setWorldTransform(ToBt(world_T_object));
+  body->setLinearVelocity(btVector3(0, 0, 0));
+  body->setAngularVelocity(btVector3(0, 0, 0));
+  body->clearForces();
+}
+
+std::vector<VisualShape> World::VisualShapes() const {
+  std::vector<VisualShape> out;
+  VisualShape table;
+  table.geometry.type = robots::Geometry::Type::kBox;
+  table.geometry.box_size_m << config_.table_size_m, config_.table_thickness_m;
+  table.world_T_shape.translation() << config_.table_centre_m, -config_.table_thickness_m / 2;
+  table.rgba = config_.table_rgba;
+  table.id = 1;
+  out.push_back(table);
+  const robots::RobotDescription& robot = robot_->description();
+  for (size_t l = 0; l < robot.links.size(); ++l) {
+    const Eigen::Isometry3d world_T_link = robot_->LinkPose(static_cast<int>(l));
+    for (const robots::Shape& s : robot.links[l].visuals)
+      out.push_back({s.geometry, world_T_link * s.link_T_shape, s.rgba, RobotLinkEntityId(static_cast<int>(l))});
+  }
+  for (size_t o = 0; o < objects_.size(); ++o)
+    out.push_back({objects_[o].geometry, ObjectPose(static_cast<int>(o)), objects_[o].rgba,
+                   ObjectEntityId(static_cast<int>(o))});
+  return out;
+}
+
+std::string World::HealthProblem() const {
+  const robots::RobotDescription& robot = robot_->description();
+  for (size_t j = 0; j < robot.joints.size(); ++j) {
+    const robots::Joint& joint = robot.joints[j];
+    if (!joint.movable()) continue;
+    const double q = robot_->JointPosition(static_cast<int>(j));
+    if (!std::isfinite(q) || !std::isfinite(robot_->JointVelocity(static_cast<int>(j))))
+      return "joint '" + joint.name + "' is not finite";
+    constexpr double kLimitSlack = 0.05;  // rad or m; the limit constraint is soft
+    if (joint.type != robots::JointType::kContinuous &&
+        (q < joint.lower - kLimitSlack || q > joint.upper + kLimitSlack))
+      return "joint '" + joint.name + "' at " + std::to_string(q) + " is beyond its limits";
+  }
+  for (size_t o = 0; o < objects_.size(); ++o) {
+    const Eigen::Vector3d p = ObjectPose(static_cast<int>(o)).translation();
+    if (!p.allFinite()) return "object '" + objects_[o].name + "' has a non-finite pose";
+    const Eigen::Vector2d d = (p.head<2>() - config_.table_centre_m).cwiseAbs();
+    const bool over_table = (d.array() < config_.table_size_m.array() / 2).all();
+    if (over_table && p.z() < -config_.table_thickness_m)
+      return "object '" + objects_[o].name + "' went through the table";
+  }
+  return "";
+}
+
+}  // namespace tts::world

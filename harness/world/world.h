@@ -1,0 +1,118 @@
+#pragma once
+// The simulated world: a Bullet multibody world holding a table, a robot built from its URDF
+// and free objects. Immutable description in WorldConfig/ObjectSpec, mutable state here.
+// Every body has an entity id, stable for the world's life, which is also the id the
+// cameras write into the segmentation image (0 is background).
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "harness/world/physics_config.h"
+#include "robots/robot_description.h"
+
+namespace tts::robots {
+class BulletRobot;
+}
+
+namespace tts::world {
+
+struct ObjectSpec {
+  std::string name;
+  robots::Geometry geometry;  // box, sphere, cylinder or capsule, centred on the body frame
+  double mass_kg = 0.1;       // 0: static
+  Eigen::Vector4d rgba{0.8, 0.2, 0.2, 1.0};
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // world_T_object
+  std::optional<ContactMaterial> material;                 // default: physics.object_default
+};
+
+struct WorldConfig {
+  PhysicsConfig physics;
+  std::string robot_urdf;  // path
+  Eigen::Isometry3d world_T_robot_base = Eigen::Isometry3d::Identity();
+  // The table top is the plane z = 0 over this extent (centre, size in x and y).
+  Eigen::Vector2d table_centre_m{0.35, 0.0};
+  Eigen::Vector2d table_size_m{1.4, 1.4};
+  double table_thickness_m = 0.05;
+  Eigen::Vector4d table_rgba{0.62, 0.50, 0.38, 1.0};
+  double floor_z_m = -0.75;  // a floor under the table catches what falls off
+  // Links whose collision shapes get the finger-pad contact material.
+  std::vector<std::string> finger_links{"panda_leftfinger", "panda_rightfinger"};
+};
+
+enum class EntityKind { kTable, kRobotLink, kObject };
+
+struct Entity {
+  uint16_t id = 0;
+  std::string name;  // object name, URDF link name, or "table"
+  EntityKind kind = EntityKind::kObject;
+  int index = 0;  // object index or robot link index
+};
+
+// A visual shape in the world frame, as the renderer draws it.
+struct VisualShape {
+  robots::Geometry geometry;
+  Eigen::Isometry3d world_T_shape = Eigen::Isometry3d::Identity();
+  Eigen::Vector4d rgba{0.8, 0.8, 0.8, 1.0};
+  uint16_t id = 0;
+};
+
+class World {
+ public:
+  // Throws robots::UrdfError / std::invalid_argument on a bad robot.
+  explicit World(const WorldConfig& config);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // Adds a free (or static, mass 0) object; returns its object index.
+  int AddObject(const ObjectSpec& spec);
+
+  // Called at the start of every physics step with the step length (robot servos).
+  void AddPreStepHook(std::function<void(double dt_s)> hook);
+  // Advances one physics step of config().physics.time_step_s.
+  void Step();
+  double time_s() const { return step_count_ * config_.physics.time_step_s; }
+  int64_t step_count() const { return step_count_; }
+
+  const WorldConfig& config() const { return config_; }
+  robots::BulletRobot& robot() { return *robot_; }
+  const robots::BulletRobot& robot() const { return *robot_; }
+
+  const std::vector<Entity>& entities() const { return entities_; }
+  const Entity& EntityById(uint16_t id) const;
+  int num_objects() const { return static_cast<int>(objects_.size()); }
+  const ObjectSpec& object_spec(int object) const;
+  int ObjectIndex(const std::string& name) const;  // throws std::out_of_range
+  uint16_t ObjectEntityId(int object) const;
+  uint16_t RobotLinkEntityId(int link) const;
+
+  Eigen::Isometry3d ObjectPose(int object) const;
+  Eigen::Vector3d ObjectLinearVelocity(int object) const;
+  // Puts an object somewhere at rest, outside the dynamics (scene set-up, scripted
+  // perturbations; callers log it).
+  void SetObjectPose(int object, const Eigen::Isometry3d& world_T_object);
+
+  // Every visual shape at the current state.
+  std::vector<VisualShape> VisualShapes() const;
+
+  // Empty if the state is sane, else why not: non-finite values, an object below the table.
+  std::string HealthProblem() const;
+
+ private:
+  struct Impl;
+  WorldConfig config_;
+  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<robots::BulletRobot> robot_;
+  std::vector<ObjectSpec> objects_;
+  std::vector<Entity> entities_;
+  std::vector<std::function<void(double)>> pre_step_hooks_;
+  int64_t step_count_ = 0;
+};
+
+}  // namespace tts::world

@@ -1,0 +1,16 @@
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+
+tts_library(tts_robot_description
+  SRCS robot_description.cc urdf_parser.cc
+  DEPS Eigen3::Eigen
+  PRIVATE_DEPS tts::urdfdom PkgConfig::TINYXML)
+
+add_subdirectory(kinematics)
+
+tts_library(tts_bullet_robot
+  SRCS bullet/collision_shapes.cc bullet/bullet_robot.cc
+  DEPS tts_robot_description tts::bullet)
+
+tts_library(tts_sim_backend
+  SRCS sim/sim_robot_backend.cc
+  DEPS tts_bullet_robot tts_kinematics)

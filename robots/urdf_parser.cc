@@ -1,0 +1,249 @@
+#include "robots/urdf_parser.h"
+
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+namespace tts::robots {
+namespace {
+
+// Collects urdfdom's console_bridge messages while one parse runs, so that they end up in
+// the exception rather than on stderr.
+class MessageCollector final : public console_bridge::OutputHandler {
+ public:
+  MessageCollector() { console_bridge::useOutputHandler(this); }
+  ~MessageCollector() override { console_bridge::restorePreviousOutputHandler(); }
+  MessageCollector(const MessageCollector&) = delete;
+  MessageCollector& operator=(const MessageCollector&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN)
+      messages_ += (messages_.empty() ? "" : "; ") + text;
+  }
+  const std::string& messages() const { return messages_; }
+
+ private:
+  std::string messages_;
+};
+
+// (link name, "visual"|"collision", index among that link's elements of that kind)
+using ShapeKey = std::tuple<std::string, std::string, int>;
+
+// urdfdom does not know <capsule>. Rewrite each into a <cylinder> of the same radius and
+// length for urdfdom, and remember where they were so the shapes can be turned back.
+std::string RewriteCapsules(const std::string& xml, const std::string& source,
+                            std::set<ShapeKey>* capsules) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error())
+    throw UrdfError(source + ": not well-formed XML at line " + std::to_string(doc.ErrorRow()) +
+                    ": " + doc.ErrorDesc());
+  TiXmlElement* robot = doc.RootElement();
+  if (!robot || std::string(robot->Value()) != "robot")
+    throw UrdfError(source + ": the root element must be <robot>");
+  for (TiXmlElement* link = robot->FirstChildElement("link"); link;
+       link = link->NextSiblingElement("link")) {
+    const char* link_name = link->Attribute("name");
+    for (const char* kind : {"visual", "collision"}) {
+      int index = 0;
+      for (TiXmlElement* e = link->FirstChildElement(kind); e;
+           e = e->NextSiblingElement(kind), ++index) {
+        TiXmlElement* geometry = e->FirstChildElement("geometry");
+        TiXmlElement* capsule = geometry ? geometry->FirstChildElement("capsule") : nullptr;
+        if (!capsule) continue;
+        capsule->SetValue("cylinder");
+        capsules->emplace(link_name ? link_name : "", kind, index);
+      }
+    }
+  }
+  TiXmlPrinter printer;
+  doc.Accept(&printer);
+  return printer.CStr();
+}
+
+Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() << pose.position.x, pose.position.y, pose.position.z;
+  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
+                                  pose.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return t;
+}
+
+std::string Where(const std::string& source, const std::string& element) {
+  return source + ": " + element + ": ";
+}
+
+Geometry ToGeometry(const urdf::Geometry& g, bool is_capsule, const std::string& where) {
+  Geometry out;
+  switch (g.type) {
+    case urdf::Geometry::BOX: {
+      const auto& box = static_cast<const urdf::Box&>(g);
+      out.type = Geometry::Type::kBox;
+      out.box_size_m << box.dim.x, box.dim.y, box.dim.z;
+      if (out.box_size_m.minCoeff() <= 0)
+        throw UrdfError(where + "<box size> must be three positive lengths");
+      break;
+    }
+    case urdf::Geometry::SPHERE:
+      out.type = Geometry::Type::kSphere;
+      out.radius_m = static_cast<const urdf::Sphere&>(g).radius;
+      if (out.radius_m <= 0) throw UrdfError(where + "<sphere radius> must be positive");
+      break;
+    case urdf::Geometry::CYLINDER: {
+      const auto& cylinder = static_cast<const urdf::Cylinder&>(g);
+      out.type = is_capsule ? Geometry::Type::kCapsule : Geometry::Type::kCylinder;
+      out.radius_m = cylinder.radius;
+      out.length_m = cylinder.length;
+      if (out.radius_m <= 0 || out.length_m < 0)
+        throw UrdfError(where + "radius must be positive and length non-negative");
+      break;
+    }
+    case urdf::Geometry::MESH: {
+      const auto& mesh = static_cast<const urdf::Mesh&>(g);
+      out.type = Geometry::Type::kMesh;
+      out.mesh_file = mesh.filename;
+      out.mesh_scale << mesh.scale.x, mesh.scale.y, mesh.scale.z;
+      break;
+    }
+  }
+  return out;
+}
+
+Link ToLink(const urdf::Link& in, const std::string& source, const std::set<ShapeKey>& capsules) {
+  Link link;
+  link.name = in.name;
+  if (in.inertial) {
+    const urdf::Inertial& i = *in.inertial;
+    if (i.mass < 0)
+      throw UrdfError(Where(source, "link '" + in.name + "' <inertial>") + "mass is negative");
+    link.inertial.mass_kg = i.mass;
+    link.inertial.link_T_com = ToIsometry(i.origin);
+    link.inertial.inertia_com << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
+  }
+  for (size_t k = 0; k < in.visual_array.size(); ++k) {
+    const urdf::Visual& v = *in.visual_array[k];
+    const std::string where = Where(source, "link '" + in.name + "' <visual> " + std::to_string(k));
+    Shape shape;
+    shape.geometry = ToGeometry(*v.geometry, capsules.count({in.name, "visual", k}) > 0, where);
+    shape.link_T_shape = ToIsometry(v.origin);
+    if (v.material) {
+      const urdf::Color& c = v.material->color;
+      shape.rgba << c.r, c.g, c.b, c.a;
+    }
+    link.visuals.push_back(shape);
+  }
+  for (size_t k = 0; k < in.collision_array.size(); ++k) {
+    const urdf::Collision& c = *in.collision_array[k];
+    const std::string where =
+        Where(source, "link '" + in.name + "' <collision> " + std::to_string(k));
+    Shape shape;
+    shape.geometry = ToGeometry(*c.geometry, capsules.count({in.name, "collision", k}) > 0, where);
+    shape.link_T_shape = ToIsometry(c.origin);
+    link.collisions.push_back(shape);
+  }
+  return link;
+}
+
+Joint ToJoint(const urdf::Joint& in, const std::string& source) {
+  const std::string where = Where(source, "joint '" + in.name + "'");
+  Joint joint;
+  joint.name = in.name;
+  joint.parent_T_joint = ToIsometry(in.parent_to_joint_origin_transform);
+  switch (in.type) {
+    case urdf::Joint::FIXED: joint.type = JointType::kFixed; break;
+    case urdf::Joint::REVOLUTE: joint.type = JointType::kRevolute; break;
+    case urdf::Joint::CONTINUOUS: joint.type = JointType::kContinuous; break;
+    case urdf::Joint::PRISMATIC: joint.type = JointType::kPrismatic; break;
+    default:
+      throw UrdfError(where + "type must be revolute, continuous, prismatic or fixed");
+  }
+  if (joint.movable()) {
+    Eigen::Vector3d axis(in.axis.x, in.axis.y, in.axis.z);
+    if (axis.norm() < 1e-9) throw UrdfError(where + "<axis xyz> must not be zero");
+    joint.axis = axis.normalized();
+  }
+  if (in.limits) {
+    joint.lower = in.limits->lower;
+    joint.upper = in.limits->upper;
+    joint.max_velocity = in.limits->velocity;
+    joint.max_effort = in.limits->effort;
+    if (joint.type != JointType::kContinuous && joint.movable() && joint.lower > joint.upper)
+      throw UrdfError(where + "<limit> lower " + std::to_string(joint.lower) +
+                      " is above upper " + std::to_string(joint.upper));
+  }
+  if (in.dynamics) {
+    joint.damping = in.dynamics->damping;
+    joint.friction = in.dynamics->friction;
+  }
+  return joint;
+}
+
+}  // namespace
+
+RobotDescription ParseUrdf(const std::string& xml, const std::string& source) {
+  std::set<ShapeKey> capsules;
+  const std::string rewritten = RewriteCapsules(xml, source, &capsules);
+
+  urdf::ModelInterfaceSharedPtr model;
+  std::string messages;
+  {
+    MessageCollector collector;
+    model = urdf::parseURDF(rewritten);
+    messages = collector.messages();
+  }
+  if (!model) throw UrdfError(source + ": invalid URDF: " + messages);
+
+  RobotDescription robot;
+  robot.name = model->getName();
+  robot.source = source;
+  // Breadth-first from the root, so parents come before children.
+  std::map<std::string, int> link_index;
+  std::vector<urdf::LinkConstSharedPtr> queue{model->getRoot()};
+  for (size_t head = 0; head < queue.size(); ++head) {
+    const urdf::Link& in = *queue[head];
+    link_index[in.name] = static_cast<int>(robot.links.size());
+    robot.links.push_back(ToLink(in, source, capsules));
+    if (in.parent_joint) {
+      Joint joint = ToJoint(*in.parent_joint, source);
+      joint.parent_link = link_index.at(in.parent_joint->parent_link_name);
+      joint.child_link = link_index.at(in.name);
+      robot.links.back().parent_joint = static_cast<int>(robot.joints.size());
+      robot.joints.push_back(joint);
+    }
+    for (const auto& child : in.child_links) queue.push_back(child);
+  }
+  // Mimic references by index, now that every joint has one.
+  for (const auto& [name, in] : model->joints_) {
+    if (!in->mimic) continue;
+    Joint& joint = robot.joints[robot.JointIndex(name)];
+    JointMimic mimic;
+    try {
+      mimic.joint = robot.JointIndex(in->mimic->joint_name);
+    } catch (const std::out_of_range&) {
+      throw UrdfError(Where(source, "joint '" + name + "' <mimic>") + "names unknown joint '" +
+                      in->mimic->joint_name + "'");
+    }
+    mimic.multiplier = in->mimic->multiplier;
+    mimic.offset = in->mimic->offset;
+    joint.mimic = mimic;
+  }
+  return robot;
+}
+
+RobotDescription LoadUrdfFile(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw UrdfError(path + ": cannot open the URDF file");
+  std::stringstream text;
+  text << file.rdbuf();
+  return ParseUrdf(text.str(), path);
+}
+
+}  // namespace tts::robots

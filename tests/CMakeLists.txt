@@ -1,0 +1,2 @@
+add_subdirectory(robots)
+add_subdirectory(harness)

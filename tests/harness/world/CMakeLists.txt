@@ -1,0 +1,1 @@
+tts_test(grasp_test SRCS grasp_test.cc DEPS tts_demo)

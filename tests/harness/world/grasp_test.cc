@@ -1,0 +1,87 @@
+// Grasping by physics: friction between the pads and the object holds it; nothing attaches.
+
+#include <cstdlib>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "harness/demo/pick_demo.h"
+#include "harness/world/world.h"
+#include "robots/bullet/bullet_robot.h"
+
+namespace tts {
+namespace {
+
+std::string DataPath(const std::string& relative) {
+  const char* dir = std::getenv("TTS_DATA_DIR");
+  return std::string(dir ? dir : TTS_SOURCE_DATA_DIR) + "/" + relative;
+}
+
+struct Rig {
+  world::World world;
+  robots::SimRobotBackend backend;
+  explicit Rig(const world::WorldConfig& config)
+      : world(config), backend(&world.robot()) {
+    world.AddPreStepHook([this](double dt) { backend.Servo(dt); });
+  }
+};
+
+world::WorldConfig Config() {
+  world::WorldConfig c;
+  c.physics = world::LoadPhysicsConfig(DataPath("harness/config/physics.yaml"));
+  c.robot_urdf = DataPath("robots/franka_panda/panda.urdf");
+  return c;
+}
+
+world::ObjectSpec Object(robots::Geometry::Type type, double size, double mass) {
+  world::ObjectSpec o;
+  o.name = "object";
+  o.geometry.type = type;
+  o.mass_kg = mass;
+  o.geometry.box_size_m.setConstant(size);
+  o.geometry.radius_m = size / 2;
+  o.geometry.length_m = 0.08;
+  o.pose.translation() << 0.5, 0.0, size / 2;
+  return o;
+}
+
+void ExpectHeld(const demo::PickReport& r) {
+  for (const auto& p : r.phases) std::cout << "  " << p.name << " @" << p.end_time_s << " s: " << p.detail << "\n";
+  EXPECT_TRUE(r.grasp_detected);
+  EXPECT_TRUE(r.lifted) << "object rose " << r.object_lift_m << " m";
+  EXPECT_LT(r.slip_m, 0.005) << "slip relative to the hand";
+}
+
+TEST(Grasp, CubeOf4cmAnd100gIsLiftedAndHeld5s) {
+  Rig rig(Config());
+  const int cube = rig.world.AddObject(Object(robots::Geometry::Type::kBox, 0.04, 0.1));
+  ExpectHeld(demo::RunPick(&rig.world, &rig.backend, cube));
+  EXPECT_EQ(rig.world.HealthProblem(), "");
+}
+
+TEST(Grasp, CylinderLyingOnItsSideIsLiftedAndHeld) {
+  Rig rig(Config());
+  world::ObjectSpec cyl = Object(robots::Geometry::Type::kCylinder, 0.04, 0.2);
+  cyl.pose.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // axis along x
+  const int id = rig.world.AddObject(cyl);
+  ExpectHeld(demo::RunPick(&rig.world, &rig.backend, id));
+}
+
+TEST(Grasp, SphereOf5cmIsLiftedAndHeld) {
+  Rig rig(Config());
+  const int id = rig.world.AddObject(Object(robots::Geometry::Type::kSphere, 0.05, 0.1));
+  ExpectHeld(demo::RunPick(&rig.world, &rig.backend, id));
+}
+
+TEST(Grasp, ClosingOnAirReportsNothingGrasped) {
+  Rig rig(Config());
+  rig.backend.GripperGrasp(0.04, 0.05, 40, 0.01, 0.01);
+  for (int i = 0; i < 960 && (i < 10 || rig.backend.ReadState().gripper_busy); ++i) rig.world.Step();
+  const robots::RobotState s = rig.backend.ReadState();
+  EXPECT_FALSE(s.gripper_busy);
+  EXPECT_FALSE(s.grasp_detected);
+  EXPECT_LT(s.gripper_width_m, 0.002);
+}
+
+}  // namespace
+}  // namespace tts
