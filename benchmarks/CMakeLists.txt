@@ -1,1 +1,2 @@
 # Google Benchmark programs; scripts/bench.sh runs them all and docs/benchmarks.md keeps the figures.
+tts_benchmark(kinematics_bench SRCS kinematics_bench.cc DEPS tts_kinematics)

@@ -34,6 +34,7 @@ function(tts_benchmark name)
   add_executable(${name} ${ARG_SRCS})
   _tts_common(${name})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE TTS_SOURCE_DATA_DIR="${TTS_SOURCE_DATA_DIR}")
 endfunction()
 
 function(tts_binary name)

@@ -1,3 +1,7 @@
 add_subdirectory(config)
+add_subdirectory(render)
 add_subdirectory(world)
+add_subdirectory(sensors)
+add_subdirectory(rig)
 add_subdirectory(demo)
+add_subdirectory(cli)

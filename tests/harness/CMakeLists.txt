@@ -1,1 +1,3 @@
+add_subdirectory(render)
 add_subdirectory(world)
+add_subdirectory(sensors)

@@ -1,0 +1,45 @@
+// tts: the harness's command-line program. Exit codes: 0 success, 1 failure while running,
+// 2 bad usage or input (unknown flag, malformed value, missing file).
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "harness/cli/cli_support.h"
+#include "harness/cli/demo_command.h"
+#include "harness/cli/render_command.h"
+#include "harness/cli/robot_command.h"
+#include "harness/config/yaml_config.h"
+#include "robots/urdf_parser.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tts-harness: simulation and evaluation harness for the Triplet-to-Track System"};
+  app.require_subcommand(1);
+  tts::cli::AddRenderCommand(app);
+  tts::cli::AddRobotCommand(app);
+  tts::cli::AddDemoCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    return app.exit(CLI::CallForHelp());
+  } catch (const CLI::CallForAllHelp&) {
+    return app.exit(CLI::CallForAllHelp());
+  } catch (const CLI::ParseError& e) {
+    // CLI11 reports errors from subcommand callbacks as ParseError too; ours are wrapped.
+    std::cerr << "tts: " << e.what() << " (see tts --help)\n";
+    return 2;
+  } catch (const tts::cli::UsageError& e) {
+    std::cerr << "tts: " << e.what() << "\n";
+    return 2;
+  } catch (const tts::config::ConfigError& e) {
+    std::cerr << "tts: " << e.what() << "\n";
+    return 2;
+  } catch (const tts::robots::UrdfError& e) {
+    std::cerr << "tts: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "tts: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,3 @@
+tts_test(kinematic_chain_test SRCS kinematic_chain_test.cc DEPS tts_kinematics)
+tts_test(inverse_kinematics_test SRCS inverse_kinematics_test.cc DEPS tts_kinematics)
+tts_test(kinematic_chain_malloc_test SRCS kinematic_chain_malloc_test.cc DEPS tts_kinematics)
