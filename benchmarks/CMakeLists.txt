@@ -1,2 +1,3 @@
 # Google Benchmark programs; scripts/bench.sh runs them all and docs/benchmarks.md keeps the figures.
 tts_benchmark(kinematics_bench SRCS kinematics_bench.cc DEPS tts_kinematics)
+tts_benchmark(physics_bench SRCS physics_bench.cc DEPS tts_rig)

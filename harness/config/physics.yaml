@@ -4,6 +4,8 @@
 time_step_s: 0.004166666666666667   # 240 Hz
 gravity_mps2: 9.81
 solver_iterations: 50
+solver_residual_threshold: 1.0e-7   # stop iterating once converged
+allow_sleeping: true
 erp: 0.2
 contact_erp: 0.08
 friction_erp: 0.2

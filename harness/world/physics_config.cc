@@ -23,7 +23,7 @@ ContactMaterial ReadMaterial(const config::ConfigNode& node, ContactMaterial m) 
 
 PhysicsConfig LoadPhysicsConfig(const std::string& path) {
   const config::ConfigNode root = config::ConfigNode::LoadFile(path);
-  root.RequireOnlyKeys({"time_step_s", "gravity_mps2", "solver_iterations", "erp",
+  root.RequireOnlyKeys({"time_step_s", "gravity_mps2", "solver_iterations", "solver_residual_threshold", "allow_sleeping", "erp",
                         "contact_erp", "friction_erp", "split_impulse",
                         "split_impulse_threshold_m", "materials", "arm", "gripper"});
   PhysicsConfig c;
@@ -32,6 +32,8 @@ PhysicsConfig LoadPhysicsConfig(const std::string& path) {
   c.gravity_mps2 = root.Get("gravity_mps2", c.gravity_mps2);
   c.solver_iterations = root.Get("solver_iterations", c.solver_iterations);
   if (c.solver_iterations < 1) root["solver_iterations"].Fail("a positive whole number");
+  c.solver_residual_threshold = root.Get("solver_residual_threshold", c.solver_residual_threshold);
+  c.allow_sleeping = root.Get("allow_sleeping", c.allow_sleeping);
   c.erp = root.Get("erp", c.erp);
   c.contact_erp = root.Get("contact_erp", c.contact_erp);
   c.friction_erp = root.Get("friction_erp", c.friction_erp);

@@ -22,10 +22,16 @@ struct PhysicsConfig {
   double time_step_s = 1.0 / 240;
   double gravity_mps2 = 9.81;
   int solver_iterations = 50;
+  // The solver stops early once the squared residual of an iteration is below this
+  // (pybullet's solverResidualThreshold); 0 always runs every iteration.
+  double solver_residual_threshold = 1e-7;
   double erp = 0.2;           // joints and non-contact constraints
   double contact_erp = 0.08;  // Bullet's erp2
   double friction_erp = 0.2;
   bool split_impulse = true;
+  // Bodies at rest fall asleep and wake when touched (Bullet's deactivation): deterministic,
+  // and a large saving in cluttered scenes.
+  bool allow_sleeping = true;
   double split_impulse_threshold_m = -0.02;
 
   ContactMaterial finger_pads{1.0, 0.1, 0.0, 0.0, 30000.0, 1000.0, true};

@@ -78,6 +78,7 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
   dyn.setGravity(btVector3(0, 0, -p.gravity_mps2));
   btContactSolverInfo& info = dyn.getSolverInfo();
   info.m_numIterations = p.solver_iterations;
+  info.m_leastSquaresResidualThreshold = p.solver_residual_threshold;
   info.m_erp = p.erp;
   info.m_erp2 = p.contact_erp;
   info.m_frictionERP = p.friction_erp;
@@ -126,7 +127,7 @@ int World::AddObject(const ObjectSpec& spec) {
   btRigidBody::btRigidBodyConstructionInfo info(spec.mass_kg, nullptr, shape, inertia);
   auto body = std::make_unique<btRigidBody>(info);
   body->setWorldTransform(ToBt(spec.pose));
-  body->setActivationState(DISABLE_DEACTIVATION);  // sleeping bodies make traces depend on history
+  if (!config_.physics.allow_sleeping) body->setActivationState(DISABLE_DEACTIVATION);
   ApplyMaterial(body.get(), spec.material.value_or(config_.physics.object_default));
   impl_->dynamics.addRigidBody(body.get());
   impl_->objects.push_back(std::move(body));
