@@ -88,6 +88,7 @@ void SimRobotBackend::GripperMove(double width_m, double speed_mps) {
   finger_goal_ = std::clamp(width_m / 2, f.lower, f.upper);
   finger_speed_ = std::max(speed_mps / 2, 1e-3);
   finger_ref_ = robot_->JointPosition(finger_joint_);
+  finger_ref_velocity_ = 0.0;
   gripper_mode_ = GripperMode::kMoving;
   stalled_for_s_ = mode_time_s_ = 0;
 }
@@ -137,9 +138,8 @@ void SimRobotBackend::ServoGripper(double dt) {
   const bool stalled = mode_time_s_ > options_.finger_stall_time_s && stalled_for_s_ > options_.finger_stall_time_s;
   switch (gripper_mode_) {
     case GripperMode::kMoving: {
-      double v = 0;
-      TrackStep(finger_goal_, finger_speed_, 1.0, dt, &finger_ref_, &v);
-      robot_->SetMotor(finger_joint_, finger_ref_, v, 0.2, 1.0, options_.gripper_move_force_n);
+      TrackStep(finger_goal_, finger_speed_, options_.finger_acceleration_mps2, dt, &finger_ref_, &finger_ref_velocity_);
+      robot_->SetMotor(finger_joint_, finger_ref_, finger_ref_velocity_, 0.2, 1.0, options_.gripper_move_force_n);
       const bool arrived = std::abs(robot_->JointPosition(finger_joint_) - finger_goal_) < 2.5e-4;
       if (arrived || (stalled && finger_ref_ == finger_goal_)) gripper_mode_ = GripperMode::kIdle;
       break;

@@ -24,6 +24,7 @@ struct SimBackendOptions {
   double arm_kp = 0.2;  // Bullet motor gains
   double arm_kd = 1.0;
   double gripper_move_force_n = 20.0;
+  double finger_acceleration_mps2 = 1.0;  // of each finger's trajectory in move()
   double gripper_max_force_n = 70.0;  // Franka Hand continuous force; grasp() clamps to it
   // A gripper operation ends when the width has stayed within this band for
   // `finger_stall_time_s` (and the operation has run at least that long).
@@ -74,6 +75,7 @@ class SimRobotBackend final : public RobotBackend {
   GripperMode gripper_mode_ = GripperMode::kIdle;
   double finger_goal_ = 0.0;      // per finger, m
   double finger_ref_ = 0.0;       // per finger, m
+  double finger_ref_velocity_ = 0.0;
   double finger_speed_ = 0.05;    // per finger, m/s
   double grasp_force_n_ = 0.0;
   double grasp_width_ = 0.0, eps_inner_ = 0.0, eps_outer_ = 0.0;

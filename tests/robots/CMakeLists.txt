@@ -1,3 +1,4 @@
 tts_test(urdf_parser_test SRCS urdf_parser_test.cc DEPS tts_robot_description)
 
 add_subdirectory(kinematics)
+add_subdirectory(sim)

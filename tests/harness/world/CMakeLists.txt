@@ -1,1 +1,2 @@
 tts_test(grasp_test SRCS grasp_test.cc DEPS tts_demo)
+tts_test(scene_config_test SRCS scene_config_test.cc DEPS tts_world)

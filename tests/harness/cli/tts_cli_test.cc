@@ -1,0 +1,110 @@
+// The tts program as a user runs it: output, files and exit codes.
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "harness/config/data_path.h"
+
+namespace tts {
+namespace {
+
+struct CliRun {
+  int exit_code;
+  std::string out;  // stdout and stderr
+};
+
+CliRun Tts(const std::string& args) {
+  const std::string cmd = std::string(TTS_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe)) out += buffer.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// The numbers of a JSON array field, e.g. "position":[x,y,z].
+std::vector<double> Field(const std::string& json, const std::string& key) {
+  const size_t start = json.find("\"" + key + "\":[");
+  if (start == std::string::npos) return {};
+  std::vector<double> values;
+  const char* p = json.c_str() + start + key.size() + 4;
+  while (*p && *p != ']') {
+    char* end = nullptr;
+    values.push_back(std::strtod(p, &end));
+    p = *end == ',' ? end + 1 : end;
+  }
+  return values;
+}
+
+TEST(TtsCli, FkPrintsTheReadyPoseTcp) {
+  const CliRun r = Tts("robot fk --joints 0,-0.7853981634,0,-2.3561944902,0,1.5707963268,0.7853981634");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  // The Panda's ready-pose TCP: 0.307 m ahead of the base, 0.487 m up, pointing down.
+  const std::vector<double> p = Field(r.out, "position"), quat = Field(r.out, "quaternion"), q = Field(r.out, "joints");
+  ASSERT_EQ(p.size(), 3u) << r.out;
+  EXPECT_NEAR(p[0], 0.3069, 1e-3);
+  EXPECT_NEAR(p[1], 0.0, 1e-6);
+  EXPECT_NEAR(p[2], 0.4869, 1e-3);
+  ASSERT_EQ(quat.size(), 4u) << r.out;
+  EXPECT_NEAR(std::abs(quat[1]), 1.0, 1e-6) << "pointing down: a half turn about x";
+  ASSERT_EQ(q.size(), 7u) << r.out;
+  EXPECT_NEAR(q[3], -2.3561944902, 1e-9);
+}
+
+TEST(TtsCli, IkSolvesAReachablePoseAndFailsOnAnUnreachableOne) {
+  const CliRun ok = Tts("robot ik --pose 0.5,0.1,0.25,0,1,0,0");
+  ASSERT_EQ(ok.exit_code, 0) << ok.out;
+  const std::vector<double> p = Field(ok.out, "position");
+  ASSERT_EQ(p.size(), 3u) << ok.out;
+  EXPECT_NEAR(p[0], 0.5, 1e-4);
+  EXPECT_NEAR(p[1], 0.1, 1e-4);
+  EXPECT_NEAR(p[2], 0.25, 1e-4);
+  EXPECT_EQ(Field(ok.out, "joints").size(), 7u);
+  const CliRun far = Tts("robot ik --pose 2,0,0.3,0,1,0,0");
+  EXPECT_EQ(far.exit_code, 1) << far.out;
+  EXPECT_NE(far.out.find("no solution"), std::string::npos) << far.out;
+}
+
+TEST(TtsCli, BadInputIsOneLineAndExitCode2) {
+  for (const std::string& args : {std::string("robot fk --joints 1,2,x,4,5,6,7"), std::string("robot fk --joints 1,2"),
+                                  std::string("robot fk --joints 0,0,0,0,0,0,0 --bogus"),
+                                  std::string("robot ik --pose 0.5,0,0.3,2,0,0,0"),
+                                  std::string("render --scene /nonexistent.yaml --out /tmp/x"), std::string("nosuchcommand")}) {
+    const CliRun r = Tts(args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
+  }
+}
+
+TEST(TtsCli, EverySubcommandHasHelp) {
+  for (const std::string& sub : {"render", "robot", "robot fk", "robot ik", "demo"}) {
+    const CliRun r = Tts(sub + " --help");
+    EXPECT_EQ(r.exit_code, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub << ": " << r.out;
+  }
+}
+
+TEST(TtsCli, RenderWritesBothViews) {
+  const std::string out = ::testing::TempDir() + "/tts_render";
+  const CliRun r = Tts("render --scene " + config::ResolveDataPath("scenarios/scenes/default.yaml") + " --out " + out +
+                    " --width 64 --height 48");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  for (const char* view : {"third_person", "eye_in_hand"})
+    for (const char* kind : {"_rgb.png", "_depth.png", "_depth_mm.png", "_seg.png"})
+      EXPECT_TRUE(std::filesystem::exists(out + "/" + view + kind)) << view << kind;
+  EXPECT_TRUE(std::filesystem::exists(out + "/entities.json"));
+}
+
+}  // namespace
+}  // namespace tts

@@ -1,0 +1,1 @@
+tts_test(sim_robot_backend_test SRCS sim_robot_backend_test.cc DEPS tts_sim_backend tts_world)
