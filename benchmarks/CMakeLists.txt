@@ -1,3 +1,4 @@
 # Google Benchmark programs; scripts/bench.sh runs them all and docs/benchmarks.md keeps the figures.
 tts_benchmark(kinematics_bench SRCS kinematics_bench.cc DEPS tts_kinematics)
 tts_benchmark(physics_bench SRCS physics_bench.cc DEPS tts_rig)
+tts_benchmark(render_bench SRCS render_bench.cc DEPS tts_render)

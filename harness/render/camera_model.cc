@@ -8,9 +8,10 @@ namespace tts::render {
 
 Eigen::Matrix4d ClipFromCamera(const robots::Intrinsics& K, double near_m, double far_m) {
   if (!(K.fx > 0 && K.fy > 0) || K.width <= 0 || K.height <= 0) {
-    throw std::invalid_argument("ClipFromCamera: expected fx, fy > 0 and a positive image size, got fx=" +
-                                std::to_string(K.fx) + " fy=" + std::to_string(K.fy) + " size " +
-                                std::to_string(K.width) + "x" + std::to_string(K.height));
+    throw std::invalid_argument(
+        "ClipFromCamera: expected fx, fy > 0 and a positive image size, got fx=" +
+        std::to_string(K.fx) + " fy=" + std::to_string(K.fy) + " size " + std::to_string(K.width) +
+        "x" + std::to_string(K.height));
   }
   if (!(near_m > 0 && far_m > near_m)) {
     throw std::invalid_argument("ClipFromCamera: expected 0 < near < far, got near=" +

@@ -5,9 +5,8 @@
 // (floor(u), floor(v)). (Calibration tools that put pixel centres at integers report cx, cy
 // half a pixel smaller; add 0.5 to use them here.)
 
-#include <optional>
-
 #include <Eigen/Geometry>
+#include <optional>
 
 #include "robots/camera_frame.h"
 

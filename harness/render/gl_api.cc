@@ -10,11 +10,11 @@ namespace {
 
 GlApi Load() {
   GlApi api;
-#define TTS_RENDER_GL_LOAD(name, type)                                                      \
-  api.name = reinterpret_cast<decltype(api.name)>(OSMesaGetProcAddress(#name));         \
-  if (api.name == nullptr) {                                                            \
-    throw std::runtime_error("OSMesaGetProcAddress found no OpenGL function '" #name    \
-                             "'; the renderer needs Mesa's OSMesa with OpenGL 3.3 or newer"); \
+#define TTS_RENDER_GL_LOAD(name, type)                                                        \
+  api.name = reinterpret_cast<decltype(api.name)>(OSMesaGetProcAddress(#name));               \
+  if (api.name == nullptr) {                                                                  \
+    throw std::runtime_error("OSMesaGetProcAddress found no OpenGL function '" #name          \
+                             "'; the renderer needs Mesa's OSMesa with OpenGL 4.2 or newer"); \
   }
   TTS_RENDER_GL_FUNCTIONS(TTS_RENDER_GL_LOAD)
 #undef TTS_RENDER_GL_LOAD

@@ -121,9 +121,12 @@ TriangleMesh MakeMesh(const Geometry& geometry, const MeshResolution& resolution
       const double r = geometry.radius_m, z = geometry.length_m / 2;
       RequirePositive(r, "radius", "cylinder");
       RequirePositive(geometry.length_m, "length", "cylinder");
-      Lathe({{0, z, 0, 1, false}, {r, z, 0, 1, true},  // top cap
-             {r, z, 1, 0, false}, {r, -z, 1, 0, true},  // side
-             {r, -z, 0, -1, false}, {0, -z, 0, -1, true}},  // bottom cap
+      Lathe({{0, z, 0, 1, false},
+             {r, z, 0, 1, true},  // top cap
+             {r, z, 1, 0, false},
+             {r, -z, 1, 0, true},  // side
+             {r, -z, 0, -1, false},
+             {0, -z, 0, -1, true}},  // bottom cap
             resolution.slices, mesh);
       break;
     }
@@ -144,39 +147,49 @@ TriangleMesh MakeMesh(const Geometry& geometry, const MeshResolution& resolution
   return mesh;
 }
 
-GpuMeshCache::GpuMeshCache(MeshResolution resolution) : resolution_(resolution) {}
+MeshResolution ResolutionForRadius(double radius_px, double max_error_px) {
+  static constexpr int kSlices[] = {8, 12, 16, 24, 32, 48, 64};
+  for (int slices : kSlices) {
+    if (radius_px * (1.0 - std::cos(M_PI / slices)) <= max_error_px) return {slices, slices / 2};
+  }
+  return {64, 32};
+}
 
-GpuMeshCache::~GpuMeshCache() {
+GpuMeshCache::~GpuMeshCache() { Clear(); }
+
+void GpuMeshCache::Clear() {
   const internal::GlApi& gl = internal::Gl();
   for (auto& [key, entry] : entries_) {
     gl.glDeleteVertexArrays(1, &entry.handle.vertex_array);
     gl.glDeleteBuffers(1, &entry.vertex_buffer);
     gl.glDeleteBuffers(1, &entry.index_buffer);
   }
+  entries_.clear();
 }
 
-GpuMeshCache::Handle GpuMeshCache::Get(const Geometry& geometry) {
+GpuMeshCache::Handle GpuMeshCache::Get(const Geometry& geometry, const MeshResolution& resolution) {
   // Only the parameters that matter for the type, so that stray fields don't split entries.
+  const MeshResolution& r = resolution;
   Key key{static_cast<int>(geometry.type), 0, 0, 0, 0, 0};
   switch (geometry.type) {
     case Geometry::Type::kBox:
       key = {0, geometry.box_size_m.x(), geometry.box_size_m.y(), geometry.box_size_m.z(), 0, 0};
       break;
     case Geometry::Type::kSphere:
-      key = {1, geometry.radius_m, 0, 0, 0, 0};
+      key = {1, geometry.radius_m, 0, 0, r.slices, r.stacks};
       break;
     case Geometry::Type::kCylinder:
-      key = {2, geometry.radius_m, geometry.length_m, 0, 0, 0};
+      key = {2, geometry.radius_m, geometry.length_m, 0, r.slices, r.stacks};
       break;
     case Geometry::Type::kCapsule:
-      key = {3, geometry.radius_m, geometry.length_m, 0, 0, 0};
+      key = {3, geometry.radius_m, geometry.length_m, 0, r.slices, r.stacks};
       break;
     case Geometry::Type::kMesh:
       break;  // MakeMesh throws
   }
   if (auto it = entries_.find(key); it != entries_.end()) return it->second.handle;
 
-  const TriangleMesh mesh = MakeMesh(geometry, resolution_);
+  const TriangleMesh mesh = MakeMesh(geometry, resolution);
   const internal::GlApi& gl = internal::Gl();
   Entry entry;
   gl.glGenVertexArrays(1, &entry.handle.vertex_array);

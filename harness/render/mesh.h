@@ -17,6 +17,12 @@ struct MeshResolution {
   int stacks = 16;  // pole to pole of a sphere (and of a capsule's two caps together); even
 };
 
+// The coarsest resolution, from a fixed ladder of 8 to 64 slices (stacks = slices / 2), whose
+// polygon stays within max_error_px of a circle of radius_px pixels (the sagitta
+// r (1 - cos(pi / slices))). Rendering time grows steeply with triangle count, so round shapes
+// are tessellated for their size on screen.
+MeshResolution ResolutionForRadius(double radius_px, double max_error_px);
+
 struct TriangleMesh {
   // Interleaved per vertex: x y z nx ny nz (position in metres, unit outward normal).
   std::vector<float> vertices;
@@ -32,8 +38,8 @@ struct TriangleMesh {
 // not positive (capsule length may be 0).
 TriangleMesh MakeMesh(const robots::Geometry& geometry, const MeshResolution& resolution = {});
 
-// Meshes uploaded once per distinct geometry (type and sizes) into vertex and index buffers
-// of the context that is current. Every call, and the destructor, must run with that same
+// Meshes uploaded once per distinct geometry (type, sizes, resolution) into vertex and index
+// buffers of the context that is current. Every call, and the destructor, must run with that same
 // context current: GL objects belong to one context.
 class GpuMeshCache {
  public:
@@ -42,24 +48,25 @@ class GpuMeshCache {
     int32_t index_count = 0;    // unsigned 32-bit indices, drawn as triangles
   };
 
-  explicit GpuMeshCache(MeshResolution resolution = {});
+  GpuMeshCache() = default;
   ~GpuMeshCache();
   GpuMeshCache(const GpuMeshCache&) = delete;
   GpuMeshCache& operator=(const GpuMeshCache&) = delete;
 
   // The uploaded mesh for this geometry, building and uploading it on first use. Attribute
-  // 0 is the position, attribute 1 the normal.
-  Handle Get(const robots::Geometry& geometry);
+  // 0 is the position, attribute 1 the normal. Boxes ignore the resolution.
+  Handle Get(const robots::Geometry& geometry, const MeshResolution& resolution = {});
   size_t size() const { return entries_.size(); }
+  // Deletes every uploaded mesh; handles from earlier Get calls become invalid.
+  void Clear();
 
  private:
-  using Key = std::tuple<int, double, double, double, double, double>;
+  using Key = std::tuple<int, double, double, double, int, int>;
   struct Entry {
     Handle handle;
     uint32_t vertex_buffer = 0;
     uint32_t index_buffer = 0;
   };
-  MeshResolution resolution_;
   std::map<Key, Entry> entries_;
 };
 

@@ -41,10 +41,9 @@ OsmesaContext::OsmesaContext(int width, int height) : impl_(std::make_unique<Imp
     const auto* renderer = reinterpret_cast<const char*>(gl.glGetString(GL_RENDERER));
     impl_->gl_version = version ? version : "?";
     impl_->gl_renderer = renderer ? renderer : "?";
-    if (major * 10 + minor < 33) {
-      throw std::runtime_error("OSMesa context offers OpenGL " + impl_->gl_version +
-                               " (" + impl_->gl_renderer +
-                               "); the renderer needs OpenGL 3.3 or newer");
+    if (major * 10 + minor < 42) {
+      throw std::runtime_error("OSMesa context offers OpenGL " + impl_->gl_version + " (" +
+                               impl_->gl_renderer + "); the renderer needs OpenGL 4.2 or newer");
     }
   } catch (...) {
     OSMesaDestroyContext(impl_->context);
@@ -61,8 +60,8 @@ OsmesaContext::~OsmesaContext() {
 
 void OsmesaContext::MakeCurrent() {
   if (IsCurrent()) return;
-  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE,
-                         impl_->width, impl_->height)) {
+  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, impl_->width,
+                         impl_->height)) {
     throw std::runtime_error("OSMesaMakeCurrent failed for a " + std::to_string(impl_->width) +
                              "x" + std::to_string(impl_->height) + " RGBA buffer");
   }

@@ -14,7 +14,7 @@ class OsmesaContext {
  public:
   // Creates an RGBA context with a 24-bit depth and 8-bit stencil buffer for a default
   // framebuffer of width x height pixels, makes it current and checks that it offers
-  // OpenGL 3.3 or newer. Throws std::runtime_error if any of that fails.
+  // OpenGL 4.2 or newer. Throws std::runtime_error if any of that fails.
   OsmesaContext(int width, int height);
   ~OsmesaContext();
   OsmesaContext(const OsmesaContext&) = delete;

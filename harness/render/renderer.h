@@ -2,12 +2,11 @@
 // Off-screen renderer for primitive shapes (Mesa llvmpipe through OSMesa, CPU only): colour,
 // metric depth and instance segmentation of one camera view in one pass.
 
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "harness/render/mesh.h"
 #include "robots/camera_frame.h"
@@ -26,7 +25,7 @@ struct RenderShape {
   robots::Geometry geometry;  // box, sphere, cylinder or capsule
   Eigen::Isometry3d world_T_shape = Eigen::Isometry3d::Identity();
   Eigen::Vector4d rgba{0.8, 0.8, 0.8, 1.0};  // in [0, 1]; alpha is ignored (all opaque)
-  uint16_t id = robots::kBackgroundId;        // written to the segmentation image
+  uint16_t id = robots::kBackgroundId;       // written to the segmentation image
 };
 
 struct DirectionalLight {
@@ -39,9 +38,13 @@ struct RendererConfig {
   Eigen::Vector3d background_rgb{0.6, 0.6, 0.6};
   double ambient = 0.3;
   std::array<DirectionalLight, 2> lights{{{{0.4, 0.3, 1.0}, 0.6}, {{-0.6, -0.5, 0.4}, 0.25}}};
-  double specular = 0.2;  // Blinn-Phong, white
-  double shininess = 32.0;
-  MeshResolution mesh_resolution;
+  double specular = 0.2;  // Blinn-Phong, white, exponent 32
+  // Round shapes get as few facets as keep their outline within this many pixels of the true
+  // one (8 to 64 around, chosen per shape and frame; see ResolutionForRadius): rendering time
+  // grows steeply with triangle count. Where a curved surface faces the camera its depth is
+  // within about twice this in pixel footprints (z / f metres per pixel), worse at grazing
+  // angles; planar faces are exact.
+  double max_tessellation_error_px = 0.5;
 };
 
 // Owns an OSMesa context, a width x height framebuffer and the meshes it has drawn. Any
@@ -65,7 +68,9 @@ class Renderer {
   robots::CameraFrame Render(const Camera& camera, const std::vector<RenderShape>& shapes,
                              bool with_segmentation = false);
   // The same into `frame`, reusing its image storage (no allocation once sized); leaves
-  // frame.name alone and empties frame.segmentation when it isn't asked for.
+  // frame.name alone and empties frame.segmentation when it isn't asked for. Keep the frame
+  // between calls at large sizes: fresh image memory costs page faults, measured here at about
+  // 20 ms per 1280x720 frame, twice the rendering.
   void RenderInto(const Camera& camera, const std::vector<RenderShape>& shapes,
                   bool with_segmentation, robots::CameraFrame& frame);
 

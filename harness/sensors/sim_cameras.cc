@@ -21,18 +21,18 @@ Eigen::Isometry3d SimCameras::CameraPose(size_t i) const {
   return world_->robot().LinkPose(mount_link_[i]) * c.mount_T_cam;
 }
 
-std::vector<robots::CameraFrame> SimCameras::Capture() {
+const std::vector<robots::CameraFrame>& SimCameras::Capture() {
   std::vector<render::RenderShape> shapes;
   for (const world::VisualShape& s : world_->VisualShapes())
     shapes.push_back({s.geometry, s.world_T_shape, s.rgba, s.id});
-  std::vector<robots::CameraFrame> frames(cameras_.size());
+  frames_.resize(cameras_.size());
   for (size_t i = 0; i < cameras_.size(); ++i) {
     const CameraSpec& c = cameras_[i];
     render::Camera camera{c.K, CameraPose(i), c.near_m, c.far_m};
-    renderers_[i]->RenderInto(camera, shapes, c.segmentation, frames[i]);
-    frames[i].name = c.name;
+    renderers_[i]->RenderInto(camera, shapes, c.segmentation, frames_[i]);
+    frames_[i].name = c.name;
   }
-  return frames;
+  return frames_;
 }
 
 }  // namespace tts::sensors

@@ -20,7 +20,7 @@ class SimCameras final : public robots::CameraSource {
   SimCameras(const world::World* world, std::vector<CameraSpec> cameras);
   ~SimCameras() override;
 
-  std::vector<robots::CameraFrame> Capture() override;
+  const std::vector<robots::CameraFrame>& Capture() override;
   // world_T_cam of camera i at the world's current state.
   Eigen::Isometry3d CameraPose(size_t i) const;
   const std::vector<CameraSpec>& cameras() const { return cameras_; }
@@ -30,6 +30,7 @@ class SimCameras final : public robots::CameraSource {
   std::vector<CameraSpec> cameras_;
   std::vector<int> mount_link_;  // -1 for fixed cameras
   std::vector<std::unique_ptr<render::Renderer>> renderers_;  // one per camera
+  std::vector<robots::CameraFrame> frames_;                   // reused by every Capture
 };
 
 }  // namespace tts::sensors
