@@ -5,7 +5,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake pkg-config
-  libeigen3-dev libbullet-dev liburdfdom-dev liburdfdom-tools libtinyxml-dev
+  libeigen3-dev libbullet-dev liburdfdom-dev liburdfdom-tools libtinyxml-dev libconsole-bridge-dev
   libosmesa6-dev libpng-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
