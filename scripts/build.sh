@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Configures and builds tts-harness in ./build (Release). Extra arguments go to make.
+# Configures and builds tts-harness in ./build (Release). Extra arguments go to
+# `cmake --build`, e.g. `--target tts`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
