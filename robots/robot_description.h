@@ -21,6 +21,9 @@ struct Geometry {
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
 };
 
+// Volume of a primitive, m³ (0 for meshes).
+double Volume(const Geometry& geometry);
+
 struct Shape {
   Geometry geometry;
   Eigen::Isometry3d link_T_shape = Eigen::Isometry3d::Identity();

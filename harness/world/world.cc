@@ -7,6 +7,8 @@
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletDynamics/ConstraintSolver/btHingeConstraint.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
@@ -49,6 +51,12 @@ struct World::Impl {
   std::unique_ptr<btRigidBody> table;
   std::unique_ptr<btRigidBody> floor;
   std::vector<std::unique_ptr<btRigidBody>> objects;
+  std::vector<std::unique_ptr<btHingeConstraint>> hinges;  // per object, may be null
+  struct HingeFrame {
+    Eigen::Vector3d axis_world = Eigen::Vector3d::UnitX();
+    Eigen::Matrix3d initial_rotation = Eigen::Matrix3d::Identity();
+  };
+  std::vector<HingeFrame> hinge_frames;  // per object
 
   std::unique_ptr<btRigidBody> AddStaticBox(const Eigen::Vector3d& size, const Eigen::Vector3d& centre,
                                             const ContactMaterial& material) {
@@ -66,6 +74,8 @@ struct World::Impl {
   }
 
   ~Impl() {
+    for (auto& h : hinges)
+      if (h) dynamics.removeConstraint(h.get());
     for (auto& o : objects) dynamics.removeRigidBody(o.get());
     if (table) dynamics.removeRigidBody(table.get());
     if (floor) dynamics.removeRigidBody(floor.get());
@@ -121,20 +131,78 @@ int World::AddObject(const ObjectSpec& spec) {
   if (spec.mass_kg < 0) throw std::invalid_argument("object '" + spec.name + "': negative mass");
   for (const ObjectSpec& o : objects_)
     if (o.name == spec.name) throw std::invalid_argument("object name '" + spec.name + "' is used twice");
-  btCollisionShape* shape = impl_->shapes.Make(spec.geometry);
+  // Bullet's body frame is the centre of mass; shapes sit in it at com_T_object · object_T_part.
+  Eigen::Isometry3d object_T_com = Eigen::Isometry3d::Identity();
+  if (spec.com_m) {
+    object_T_com.translation() = *spec.com_m;
+  } else if (!spec.parts.empty()) {
+    double volume = 0;
+    Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+    for (const robots::Shape& part : spec.parts) {
+      const double v = robots::Volume(part.geometry);
+      volume += v;
+      weighted += v * part.link_T_shape.translation();
+    }
+    if (volume > 0) object_T_com.translation() = weighted / volume;
+  }
+  btCollisionShape* shape;
+  if (spec.parts.empty() && !spec.com_m) {
+    shape = impl_->shapes.Make(spec.geometry);
+  } else {
+    std::vector<robots::Shape> parts = spec.parts;
+    if (parts.empty()) parts.push_back({spec.geometry, Eigen::Isometry3d::Identity(), spec.rgba});
+    shape = impl_->shapes.MakeCompound(parts, object_T_com.inverse());
+  }
   btVector3 inertia(0, 0, 0);
   if (spec.mass_kg > 0) shape->calculateLocalInertia(spec.mass_kg, inertia);
   btRigidBody::btRigidBodyConstructionInfo info(spec.mass_kg, nullptr, shape, inertia);
   auto body = std::make_unique<btRigidBody>(info);
-  body->setWorldTransform(ToBt(spec.pose));
+  body->setWorldTransform(ToBt(spec.pose * object_T_com));
+  body->setDamping(0.0, spec.angular_damping);
   if (!config_.physics.allow_sleeping) body->setActivationState(DISABLE_DEACTIVATION);
   ApplyMaterial(body.get(), spec.material.value_or(config_.physics.object_default));
   impl_->dynamics.addRigidBody(body.get());
   impl_->objects.push_back(std::move(body));
+  impl_->hinges.emplace_back();
+  impl_->hinge_frames.emplace_back();
   objects_.push_back(spec);
+  object_T_com_.push_back(object_T_com);
+  removed_.push_back(false);
   const int index = static_cast<int>(objects_.size()) - 1;
   entities_.push_back({static_cast<uint16_t>(entities_.size() + 1), spec.name, EntityKind::kObject, index});
   return index;
+}
+
+void World::RemoveObject(int object) {
+  if (removed_.at(object)) return;
+  if (impl_->hinges[object]) {
+    impl_->dynamics.removeConstraint(impl_->hinges[object].get());
+    impl_->hinges[object].reset();
+  }
+  impl_->dynamics.removeRigidBody(impl_->objects[object].get());
+  removed_[object] = true;
+}
+
+bool World::ObjectRemoved(int object) const { return removed_.at(object); }
+
+void World::AddHinge(int object, const Eigen::Vector3d& pivot_world, const Eigen::Vector3d& axis_world) {
+  btRigidBody* body = impl_->objects.at(object).get();
+  if (impl_->hinges[object]) throw std::invalid_argument("object '" + objects_[object].name + "' has a hinge already");
+  const Eigen::Isometry3d com_T_world = ToEigen(body->getWorldTransform()).inverse();
+  const Eigen::Vector3d pivot = com_T_world * pivot_world;
+  const Eigen::Vector3d axis = com_T_world.linear() * axis_world.normalized();
+  auto hinge = std::make_unique<btHingeConstraint>(*body, ToBt(pivot), ToBt(axis));
+  impl_->dynamics.addConstraint(hinge.get(), /*disableCollisionsBetweenLinkedBodies=*/true);
+  body->setActivationState(DISABLE_DEACTIVATION);  // a balance must respond to small loads
+  impl_->hinges[object] = std::move(hinge);
+  impl_->hinge_frames[object] = {axis_world.normalized(), ObjectPose(object).linear()};
+}
+
+double World::HingeAngle(int object) const {
+  if (!impl_->hinges.at(object)) throw std::invalid_argument("object '" + objects_.at(object).name + "' has no hinge");
+  const Impl::HingeFrame& f = impl_->hinge_frames[object];
+  const Eigen::AngleAxisd turn(ObjectPose(object).linear() * f.initial_rotation.transpose());
+  return turn.angle() * (turn.axis().dot(f.axis_world) >= 0 ? 1.0 : -1.0);
 }
 
 void World::AddPreStepHook(std::function<void(double)> hook) { pre_step_hooks_.push_back(std::move(hook)); }
@@ -171,7 +239,7 @@ uint16_t World::RobotLinkEntityId(int link) const {
 }
 
 Eigen::Isometry3d World::ObjectPose(int object) const {
-  return ToEigen(impl_->objects.at(object)->getWorldTransform());
+  return ToEigen(impl_->objects.at(object)->getWorldTransform()) * object_T_com_[object].inverse();
 }
 
 Eigen::Vector3d World::ObjectLinearVelocity(int object) const {
@@ -180,7 +248,8 @@ Eigen::Vector3d World::ObjectLinearVelocity(int object) const {
 
 void World::SetObjectPose(int object, const Eigen::Isometry3d& world_T_object) {
   btRigidBody* body = impl_->objects.at(object).get();
-  body->setWorldTransform(ToBt(world_T_object));
+  body->setWorldTransform(ToBt(world_T_object * object_T_com_.at(object)));
+  body->activate(true);
   body->setLinearVelocity(btVector3(0, 0, 0));
   body->setAngularVelocity(btVector3(0, 0, 0));
   body->clearForces();
@@ -201,9 +270,15 @@ std::vector<VisualShape> World::VisualShapes() const {
     for (const robots::Shape& s : robot.links[l].visuals)
       out.push_back({s.geometry, world_T_link * s.link_T_shape, s.rgba, RobotLinkEntityId(static_cast<int>(l))});
   }
-  for (size_t o = 0; o < objects_.size(); ++o)
-    out.push_back({objects_[o].geometry, ObjectPose(static_cast<int>(o)), objects_[o].rgba,
-                   ObjectEntityId(static_cast<int>(o))});
+  for (size_t o = 0; o < objects_.size(); ++o) {
+    if (removed_[o]) continue;
+    const ObjectSpec& spec = objects_[o];
+    const Eigen::Isometry3d world_T_object = ObjectPose(static_cast<int>(o));
+    const uint16_t id = ObjectEntityId(static_cast<int>(o));
+    if (spec.parts.empty()) out.push_back({spec.geometry, world_T_object, spec.rgba, id});
+    for (const robots::Shape& part : spec.parts)
+      out.push_back({part.geometry, world_T_object * part.link_T_shape, part.rgba, id});
+  }
   return out;
 }
 
@@ -221,6 +296,7 @@ std::string World::HealthProblem() const {
       return "joint '" + joint.name + "' at " + std::to_string(q) + " is beyond its limits";
   }
   for (size_t o = 0; o < objects_.size(); ++o) {
+    if (removed_[o]) continue;
     const Eigen::Vector3d p = ObjectPose(static_cast<int>(o)).translation();
     if (!p.allFinite()) return "object '" + objects_[o].name + "' has a non-finite pose";
     const Eigen::Vector2d d = (p.head<2>() - config_.table_centre_m).cwiseAbs();

@@ -25,7 +25,15 @@ namespace tts::world {
 struct ObjectSpec {
   std::string name;
   robots::Geometry geometry;  // box, sphere, cylinder or capsule, centred on the body frame
-  double mass_kg = 0.1;       // 0: static
+  // A compound object (a tray, a bin, a scale beam) instead: its parts, each placed in the
+  // object frame with its own colour (Shape::link_T_shape is object_T_part). `geometry` and
+  // `rgba` are then unused.
+  std::vector<robots::Shape> parts;
+  double mass_kg = 0.1;  // 0: static
+  // Centre of mass in the object frame; default: the centre of the geometry (for compounds,
+  // the volume-weighted centre of the parts).
+  std::optional<Eigen::Vector3d> com_m;
+  double angular_damping = 0.0;  // Bullet's, per second (a damped hinge's beam)
   Eigen::Vector4d rgba{0.8, 0.2, 0.2, 1.0};
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // world_T_object
   std::optional<ContactMaterial> material;                 // default: physics.object_default
@@ -97,6 +105,15 @@ class World {
   // Puts an object somewhere at rest, outside the dynamics (scene set-up, scripted
   // perturbations; callers log it).
   void SetObjectPose(int object, const Eigen::Isometry3d& world_T_object);
+  // Takes an object out of the world (a scripted perturbation). Its index and entity id stay
+  // reserved; it no longer collides, moves or renders.
+  void RemoveObject(int object);
+  bool ObjectRemoved(int object) const;
+  // Pins an object to the world by a hinge through `pivot_world` about `axis_world` (a
+  // scale's beam on its stand).
+  void AddHinge(int object, const Eigen::Vector3d& pivot_world, const Eigen::Vector3d& axis_world);
+  // Angle of that hinge from its pose when it was added (rad, right-handed about the axis).
+  double HingeAngle(int object) const;
 
   // Every visual shape at the current state.
   std::vector<VisualShape> VisualShapes() const;
@@ -110,6 +127,8 @@ class World {
   std::unique_ptr<Impl> impl_;
   std::unique_ptr<robots::BulletRobot> robot_;
   std::vector<ObjectSpec> objects_;
+  std::vector<Eigen::Isometry3d> object_T_com_;  // per object: Bullet's body frame is the COM
+  std::vector<bool> removed_;
   std::vector<Entity> entities_;
   std::vector<std::function<void(double)>> pre_step_hooks_;
   int64_t step_count_ = 0;

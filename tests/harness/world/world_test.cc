@@ -1,0 +1,129 @@
+// World mechanics beyond grasping: compound objects, hinges, removing objects, health checks.
+
+#include "harness/world/world.h"
+
+#include <gtest/gtest.h>
+
+#include "harness/config/data_path.h"
+#include "robots/sim/sim_robot_backend.h"
+
+namespace tts::world {
+namespace {
+
+WorldConfig Config() {
+  WorldConfig c;
+  c.physics = LoadPhysicsConfig(config::ResolveDataPath("harness/config/physics.yaml"));
+  c.robot_urdf = config::ResolveDataPath("robots/franka_panda/panda.urdf");
+  return c;
+}
+
+robots::Shape Box(const Eigen::Vector3d& size, const Eigen::Vector3d& at) {
+  robots::Shape s;
+  s.geometry.type = robots::Geometry::Type::kBox;
+  s.geometry.box_size_m = size;
+  s.link_T_shape.translation() = at;
+  return s;
+}
+
+ObjectSpec Ball(const std::string& name, const Eigen::Vector3d& at, double mass) {
+  ObjectSpec o;
+  o.name = name;
+  o.geometry.type = robots::Geometry::Type::kSphere;
+  o.geometry.radius_m = 0.015;
+  o.mass_kg = mass;
+  o.pose.translation() = at;
+  return o;
+}
+
+// A world whose arm holds its ready pose (an unpowered arm would fold onto the table).
+struct HeldWorld {
+  World world;
+  robots::SimRobotBackend backend;
+  HeldWorld() : world(Config()), backend(&world.robot()) {
+    world.AddPreStepHook([this](double dt) { backend.Servo(dt); });
+  }
+};
+
+void Simulate(World* w, double seconds) {
+  const double end = w->time_s() + seconds;
+  while (w->time_s() < end) w->Step();
+}
+
+TEST(World, ARimmedTrayCarriesABallAndRendersAllItsParts) {
+  HeldWorld held;
+  World& w = held.world;
+  ObjectSpec tray;
+  tray.name = "tray";
+  tray.mass_kg = 0.3;
+  tray.parts = {Box({0.12, 0.12, 0.01}, {0, 0, 0.005}), Box({0.12, 0.01, 0.03}, {0, 0.055, 0.015}),
+                Box({0.12, 0.01, 0.03}, {0, -0.055, 0.015}), Box({0.01, 0.12, 0.03}, {0.055, 0, 0.015}),
+                Box({0.01, 0.12, 0.03}, {-0.055, 0, 0.015})};
+  tray.pose.translation() << 0.5, 0.0, 0.0;
+  const int t = w.AddObject(tray);
+  const int b = w.AddObject(Ball("ball", {0.5, 0.0, 0.05}, 0.05));
+  Simulate(&w, 1.0);
+  EXPECT_NEAR(w.ObjectPose(t).translation().z(), 0.0, 0.002) << "the object frame, not the COM, is reported";
+  EXPECT_NEAR(w.ObjectPose(b).translation().z(), 0.01 + 0.015, 0.003) << "the ball rests on the tray floor";
+  int tray_shapes = 0;
+  for (const VisualShape& s : w.VisualShapes()) tray_shapes += s.id == w.ObjectEntityId(t);
+  EXPECT_EQ(tray_shapes, 5);
+}
+
+TEST(World, AHingedBeamWithItsMassBelowThePivotTiltsMoreUnderMoreWeight) {
+  auto tilt_with = [](double load_kg) {
+    HeldWorld held;
+  World& w = held.world;
+    ObjectSpec beam;
+    beam.name = "beam";
+    beam.mass_kg = 1.0;
+    beam.parts = {Box({0.04, 0.4, 0.01}, {0, 0, 0}), Box({0.08, 0.08, 0.005}, {0, 0.17, 0.0075}),
+                  Box({0.08, 0.08, 0.005}, {0, -0.17, 0.0075})};
+    beam.com_m = Eigen::Vector3d(0, 0, -0.08);  // ballast below the pivot: a stable balance
+    beam.angular_damping = 0.5;
+    beam.pose.translation() << 0.5, 0.0, 0.3;
+    const int id = w.AddObject(beam);
+    w.AddHinge(id, {0.5, 0.0, 0.3}, Eigen::Vector3d::UnitX());
+    if (load_kg > 0) {
+      ObjectSpec weight = Ball("weight", {0.5, 0.17, 0.33}, load_kg);
+      weight.geometry.type = robots::Geometry::Type::kBox;  // a ball would roll off
+      weight.geometry.box_size_m.setConstant(0.03);
+      w.AddObject(weight);
+    }
+    Simulate(&w, 4.0);
+    EXPECT_NEAR(w.ObjectPose(id).translation().z(), 0.3, 0.002) << "held at its pivot";
+    return w.HingeAngle(id);
+  };
+  const double none = tilt_with(0.0), light = tilt_with(0.05), heavy = tilt_with(0.2);
+  EXPECT_NEAR(none, 0.0, 0.005);
+  // The load sits at +y: the beam turns that side down, i.e. negatively about +x.
+  EXPECT_LT(light, -0.01);
+  EXPECT_LT(heavy, light - 0.05);
+}
+
+TEST(World, ARemovedObjectNoLongerCollidesOrRenders) {
+  HeldWorld held;
+  World& w = held.world;
+  const int low = w.AddObject(Ball("low", {0.5, 0.0, 0.015}, 0.1));
+  const int high = w.AddObject(Ball("high", {0.5, 0.0, 0.05}, 0.1));
+  Simulate(&w, 0.5);
+  EXPECT_GT(w.ObjectPose(high).translation().z(), 0.04) << "resting on the other ball";
+  w.RemoveObject(low);
+  Simulate(&w, 0.5);
+  EXPECT_NEAR(w.ObjectPose(high).translation().z(), 0.015, 0.002) << "fell to the table";
+  EXPECT_TRUE(w.ObjectRemoved(low));
+  for (const VisualShape& s : w.VisualShapes()) EXPECT_NE(s.id, w.ObjectEntityId(low));
+  EXPECT_EQ(w.HealthProblem(), "");
+}
+
+TEST(World, AnObjectThroughTheTableIsAHealthProblem) {
+  HeldWorld held;
+  World& w = held.world;
+  const int b = w.AddObject(Ball("b", {0.5, 0.0, 0.3}, 0.1));
+  Eigen::Isometry3d below = Eigen::Isometry3d::Identity();
+  below.translation() << 0.5, 0.0, -0.2;
+  w.SetObjectPose(b, below);
+  EXPECT_NE(w.HealthProblem().find("through the table"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tts::world
