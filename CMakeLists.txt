@@ -22,7 +22,12 @@ include(TtsHelpers)
 set(TTS_SOURCE_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(robots)
+add_subdirectory(metrics)
+add_subdirectory(controllers)
 add_subdirectory(harness)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/CMakeLists.txt)
+  add_subdirectory(scenarios)
+endif()
 
 if(TTS_BUILD_TESTS)
   enable_testing()

@@ -2,6 +2,7 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 
 # Bullet in double precision, as pybullet builds it. Every translation unit that includes a
@@ -24,3 +25,6 @@ endif()
 if(TTS_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
+
+# OpenCV: videos (videoio, with Debian's FFmpeg backend) and drawing (imgproc).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)

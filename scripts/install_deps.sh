@@ -6,7 +6,8 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config
   libeigen3-dev libbullet-dev liburdfdom-dev liburdfdom-tools libtinyxml-dev libconsole-bridge-dev
-  libosmesa6-dev libpng-dev libyaml-cpp-dev libcli11-dev
+  libosmesa6-dev libpng-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libopencv-dev libompl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

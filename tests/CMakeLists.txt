@@ -1,2 +1,3 @@
 add_subdirectory(robots)
 add_subdirectory(harness)
+add_subdirectory(metrics)

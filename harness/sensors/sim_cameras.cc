@@ -15,6 +15,10 @@ SimCameras::SimCameras(const world::World* world, std::vector<CameraSpec> camera
 
 SimCameras::~SimCameras() = default;
 
+void SimCameras::SetSegmentation(bool on) {
+  for (CameraSpec& c : cameras_) c.segmentation = on;
+}
+
 Eigen::Isometry3d SimCameras::CameraPose(size_t i) const {
   const CameraSpec& c = cameras_.at(i);
   if (mount_link_[i] < 0) return c.mount_T_cam;

@@ -21,6 +21,8 @@ class SimCameras final : public robots::CameraSource {
   ~SimCameras() override;
 
   const std::vector<robots::CameraFrame>& Capture() override;
+  // Whether frames carry instance segmentation (the perception stand-in asks for it).
+  void SetSegmentation(bool on);
   // world_T_cam of camera i at the world's current state.
   Eigen::Isometry3d CameraPose(size_t i) const;
   const std::vector<CameraSpec>& cameras() const { return cameras_; }

@@ -1,0 +1,7 @@
+tts_test(result_record_test SRCS result_record_test.cc DEPS tts_metrics)
+tts_test(wilson_test SRCS wilson_test.cc DEPS tts_metrics)
+tts_test(table1_test SRCS table1_test.cc DEPS tts_metrics)
+tts_test(report_writer_test SRCS report_writer_test.cc DEPS tts_metrics)
+tts_test(markdown_writer_test SRCS markdown_writer_test.cc DEPS tts_metrics)
+tts_test(csv_writer_test SRCS csv_writer_test.cc DEPS tts_metrics)
+tts_test(json_writer_test SRCS json_writer_test.cc DEPS tts_metrics)
