@@ -1,5 +1,22 @@
 # Controllers see camera frames, proprioception and the instruction, never the simulator: no
-# library here links Bullet or the world.
+# library here links Bullet or the world. The privileged expert sees the simulator only
+# through controllers/ground_truth.h.
+find_package(ompl REQUIRED)
+# OMPL_LIBRARIES also names Boost's development libraries, which libompl.so links itself and
+# which are not installed here: link libompl alone.
+set(TTS_OMPL_LIBRARIES "")
+foreach(lib IN LISTS OMPL_LIBRARIES)
+  if(lib MATCHES "libompl")
+    list(APPEND TTS_OMPL_LIBRARIES ${lib})
+  endif()
+endforeach()
+
+tts_library(tts_controller_expert
+  SRCS expert/arm_model.cc expert/ompl_planner.cc expert/trajectory.cc expert/primitive_executor.cc
+       expert/scene_geometry.cc expert/task_logic.cc expert/scale_logic.cc expert/expert_controller.cc
+  DEPS Eigen3::Eigen tts_kinematics tts_robot_description ${TTS_OMPL_LIBRARIES})
+target_include_directories(tts_controller_expert SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+
 tts_library(tts_controllers
   SRCS registry.cc idle/idle_controller.cc
-  DEPS Eigen3::Eigen)
+  DEPS Eigen3::Eigen tts_controller_expert)

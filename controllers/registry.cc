@@ -3,6 +3,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "controllers/expert/expert_controller.h"
 #include "controllers/idle/idle_controller.h"
 
 namespace tts::controllers {
@@ -11,6 +12,8 @@ namespace {
 const std::map<std::string, ControllerFactory>& Factories() {
   static const std::map<std::string, ControllerFactory> factories = {
       {"idle", [](const std::string&) { return std::make_unique<IdleController>(); }},
+      // The expert has no config keys yet: a config file is accepted and ignored.
+      {"expert", [](const std::string&) { return std::make_unique<expert::ExpertController>(); }},
   };
   return factories;
 }

@@ -1,3 +1,5 @@
 add_subdirectory(robots)
 add_subdirectory(harness)
 add_subdirectory(metrics)
+add_subdirectory(scenarios)
+add_subdirectory(controllers)

@@ -49,7 +49,7 @@ Footprint HorizontalFootprint(const ObjectTruth& object) {
   return f;
 }
 
-std::optional<Grasp> TopDownGrasp(const ObjectTruth& object, double max_width_m) {
+std::optional<Grasp> TopDownGrasp(const ObjectTruth& object, double max_width_m, double preferred_yaw_rad) {
   const Footprint f = HorizontalFootprint(object);
   Grasp g;
   Eigen::Vector2d close;  // the direction the pads close along
@@ -64,9 +64,16 @@ std::optional<Grasp> TopDownGrasp(const ObjectTruth& object, double max_width_m)
   }
   // TopDownPose closes along (-sin yaw, cos yaw).
   double yaw = std::atan2(-close.x(), close.y());
-  yaw = WrapAngle(yaw);
-  if (yaw > M_PI / 2) yaw -= M_PI;
-  if (yaw <= -M_PI / 2) yaw += M_PI;
+  auto half_turn = [](double a) {  // into (-pi/2, pi/2]
+    a = WrapAngle(a);
+    if (a > M_PI / 2) a -= M_PI;
+    if (a <= -M_PI / 2) a += M_PI;
+    return a;
+  };
+  yaw = half_turn(yaw);
+  if (f.length_m - f.width_m < 0.005 && std::abs(half_turn(yaw + M_PI / 2 - preferred_yaw_rad)) <
+                                             std::abs(half_turn(yaw - preferred_yaw_rad)))
+    yaw = half_turn(yaw + M_PI / 2);
   g.yaw_rad = yaw;
   const Box3 box = WorldBox(object);
   g.tcp_world = object.world_T_object.translation();

@@ -31,7 +31,10 @@ struct Grasp {
 // cylinder's diameter), at its centre height but keeping the fingertips off the table; yaw
 // wrapped into (-pi/2, pi/2] (the hand is symmetric). nullopt if the object is wider than the
 // open gripper in every horizontal direction.
-std::optional<Grasp> TopDownGrasp(const ObjectTruth& object, double max_width_m = 0.075);
+// A footprint within 5 mm of square may be grasped either way: the yaw nearer
+// `preferred_yaw_rad` (modulo pi) is taken.
+std::optional<Grasp> TopDownGrasp(const ObjectTruth& object, double max_width_m = 0.075,
+                                  double preferred_yaw_rad = 0.0);
 
 // The object's horizontal principal axis (unit, world xy) and its extents along and across it.
 struct Footprint {

@@ -30,6 +30,11 @@ struct PlaceTarget {
   // (pi for most objects, pi/2 for square blocks); nullopt: keep the grasp's.
   std::optional<double> heading_rad;
   double symmetry_rad = 3.141592653589793;
+  // Wanted TCP yaw (TopDownPose, modulo pi) instead of an object heading: where the fingers
+  // must close along a particular direction (across a narrow tray).
+  std::optional<double> tcp_yaw_rad;
+  // Opening to release to (m); <= 0: 3 cm wider than the held object.
+  double release_opening_m = 0.0;
 };
 
 struct MoveDecision {

@@ -7,6 +7,7 @@
 
 #include "harness/cli/cli_support.h"
 #include "harness/cli/demo_command.h"
+#include "harness/cli/eval_command.h"
 #include "harness/cli/render_command.h"
 #include "harness/cli/robot_command.h"
 #include "harness/config/yaml_config.h"
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   tts::cli::AddRenderCommand(app);
   tts::cli::AddRobotCommand(app);
   tts::cli::AddDemoCommand(app);
+  tts::cli::AddEvalCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -1,4 +1,6 @@
 add_subdirectory(render)
 add_subdirectory(world)
 add_subdirectory(sensors)
+add_subdirectory(episode)
+add_subdirectory(eval)
 add_subdirectory(cli)

@@ -1,0 +1,324 @@
+#include "controllers/expert/expert_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include <ompl/util/RandomNumbers.h>
+
+#include "controllers/ground_truth.h"
+
+namespace tts::controllers::expert {
+namespace {
+
+constexpr double kOpenWidth = 0.08;
+
+std::string Mm(double m) {
+  std::ostringstream s;
+  s << std::lround(m * 1000) << " mm";
+  return s.str();
+}
+
+}  // namespace
+
+ExpertController::ExpertController(ExpertOptions options)
+    : options_(options), executor_(ExecutorOptions{1.0 / options.control_rate_hz}) {}
+
+ControllerSpecs ExpertController::specs() const {
+  ControllerSpecs s;
+  s.name = "expert";
+  s.privileged = true;
+  s.control_rate_hz = options_.control_rate_hz;
+  return s;
+}
+
+void ExpertController::Reset(const EpisodeInfo& episode, const GroundTruth* ground_truth) {
+  if (!ground_truth) throw std::invalid_argument("expert: privileged, it needs the ground truth (got none)");
+  truth_ = ground_truth;
+  logic_ = MakeTaskLogic(truth_->Goal());
+  seed_ = episode.seed;
+  queries_ = 0;
+  // OMPL's generator is process-wide: seeded here from the episode seed, and again before
+  // every planning query from (episode seed, query number) in PlanJointPath, so that neither
+  // an earlier episode in this process nor another planner user shifts this episode's plans.
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed_ & 0x7fffffffu) | 1u);
+  world_T_base_ = truth_->world_T_base();
+  started_ = false;
+  phase_ = Phase::kIdle;
+  held_.clear();
+  subgoal_.reset();
+  failures_ = 0;
+  retry_at_s_ = 0.0;
+}
+
+Action ExpertController::Step(const Observation& obs, StepReport* report) {
+  t_s_ = obs.t_s;
+  if (!started_) {
+    executor_.Reset(obs.robot.base_T_tcp, obs.robot.gripper_width_m);
+    started_ = true;
+  }
+  // The held object must stay between the pads from the lift until it is released.
+  if (!held_.empty() && (phase_ == Phase::kLift || phase_ == Phase::kToPlace || phase_ == Phase::kLower) &&
+      !HeldInHand(obs)) {
+    Replan(held_ + " is no longer in the gripper", report);
+  }
+  if (executor_.idle()) Advance(obs, report);
+  for (std::string& e : logic_->TakeEvents()) report->events.push_back(std::move(e));
+  if (subgoal_) report->subgoal = subgoal_;
+  return executor_.Step(obs.robot);
+}
+
+bool ExpertController::HeldInHand(const Observation& obs) const {
+  const ObjectTruth o = truth_->Object(held_);
+  if (!o.present) return false;
+  const double d = (WorldBox(o).centre() - WorldTcp(obs).translation()).norm();
+  return d < options_.lost_distance_m && obs.robot.gripper_width_m > 0.003;
+}
+
+void ExpertController::Replan(const std::string& why, StepReport* report) {
+  report->events.push_back("replan: " + why);
+  executor_.Clear();
+  // Open (nothing is held any more) and decide again from the state as it is now.
+  executor_.Push(Primitive::Gripper("open", kOpenWidth, options_.grasp_force_n));
+  held_.clear();
+  phase_ = Phase::kIdle;
+}
+
+void ExpertController::Fail(const std::string& why, StepReport* report) {
+  report->events.push_back("failure: " + why);
+  if (++failures_ >= options_.max_consecutive_failures) {
+    report->declare_failure = true;
+    report->failure_reason = why;
+  }
+  executor_.Clear();
+  if (!held_.empty()) executor_.Push(Primitive::Gripper("open", kOpenWidth, options_.grasp_force_n));
+  held_.clear();
+  phase_ = Phase::kIdle;
+  retry_at_s_ = t_s_ + 0.5;
+}
+
+void ExpertController::StartPick(const Observation& obs, StepReport* report) {
+  if (t_s_ < retry_at_s_) return;
+  const std::optional<MoveDecision> d = logic_->Next(*truth_, t_s_);
+  if (!d) return;  // nothing to do now: hold
+  decision_ = *d;
+  report->events.push_back("decide: " + d->why);
+  const ObjectTruth object = truth_->Object(d->object);
+  const std::optional<Grasp> g = TopDownGrasp(object);
+  if (!g) return Fail("no top-down grasp fits " + d->object, report);
+  grasp_ = *g;
+  const double opening = std::min(kOpenWidth, grasp_.width_m + 0.02);
+  if (obs.robot.gripper_width_m < opening - 0.005 || obs.robot.gripper_width_m > opening + 0.015)
+    executor_.Push(Primitive::Gripper("open", opening, options_.grasp_force_n));
+  Eigen::Isometry3d hover = TopDownPose(grasp_.tcp_world, grasp_.yaw_rad);
+  hover.translation().z() += options_.hover_m;
+  std::string why;
+  if (!Transit(obs, hover, {}, &why)) return Fail("no path over " + d->object + ": " + why, report);
+  subgoal_ = Triplet{"gripper", "over", d->object};
+  phase_ = Phase::kToPick;
+}
+
+void ExpertController::Advance(const Observation& obs, StepReport* report) {
+  switch (phase_) {
+    case Phase::kIdle:
+      StartPick(obs, report);
+      return;
+    case Phase::kToPick: {
+      // The object may have moved meanwhile (knocked, perturbed): then decide again.
+      const ObjectTruth object = truth_->Object(decision_.object);
+      const std::optional<Grasp> g = TopDownGrasp(object);
+      if (!object.present || !g || (g->tcp_world - grasp_.tcp_world).norm() > 0.01) {
+        phase_ = Phase::kIdle;
+        report->events.push_back("replan: " + decision_.object + " moved");
+        return;
+      }
+      if (!Linear(obs, TopDownPose(grasp_.tcp_world, grasp_.yaw_rad), options_.descend_speed_mps))
+        return Fail("no straight descent to " + decision_.object, report);
+      subgoal_ = Triplet{"gripper", "grasped", decision_.object};
+      phase_ = Phase::kDescend;
+      return;
+    }
+    case Phase::kDescend:
+      executor_.Push(Primitive::Gripper("grasp", 0.0, options_.grasp_force_n, 0.3));
+      phase_ = Phase::kGrasp;
+      return;
+    case Phase::kGrasp: {
+      held_ = decision_.object;
+      if (!HeldInHand(obs) || obs.robot.gripper_width_m < 0.2 * grasp_.width_m) {
+        held_.clear();
+        report->events.push_back("replan: grasp of " + decision_.object + " missed (width " +
+                                 Mm(obs.robot.gripper_width_m) + ")");
+        executor_.Push(Primitive::Gripper("open", kOpenWidth, options_.grasp_force_n));
+        Eigen::Isometry3d up = CommandedWorldTcp();
+        up.translation().z() += options_.hover_m;
+        Linear(obs, up, options_.descend_speed_mps);
+        if (++failures_ >= options_.max_consecutive_failures) {
+          report->declare_failure = true;
+          report->failure_reason = "grasp of " + decision_.object + " keeps missing";
+        }
+        phase_ = Phase::kRetreat;
+        return;
+      }
+      Eigen::Isometry3d up = CommandedWorldTcp();
+      up.translation().z() += options_.hover_m;
+      if (!Linear(obs, up, options_.descend_speed_mps)) return Fail("no straight lift", report);
+      phase_ = Phase::kLift;
+      return;
+    }
+    case Phase::kLift: {
+      const std::optional<PlaceTarget> place = logic_->Place(*truth_, decision_);
+      if (!place) return Fail("nowhere to put " + held_, report);
+      const ObjectTruth held = truth_->Object(held_);
+      const Eigen::Isometry3d tcp = WorldTcp(obs);
+      const Box3 box = WorldBox(held);
+      const double below = tcp.translation().z() - box.min.z();  // TCP above the object's bottom
+      const Eigen::Vector2d offset = box.centre().head<2>() - tcp.translation().head<2>();
+      const double yaw = TopDownYaw(tcp.linear());
+      double turn = 0.0;
+      if (place->tcp_yaw_rad) {
+        turn = *place->tcp_yaw_rad - yaw;
+        turn = turn - M_PI * std::round(turn / M_PI);
+      } else if (place->heading_rad) {
+        const Footprint f = HorizontalFootprint(held);
+        const double heading = std::atan2(f.axis.y(), f.axis.x());
+        const double sym = place->symmetry_rad;
+        turn = *place->heading_rad - heading;
+        turn = turn - sym * std::round(turn / sym);  // within ±sym/2
+      }
+      // The new yaw and offset, trying the symmetric alternatives if one is out of reach.
+      const Eigen::Vector2d turned = Eigen::Rotation2Dd(turn) * offset;
+      Eigen::Vector3d release;
+      release << place->point_world.head<2>() - turned, place->point_world.z() + place->clearance_m + below;
+      Eigen::Isometry3d release_pose = TopDownPose(release, yaw + turn);
+      Eigen::Isometry3d hover = release_pose;
+      hover.translation().z() += std::max(0.10, options_.hover_m - 0.02);
+      std::string why;
+      if (!Transit(obs, hover, {}, &why)) {
+        // Keep the grasp's yaw as the fallback.
+        release.head<2>() = place->point_world.head<2>() - offset;
+        release_pose = TopDownPose(release, yaw);
+        hover = release_pose;
+        hover.translation().z() += std::max(0.10, options_.hover_m - 0.02);
+        if (!Transit(obs, hover, {}, &why)) return Fail("no path over " + place->destination + ": " + why, report);
+      }
+      grasp_.tcp_world = release_pose.translation();  // remembered for the lowering
+      grasp_.yaw_rad = TopDownYaw(release_pose.linear());
+      subgoal_ = place->over;
+      placed_ = place->placed;
+      release_opening_ = place->release_opening_m > 0 ? place->release_opening_m : obs.robot.gripper_width_m + 0.03;
+      phase_ = Phase::kToPlace;
+      return;
+    }
+    case Phase::kToPlace:
+      if (!Linear(obs, TopDownPose(grasp_.tcp_world, grasp_.yaw_rad), options_.lower_speed_mps))
+        return Fail("no straight lowering", report);
+      subgoal_ = placed_;
+      phase_ = Phase::kLower;
+      return;
+    case Phase::kLower:
+      executor_.Push(Primitive::Gripper("release", std::min(kOpenWidth, release_opening_), options_.grasp_force_n, 0.2));
+      phase_ = Phase::kRelease;
+      return;
+    case Phase::kRelease: {
+      subgoal_ = Triplet{"gripper", "not_grasped", held_};
+      held_.clear();
+      Eigen::Isometry3d up = CommandedWorldTcp();
+      up.translation().z() += 0.10;
+      Linear(obs, up, options_.descend_speed_mps);
+      failures_ = 0;
+      phase_ = Phase::kRetreat;
+      return;
+    }
+    case Phase::kRetreat:
+      phase_ = Phase::kIdle;
+      StartPick(obs, report);
+      return;
+  }
+}
+
+bool ExpertController::Transit(const Observation& obs, const Eigen::Isometry3d& world_T_tcp,
+                               const std::vector<std::string>& ignore, std::string* why) {
+  const Vector7d start = obs.robot.q;
+  const Eigen::Isometry3d base_T_world = world_T_base_.inverse();
+  auto valid = [&](const Vector7d& q) { return truth_->ArmCollisionFree(q, ignore); };
+  // Leaving the start's neighbourhood is allowed even if it touches something (a released
+  // object just below the fingers).
+  auto valid_from_start = [&](const Vector7d& q) {
+    return (q - start).cwiseAbs().maxCoeff() < 0.05 || valid(q);
+  };
+  Eigen::Isometry3d target = world_T_tcp;
+  std::optional<Vector7d> goal;
+  for (int raise = 0; raise < 4 && !goal; ++raise) {
+    if (raise > 0) target.translation().z() += 0.04;
+    for (const Vector7d& seed : {start, Vector7d(robots::PandaReadyPose())}) {
+      std::optional<Vector7d> q = arm_.Solve(base_T_world * target, seed, seed_ + queries_++);
+      if (q && valid(*q)) {
+        goal = q;
+        break;
+      }
+    }
+  }
+  if (!goal) {
+    *why = "no collision-free IK solution over the target";
+    return false;
+  }
+  const JointPath path = PlanJointPath(start, *goal, arm_.lower(), arm_.upper(), valid_from_start,
+                                       seed_ * 1000003ull + queries_++, options_.planner);
+  if (!path.ok()) {
+    *why = ToString(path.status);
+    return false;
+  }
+  TimingLimits limits;
+  limits.max_velocity = arm_.max_velocity() * options_.transit_velocity_scale;
+  limits.max_acceleration = ArmModel::MaxAcceleration() * options_.transit_accel_scale;
+  limits.max_tcp_speed_mps = options_.transit_tcp_speed_mps;
+  limits.max_tcp_accel_mps2 = 1.5;
+  const std::vector<Vector7d> dense = Densify(path.waypoints, 0.02);
+  std::vector<Eigen::Vector3d> tcp;
+  for (const Vector7d& q : dense) tcp.push_back(arm_.FK(q).translation());
+  std::vector<Eigen::Isometry3d> targets;
+  for (const Vector7d& q : TimeParameterize(dense, limits, 1.0 / options_.control_rate_hz, &tcp))
+    targets.push_back(arm_.FK(q));
+  executor_.Push(Primitive::Move("transit", std::move(targets)));
+  return true;
+}
+
+bool ExpertController::Linear(const Observation& obs, const Eigen::Isometry3d& world_T_tcp, double speed_mps) {
+  const Eigen::Isometry3d base_T_world = world_T_base_.inverse();
+  const Eigen::Isometry3d from = executor_.arm_target();
+  const Eigen::Isometry3d to = base_T_world * world_T_tcp;
+  const double distance = (to.translation() - from.translation()).norm();
+  const double angle = Eigen::AngleAxisd(from.linear().transpose() * to.linear()).angle();
+  const int n = std::max(2, static_cast<int>(std::ceil(std::max(distance / 0.005, angle / 0.02))));
+  const Eigen::Quaterniond q0(from.linear()), q1(to.linear());
+  std::vector<Vector7d> path;
+  std::vector<Eigen::Vector3d> tcp;
+  Vector7d seed = obs.robot.q;
+  // The arm's commanded configuration: IK of the present target, from the measured joints.
+  if (std::optional<Vector7d> q = arm_.Solve(from, seed, seed_ + queries_++)) seed = *q;
+  path.push_back(seed);
+  tcp.push_back(from.translation());
+  for (int k = 1; k <= n; ++k) {
+    const double s = static_cast<double>(k) / n;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = (1 - s) * from.translation() + s * to.translation();
+    pose.linear() = q0.slerp(s, q1).toRotationMatrix();
+    const std::optional<Vector7d> q = arm_.Solve(pose, path.back(), seed_ + queries_++);
+    if (!q || (*q - path.back()).cwiseAbs().maxCoeff() > 0.3) return false;  // unreachable or a branch jump
+    path.push_back(*q);
+    tcp.push_back(pose.translation());
+  }
+  TimingLimits limits;
+  limits.max_velocity = arm_.max_velocity() * options_.linear_velocity_scale;
+  limits.max_acceleration = ArmModel::MaxAcceleration() * 0.3;
+  limits.max_tcp_speed_mps = speed_mps;
+  limits.max_tcp_accel_mps2 = 0.5;
+  std::vector<Eigen::Isometry3d> targets;
+  for (const Vector7d& q : TimeParameterize(path, limits, 1.0 / options_.control_rate_hz, &tcp))
+    targets.push_back(arm_.FK(q));
+  executor_.Push(Primitive::Move("linear", std::move(targets)));
+  return true;
+}
+
+}  // namespace tts::controllers::expert

@@ -1,0 +1,90 @@
+#pragma once
+// The scripted, privileged expert: reads the true state through GroundTruth and solves every
+// task family with pick and place primitives. Transit between hover poses is planned in joint
+// space with OMPL (ompl_planner.h) against GroundTruth::ArmCollisionFree; approach, descent,
+// lift and release are straight Cartesian segments through IK; all of it is time
+// parameterised within the Panda's velocity and acceleration limits and streamed as one TCP
+// target per control step (primitive_executor.h). What to move next comes from the task
+// logic of the goal's shape (task_logic.h), re-decided from the true state whenever the arm
+// is free, so perturbations are handled by deciding again; an object lost from the gripper is
+// noticed at once ("replan") and picked again. Subgoals are reported as triplets:
+// (gripper, over, x) -> (gripper, grasped, x) -> (x, over, B) -> (x, in|on, B) ->
+// (gripper, not_grasped, x).
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "controllers/controller.h"
+#include "controllers/expert/arm_model.h"
+#include "controllers/expert/ompl_planner.h"
+#include "controllers/expert/primitive_executor.h"
+#include "controllers/expert/scene_geometry.h"
+#include "controllers/expert/task_logic.h"
+#include "controllers/expert/trajectory.h"
+
+namespace tts::controllers::expert {
+
+struct ExpertOptions {
+  double control_rate_hz = 15.0;
+  double hover_m = 0.12;             // pre-grasp height above the grasp (pick_demo)
+  double descend_speed_mps = 0.15;   // approach and lift (pick_demo)
+  double lower_speed_mps = 0.08;     // lowering a held object onto its support
+  double grasp_force_n = 40.0;       // pick_demo
+  double transit_velocity_scale = 0.35;  // of the joint velocity limits
+  double transit_accel_scale = 0.3;
+  double transit_tcp_speed_mps = 0.6;
+  double linear_velocity_scale = 0.5;
+  double lost_distance_m = 0.06;     // object centre this far from the TCP: not in the hand
+  int max_consecutive_failures = 12; // planning/grasp failures in a row before giving up
+  PlannerOptions planner;
+};
+
+class ExpertController final : public Controller {
+ public:
+  explicit ExpertController(ExpertOptions options = {});
+
+  ControllerSpecs specs() const override;
+  void Reset(const EpisodeInfo& episode, const GroundTruth* ground_truth) override;
+  Action Step(const Observation& observation, StepReport* report) override;
+
+ private:
+  enum class Phase { kIdle, kToPick, kDescend, kGrasp, kLift, kToPlace, kLower, kRelease, kRetreat };
+
+  void Advance(const Observation& obs, StepReport* report);
+  void StartPick(const Observation& obs, StepReport* report);
+  bool HeldInHand(const Observation& obs) const;
+  void Replan(const std::string& why, StepReport* report);
+  void Fail(const std::string& why, StepReport* report);
+
+  // Motions (world-frame targets), pushed onto the executor; false if no motion was found.
+  bool Transit(const Observation& obs, const Eigen::Isometry3d& world_T_tcp, const std::vector<std::string>& ignore,
+               std::string* why);
+  bool Linear(const Observation& obs, const Eigen::Isometry3d& world_T_tcp, double speed_mps);
+  Eigen::Isometry3d WorldTcp(const Observation& obs) const { return world_T_base_ * obs.robot.base_T_tcp; }
+  Eigen::Isometry3d CommandedWorldTcp() const { return world_T_base_ * executor_.arm_target(); }
+
+  ExpertOptions options_;
+  ArmModel arm_;
+  PrimitiveExecutor executor_;
+  const GroundTruth* truth_ = nullptr;
+  std::unique_ptr<TaskLogic> logic_;
+  std::uint64_t seed_ = 0;
+  std::uint64_t queries_ = 0;  // plan and IK queries so far (their seeds)
+  Eigen::Isometry3d world_T_base_ = Eigen::Isometry3d::Identity();
+
+  bool started_ = false;
+  Phase phase_ = Phase::kIdle;
+  MoveDecision decision_;
+  Grasp grasp_;
+  std::string held_;
+  std::optional<Triplet> subgoal_;
+  Triplet placed_;  // subgoal of the lowering
+  double release_opening_ = 0.08;
+  int failures_ = 0;
+  double retry_at_s_ = 0.0;
+  double t_s_ = 0.0;
+};
+
+}  // namespace tts::controllers::expert

@@ -1,0 +1,153 @@
+#include "harness/cli/eval_command.h"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "controllers/registry.h"
+#include "harness/cli/cli_support.h"
+#include "harness/config/data_path.h"
+#include "harness/episode/episode_runner.h"
+#include "harness/episode/video_recorder.h"
+#include "harness/eval/sweep.h"
+#include "metrics/csv_writer.h"
+#include "metrics/markdown_writer.h"
+#include "metrics/result_record.h"
+#include "metrics/table1.h"
+#include "scenarios/scenario_spec.h"
+
+namespace tts::cli {
+namespace {
+
+struct EvalArgs {
+  std::vector<std::string> scenarios;
+  std::string controller;
+  std::string config;
+  int episodes = 20;
+  int jobs = 1;
+  std::string out;
+  bool no_traces = false;
+};
+
+struct ReportArgs {
+  std::string dir;
+};
+
+struct RunArgs {
+  std::string scenario;
+  std::string controller;
+  std::string config;
+  uint64_t seed = 0;
+  std::string video;
+  std::string trace;
+};
+
+std::string ScenarioFile(const std::string& name_or_path) {
+  if (name_or_path.find('/') != std::string::npos || name_or_path.find(".yaml") != std::string::npos)
+    return name_or_path;
+  return config::ResolveDataPath("scenarios/settings/" + name_or_path + ".yaml");
+}
+
+std::unique_ptr<controllers::Controller> Controller(const std::string& name, const std::string& config) {
+  if (!config.empty()) RequireFile(config, "--config");
+  try {
+    return controllers::MakeController(name, config);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--controller: ") + e.what());
+  }
+}
+
+void AddEval(CLI::App& app) {
+  auto a = std::make_shared<EvalArgs>();
+  CLI::App* cmd = app.add_subcommand("eval", "Run a controller on scenarios in worker processes; one result file per episode; rerun to resume");
+  cmd->add_option("--scenario", a->scenarios, "setting names (scenarios/settings/NAME.yaml) or files")->required()->expected(1, -1);
+  cmd->add_option("--controller", a->controller, "controller name")->required();
+  cmd->add_option("--config", a->config, "controller YAML");
+  cmd->add_option("--episodes", a->episodes, "episodes per scenario")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--jobs", a->jobs, "worker processes")->check(CLI::Range(1, 256))->capture_default_str();
+  cmd->add_option("--out", a->out, "results directory")->required();
+  cmd->add_flag("--no-traces", a->no_traces, "do not write per-episode traces");
+  cmd->callback([a] {
+    Controller(a->controller, a->config);  // fail fast on a bad name or config
+    for (const std::string& s : a->scenarios) RequireFile(ScenarioFile(s), "--scenario");
+    eval::SweepOptions o;
+    o.scenarios = a->scenarios;
+    o.controller = a->controller;
+    o.controller_config = a->config;
+    o.episodes = a->episodes;
+    o.jobs = a->jobs;
+    o.out_dir = a->out;
+    o.write_traces = !a->no_traces;
+    const eval::SweepSummary s = eval::RunSweep(o);
+    std::printf("%d episodes: %d already done, %d run now (%d succeeded, %d crashed workers); results in %s\n",
+                s.total, s.already_done, s.ran, s.succeeded, s.crashed, a->out.c_str());
+  });
+}
+
+void AddReport(CLI::App& app) {
+  auto a = std::make_shared<ReportArgs>();
+  CLI::App* cmd = app.add_subcommand("report", "Print the Table I layout of the results under DIR; writes DIR/table1.md and DIR/table1.csv");
+  cmd->add_option("dir", a->dir, "results directory (of tts eval)")->required()->check(CLI::ExistingDirectory);
+  cmd->callback([a] {
+    std::vector<std::string> warnings;
+    metrics::LoadStats stats;
+    const std::vector<metrics::ResultRecord> records = metrics::LoadResultsDir(a->dir, &warnings, &stats);
+    for (const std::string& w : warnings) std::cerr << "tts report: warning: " << w << "\n";
+    metrics::Table1Inputs inputs;
+    inputs.result_files_read = stats.files_found;
+    inputs.notes = {"Simulated (tts-harness), not the paper's real-robot numbers.",
+                    "Privileged controllers read the simulator's true state; they are a reference, not a contender."};
+    const metrics::Table1 table = metrics::BuildTable1(records, inputs);
+    metrics::MarkdownWriter markdown;
+    metrics::CsvWriter csv;
+    std::ofstream md_file(a->dir + "/table1.md"), csv_file(a->dir + "/table1.csv");
+    markdown.Write(table, md_file);
+    csv.Write(table, csv_file);
+    if (!md_file || !csv_file) throw std::runtime_error(a->dir + ": cannot write table1.md / table1.csv");
+    markdown.Write(table, std::cout);
+  });
+}
+
+void AddRun(CLI::App& app) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "Run one episode; optionally write a video of both views with the subgoal and time drawn on");
+  cmd->add_option("--scenario", a->scenario, "setting name or file")->required();
+  cmd->add_option("--controller", a->controller, "controller name")->required();
+  cmd->add_option("--config", a->config, "controller YAML");
+  cmd->add_option("--seed", a->seed, "episode seed")->capture_default_str();
+  cmd->add_option("--video", a->video, "output video (.mp4)");
+  cmd->add_option("--trace", a->trace, "output trace (.jsonl)");
+  cmd->callback([a] {
+    const std::string path = ScenarioFile(a->scenario);
+    RequireFile(path, "--scenario");
+    const scenarios::ScenarioSpec spec = scenarios::LoadScenario(path);
+    std::unique_ptr<controllers::Controller> controller = Controller(a->controller, a->config);
+    episode::RunOptions run;
+    run.trace_path = a->trace;
+    run.controller_config_path = a->config;
+    std::unique_ptr<episode::VideoRecorder> video;
+    if (!a->video.empty()) {
+      video = std::make_unique<episode::VideoRecorder>(a->video, controller->specs().control_rate_hz);
+      run.on_frames = [&video](const std::vector<robots::CameraFrame>& views, const episode::FrameOverlay& o) {
+        video->Add(views, o);
+      };
+    }
+    const metrics::ResultRecord r = episode::RunEpisode(spec, a->seed, controller.get(), run);
+    std::printf("%s seed %llu, %s: %s after %.1f s simulated (%.1f s wall), %d/%d goal relations%s%s\n",
+                spec.name.c_str(), static_cast<unsigned long long>(a->seed), r.controller.c_str(), r.outcome.c_str(),
+                r.sim_time_s, r.wall_time_s, r.subgoals_reached, r.subgoals_total,
+                r.failure_reason.empty() ? "" : ": ", r.failure_reason.c_str());
+    if (video) std::printf("video: %s (%d frames)\n", a->video.c_str(), video->frames());
+  });
+}
+
+}  // namespace
+
+void AddEvalCommands(CLI::App& app) {
+  AddEval(app);
+  AddReport(app);
+  AddRun(app);
+}
+
+}  // namespace tts::cli

@@ -1,0 +1,278 @@
+#include "harness/episode/episode_runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "harness/episode/action_applier.h"
+#include "harness/episode/event_queue.h"
+#include "harness/episode/provenance.h"
+#include "harness/episode/sim_ground_truth.h"
+#include "harness/episode/trace_writer.h"
+#include "harness/rig/sim_rig.h"
+#include "scenarios/task.h"
+
+namespace tts::episode {
+namespace {
+
+using controllers::Triplet;
+using nlohmann::ordered_json;
+
+ordered_json TripletsJson(const std::vector<Triplet>& triplets) {
+  ordered_json out = ordered_json::array();
+  for (const Triplet& t : triplets) out.push_back({t.subject, t.relation, t.object});
+  return out;
+}
+
+// FNV-1a of the resolved config's text: short, stable, no extra dependency.
+std::string Hash(const std::string& text) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  std::ostringstream s;
+  s << std::hex << h;
+  return s.str();
+}
+
+std::string FileText(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream text;
+  text << f.rdbuf();
+  return text.str();
+}
+
+// One episode's mutable state, driven by the event queue.
+class Episode {
+ public:
+  Episode(const scenarios::ScenarioSpec& spec, uint64_t seed, controllers::Controller* controller,
+          const RunOptions& options)
+      : spec_(spec), seed_(seed), controller_(controller), options_(options), specs_(controller->specs()),
+        task_(spec, seed), trace_(options.trace_path) {}
+
+  metrics::ResultRecord Run();
+
+ private:
+  void Setup();
+  void ControlStep();
+  void ApplyPending();
+  void PerturbationStep();
+  void ProgressCheck();
+  void Finish(const std::string& outcome, const std::string& reason, const std::string& error = "");
+  double t() const { return rig_->world().time_s(); }
+  int64_t Steps(double seconds) const {
+    return std::max<int64_t>(1, std::llround(seconds / rig_->world().config().physics.time_step_s));
+  }
+
+  const scenarios::ScenarioSpec& spec_;
+  uint64_t seed_;
+  controllers::Controller* controller_;
+  RunOptions options_;
+  controllers::ControllerSpecs specs_;
+  scenarios::Task task_;
+  TraceWriter trace_;
+  std::unique_ptr<rig::SimRig> rig_;
+  std::unique_ptr<SimGroundTruth> ground_truth_;
+  std::unique_ptr<ActionApplier> applier_;
+  EventQueue queue_;
+  int64_t step_ = 0;
+  int64_t control_period_ = 16;
+
+  controllers::Action pending_action_;
+  std::string current_subgoal_;
+  std::vector<std::string> step_perturbations_;
+  std::vector<Triplet> relations_;
+  double goal_since_s_ = -1.0;
+  bool done_ = false;
+  metrics::ResultRecord record_;
+};
+
+void Episode::Setup() {
+  rig_ = std::make_unique<rig::SimRig>(task_.scene(), specs_.camera_width, specs_.camera_height);
+  task_.Build(&rig_->world());
+  rig_->cameras().SetSegmentation(specs_.needs_segmentation);
+  applier_ = std::make_unique<ActionApplier>(&rig_->backend());
+  control_period_ = Steps(1.0 / specs_.control_rate_hz);
+  if (specs_.privileged) ground_truth_ = std::make_unique<SimGroundTruth>(&rig_->world(), &task_);
+
+  controllers::EpisodeInfo info;
+  info.scenario = spec_.name;
+  info.instruction = task_.instruction();
+  info.seed = seed_;
+  info.time_limit_s = task_.time_limit_s();
+  controller_->Reset(info, ground_truth_.get());
+
+  relations_ = task_.TrueRelations(rig_->world());
+  ordered_json start;
+  start["scenario"] = spec_.name;
+  start["seed"] = seed_;
+  start["controller"] = specs_.name;
+  start["privileged"] = specs_.privileged;
+  start["instruction"] = task_.instruction();
+  start["goal"] = TripletsJson(task_.goal());
+  start["relations"] = TripletsJson(relations_);
+  ordered_json objects = ordered_json::array();
+  const world::World& world = rig_->world();
+  for (int o = 0; o < world.num_objects(); ++o) {
+    const Eigen::Vector3d p = world.ObjectPose(o).translation();
+    objects.push_back({{"name", world.object_spec(o).name}, {"position", {p.x(), p.y(), p.z()}}});
+  }
+  start["objects"] = objects;
+  trace_.Write(0.0, "episode_start", start);
+
+  queue_.Schedule(0, EventKind::kControlStep);
+  queue_.Schedule(0, EventKind::kPerturbation);
+  queue_.Schedule(0, EventKind::kProgressCheck);
+}
+
+void Episode::ControlStep() {
+  controllers::Observation obs;
+  obs.t_s = t();
+  obs.views = rig_->cameras().Capture();
+  obs.robot = rig_->backend().ReadState();
+  obs.instruction = task_.instruction();
+  controllers::StepReport report;
+  pending_action_ = controller_->Step(obs, &report);
+  if (report.subgoal && report.subgoal->ToString() != current_subgoal_) {
+    current_subgoal_ = report.subgoal->ToString();
+    trace_.Write(t(), "subgoal", {{"triplet", {report.subgoal->subject, report.subgoal->relation, report.subgoal->object}}});
+  }
+  for (const std::string& e : report.events) trace_.Write(t(), "controller_event", {{"event", e}});
+  if (options_.on_frames) options_.on_frames(obs.views, {t(), current_subgoal_, step_perturbations_});
+  step_perturbations_.clear();
+  if (report.declare_failure) {
+    Finish(metrics::kOutcomeDeclaredFailure, "the controller gave up: " + report.failure_reason);
+    return;
+  }
+  if (report.compute_time_s > 0) {
+    // The decision takes modelled compute time: the robot holds still, the clock runs on,
+    // and the action comes when the computation would have finished.
+    applier_->Hold();
+    trace_.Write(t(), "compute", {{"seconds", report.compute_time_s}});
+    const int64_t latency = Steps(report.compute_time_s);
+    queue_.Schedule(step_ + latency, EventKind::kApplyAction);
+    queue_.Schedule(step_ + latency + control_period_, EventKind::kControlStep);
+    return;
+  }
+  ApplyPending();
+  queue_.Schedule(step_ + control_period_, EventKind::kControlStep);
+}
+
+void Episode::ApplyPending() {
+  const ApplyResult r = applier_->Apply(pending_action_);
+  if (!r.ik_ok) trace_.Write(t(), "ik_failure", {{"note", "TCP target unreachable; the arm kept its previous target"}});
+}
+
+void Episode::PerturbationStep() {
+  for (const scenarios::PerturbationEvent& e : task_.Perturb(&rig_->world(), t())) {
+    trace_.Write(t(), "perturbation", {{"what", e.description}});
+    step_perturbations_.push_back(e.description);
+  }
+  queue_.Schedule(step_ + control_period_, EventKind::kPerturbation);
+}
+
+void Episode::ProgressCheck() {
+  world::World& world = rig_->world();
+  const std::string problem = world.HealthProblem();
+  if (!problem.empty()) {
+    Finish(metrics::kOutcomeError, "error: physics: " + problem, "physics: " + problem);
+    return;
+  }
+  const std::vector<Triplet> now = task_.TrueRelations(world);
+  if (now != relations_) {
+    ordered_json changes = ordered_json::array();
+    for (size_t i = 0; i < now.size() && i < relations_.size(); ++i)
+      if (now[i] != relations_[i]) changes.push_back({{"from", relations_[i].ToString()}, {"to", now[i].ToString()}});
+    trace_.Write(t(), "relations", {{"changes", changes}});
+    relations_ = now;
+  }
+  if (task_.GoalHolds(world)) {
+    if (goal_since_s_ < 0) goal_since_s_ = t();
+    if (t() - goal_since_s_ >= spec_.success_hold_s - 1e-9) {
+      Finish(metrics::kOutcomeSuccess, "");
+      return;
+    }
+  } else {
+    goal_since_s_ = -1.0;
+  }
+  if (t() >= task_.time_limit_s()) {
+    std::string missing;
+    const std::vector<Triplet> goal = task_.goal();
+    for (const Triplet& g : goal)
+      if (std::find(now.begin(), now.end(), g) == now.end()) missing += (missing.empty() ? "" : ", ") + g.ToString();
+    Finish(metrics::kOutcomeTimeLimit, "time limit: not holding " + (missing.empty() ? std::string("for 1 s") : missing));
+    return;
+  }
+  queue_.Schedule(step_ + control_period_, EventKind::kProgressCheck);
+}
+
+void Episode::Finish(const std::string& outcome, const std::string& reason, const std::string& error) {
+  done_ = true;
+  record_.outcome = outcome;
+  record_.success = outcome == metrics::kOutcomeSuccess;
+  record_.failure_reason = reason;
+  record_.error = error;
+}
+
+metrics::ResultRecord Episode::Run() {
+  const auto wall_start = std::chrono::steady_clock::now();
+  record_.scenario = spec_.name;
+  record_.family = scenarios::ToString(spec_.family);
+  record_.setting = scenarios::ToString(spec_.setting);
+  record_.controller = specs_.name;
+  record_.privileged = specs_.privileged;
+  record_.seed = seed_;
+  record_.episode_index = options_.episode_index;
+  record_.provenance = CurrentProvenance();
+  ordered_json config;
+  config["scenario"] = {{"name", spec_.name}, {"file", spec_.source}, {"yaml", FileText(spec_.source)}};
+  config["controller"] = {{"name", specs_.name}, {"config_file", options_.controller_config_path},
+                          {"camera", {specs_.camera_width, specs_.camera_height}},
+                          {"control_rate_hz", specs_.control_rate_hz}};
+  record_.resolved_config = config;
+  record_.config_hash = Hash(config.dump());
+  try {
+    Setup();
+    while (!done_) {
+      while (!done_ && !queue_.empty() && queue_.next().step <= step_) {
+        switch (queue_.Pop().kind) {
+          case EventKind::kControlStep: ControlStep(); break;
+          case EventKind::kApplyAction: ApplyPending(); break;
+          case EventKind::kPerturbation: PerturbationStep(); break;
+          case EventKind::kProgressCheck: ProgressCheck(); break;
+        }
+      }
+      if (done_) break;
+      rig_->world().Step();
+      ++step_;
+    }
+  } catch (const std::exception& e) {
+    Finish(metrics::kOutcomeError, std::string("error: ") + e.what(), e.what());
+  }
+  const std::vector<Triplet> goal = task_.goal();
+  record_.subgoals_total = static_cast<int>(goal.size());
+  if (rig_) {
+    const std::vector<Triplet> now = task_.TrueRelations(rig_->world());
+    for (const Triplet& g : goal) record_.subgoals_reached += std::find(now.begin(), now.end(), g) != now.end();
+    record_.sim_time_s = t();
+  }
+  record_.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  trace_.Write(record_.sim_time_s, "outcome",
+               {{"outcome", record_.outcome}, {"success", record_.success}, {"reason", record_.failure_reason},
+                {"subgoals_reached", record_.subgoals_reached}, {"subgoals_total", record_.subgoals_total}});
+  return record_;
+}
+
+}  // namespace
+
+metrics::ResultRecord RunEpisode(const scenarios::ScenarioSpec& scenario, uint64_t seed,
+                                 controllers::Controller* controller, const RunOptions& options) {
+  Episode episode(scenario, seed, controller, options);
+  return episode.Run();
+}
+
+}  // namespace tts::episode

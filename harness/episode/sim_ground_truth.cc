@@ -1,0 +1,317 @@
+#include "harness/episode/sim_ground_truth.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <unordered_set>
+
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+
+#include "robots/bullet/bullet_robot.h"
+#include "robots/bullet/collision_shapes.h"
+#include "robots/bullet/eigen_bullet.h"
+#include "scenarios/task.h"
+
+// Choices made here (the header leaves them open):
+// - A compound object (a box, the scale's beam) is reported with the axis-aligned bounding box
+//   of its parts in the object frame as a box geometry, and world_T_object is moved to the
+//   centre of that box, so that the geometry is centred on the pose as for primitives.
+// - Objects() also lists the task's containers that are parts of another object (the scale's
+//   left_pan / right_pan), named as in triplets, with their interior (floor top to rim top,
+//   inside the walls) as the box and mass 0. Removed objects are listed with present = false.
+// - ArmCollisionFree runs in a collision world of its own (never the dynamics world): robot
+//   links posed by forward kinematics at q with the fingers at their current opening, the
+//   table and every present object at its current pose. An object now held between the pads
+//   moves with the hand and is checked against the scene (not against the fingers). Contacts
+//   closer than kClearanceM count as collisions; hand and fingers are also checked against the
+//   three links nearest the base. Other self-collisions are not checked.
+
+namespace tts::episode {
+namespace {
+
+using controllers::ObjectTruth;
+using robots::ToBt;
+using robots::ToEigen;
+
+constexpr double kClearanceM = 0.003;
+constexpr int kTableIndex = -1;
+
+// Box of a primitive at frame_T_shape, in the frame.
+void ExtendAabb(const robots::Geometry& g, const Eigen::Isometry3d& frame_T_shape, Eigen::Vector3d* lo,
+                Eigen::Vector3d* hi) {
+  Eigen::Vector3d half;
+  switch (g.type) {
+    case robots::Geometry::Type::kBox: half = g.box_size_m / 2; break;
+    case robots::Geometry::Type::kSphere: half.setConstant(g.radius_m); break;
+    case robots::Geometry::Type::kCylinder: half << g.radius_m, g.radius_m, g.length_m / 2; break;
+    case robots::Geometry::Type::kCapsule: half << g.radius_m, g.radius_m, g.length_m / 2 + g.radius_m; break;
+    default: half.setZero(); break;
+  }
+  const Eigen::Vector3d extent = frame_T_shape.linear().cwiseAbs() * half;
+  *lo = lo->cwiseMin(frame_T_shape.translation() - extent);
+  *hi = hi->cwiseMax(frame_T_shape.translation() + extent);
+}
+
+Eigen::Isometry3d JointMotion(const robots::Joint& j, double q) {
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  if (j.type == robots::JointType::kRevolute || j.type == robots::JointType::kContinuous)
+    m.linear() = Eigen::AngleAxisd(q, j.axis).toRotationMatrix();
+  else if (j.type == robots::JointType::kPrismatic)
+    m.translation() = q * j.axis;
+  return m;
+}
+
+struct HitCallback final : btCollisionWorld::ContactResultCallback {
+  const std::unordered_set<int>* ignore = nullptr;
+  bool hit = false;
+  HitCallback() { m_closestDistanceThreshold = kClearanceM; }
+  bool needsCollision(btBroadphaseProxy* proxy) const override {
+    if (hit) return false;
+    const auto* object = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+    return !ignore || !ignore->count(object->getUserIndex());
+  }
+  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int,
+                           const btCollisionObjectWrapper*, int, int) override {
+    if (cp.getDistance() < kClearanceM) hit = true;
+    return 0;
+  }
+};
+
+}  // namespace
+
+struct SimGroundTruth::Impl {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btCollisionWorld collision{&dispatcher, &broadphase, &config};
+  robots::ShapeStore shapes;
+
+  std::unique_ptr<btCollisionObject> table;
+  std::vector<std::unique_ptr<btCollisionObject>> objects;  // per world object
+  std::vector<bool> in_world;
+  std::vector<Eigen::Vector3d> object_box_centre, object_box_size;  // object frame
+
+  // Robot: one collision object per link with collision geometry (link frame = object frame).
+  const robots::RobotDescription* robot = nullptr;
+  std::vector<std::unique_ptr<btCollisionObject>> links;  // per link, may be null
+  std::vector<int> arm_joint;   // description joint index of arm joint i
+  int hand_link = -1;
+  std::vector<int> hand_side;   // hand + finger links
+  std::vector<int> base_side;   // links 0..2
+  int tcp_link = -1;
+
+  ~Impl() {
+    for (size_t i = 0; i < objects.size(); ++i)
+      if (in_world[i]) collision.removeCollisionObject(objects[i].get());
+    if (table) collision.removeCollisionObject(table.get());
+  }
+
+  // Link frames in the world at arm joints q, the other joints as they are now.
+  std::vector<Eigen::Isometry3d> LinkPoses(const world::World& w, const Eigen::Matrix<double, 7, 1>& q) const {
+    std::vector<double> value(robot->joints.size(), 0.0);
+    for (size_t j = 0; j < robot->joints.size(); ++j)
+      if (robot->joints[j].movable()) value[j] = w.robot().JointPosition(static_cast<int>(j));
+    for (int i = 0; i < 7; ++i) value[arm_joint[i]] = q[i];
+    std::vector<Eigen::Isometry3d> pose(robot->links.size(), w.config().world_T_robot_base);
+    for (size_t l = 1; l < robot->links.size(); ++l) {
+      const int j = robot->links[l].parent_joint;
+      if (j < 0) continue;
+      const robots::Joint& joint = robot->joints[j];
+      pose[l] = pose[joint.parent_link] * joint.parent_T_joint * JointMotion(joint, value[j]);
+    }
+    return pose;
+  }
+
+  void Sync(const world::World& w) {
+    for (int i = static_cast<int>(objects.size()); i < w.num_objects(); ++i) {
+      const world::ObjectSpec& spec = w.object_spec(i);
+      auto object = std::make_unique<btCollisionObject>();
+      std::vector<robots::Shape> parts = spec.parts;
+      if (parts.empty()) parts.push_back({spec.geometry, Eigen::Isometry3d::Identity(), spec.rgba});
+      object->setCollisionShape(shapes.MakeCompound(parts, Eigen::Isometry3d::Identity()));
+      object->setUserIndex(i);
+      Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+      for (const robots::Shape& p : parts) ExtendAabb(p.geometry, p.link_T_shape, &lo, &hi);
+      object_box_centre.push_back((lo + hi) / 2);
+      object_box_size.push_back(hi - lo);
+      objects.push_back(std::move(object));
+      in_world.push_back(false);
+    }
+    for (int i = 0; i < w.num_objects(); ++i) {
+      const bool present = !w.ObjectRemoved(i);
+      if (present && !in_world[i]) collision.addCollisionObject(objects[i].get());
+      if (!present && in_world[i]) collision.removeCollisionObject(objects[i].get());
+      in_world[i] = present;
+      if (present) objects[i]->setWorldTransform(ToBt(w.ObjectPose(i)));
+    }
+    collision.updateAabbs();
+  }
+
+  // Objects now between the finger pads (held), by world object index.
+  std::vector<int> HeldObjects(const world::World& w) const {
+    std::vector<int> held;
+    const robots::BulletRobot& r = w.robot();
+    double width = 0;
+    for (const robots::Joint& j : robot->joints)
+      if (j.type == robots::JointType::kPrismatic) width += r.JointPosition(robot->JointIndex(j.name));
+    if (width > 0.075) return held;
+    const Eigen::Isometry3d tcp_T_world = r.LinkPose(tcp_link).inverse();
+    for (int i = 0; i < w.num_objects(); ++i) {
+      if (w.ObjectRemoved(i) || w.object_spec(i).mass_kg <= 0) continue;
+      const Eigen::Vector3d p = tcp_T_world * (w.ObjectPose(i) * object_box_centre[i]);
+      if (std::abs(p.x()) < 0.03 && std::abs(p.y()) < width / 2 + 0.01 && std::abs(p.z()) < 0.05)
+        held.push_back(i);
+    }
+    return held;
+  }
+};
+
+SimGroundTruth::SimGroundTruth(const world::World* world, const scenarios::Task* task)
+    : world_(world), task_(task), impl_(std::make_unique<Impl>()) {
+  if (!world_) throw std::invalid_argument("SimGroundTruth: world is null");
+  Impl& m = *impl_;
+  m.robot = &world_->robot().description();
+  const robots::RobotDescription& d = *m.robot;
+  for (int i = 1; i <= 7; ++i) m.arm_joint.push_back(d.JointIndex("panda_joint" + std::to_string(i)));
+  m.hand_link = d.LinkIndex("panda_hand");
+  m.tcp_link = d.LinkIndex("panda_tcp");
+  m.links.resize(d.links.size());
+  for (size_t l = 0; l < d.links.size(); ++l) {
+    if (d.links[l].collisions.empty()) continue;
+    auto object = std::make_unique<btCollisionObject>();
+    object->setCollisionShape(m.shapes.MakeCompound(d.links[l].collisions, Eigen::Isometry3d::Identity()));
+    object->setUserIndex(-100 - static_cast<int>(l));
+    m.links[l] = std::move(object);
+  }
+  for (const std::string& name : {"panda_hand", "panda_leftfinger", "panda_rightfinger"})
+    m.hand_side.push_back(d.LinkIndex(name));
+  for (const std::string& name : {"panda_link0", "panda_link1", "panda_link2"})
+    m.base_side.push_back(d.LinkIndex(name));
+
+  const world::WorldConfig& c = world_->config();
+  robots::Geometry table;
+  table.box_size_m << c.table_size_m, c.table_thickness_m;
+  m.table = std::make_unique<btCollisionObject>();
+  m.table->setCollisionShape(m.shapes.Make(table));
+  Eigen::Isometry3d world_T_table = Eigen::Isometry3d::Identity();
+  world_T_table.translation() << c.table_centre_m, -c.table_thickness_m / 2;
+  m.table->setWorldTransform(ToBt(world_T_table));
+  m.table->setUserIndex(kTableIndex);
+  m.collision.addCollisionObject(m.table.get());
+}
+
+SimGroundTruth::~SimGroundTruth() = default;
+
+Eigen::Isometry3d SimGroundTruth::world_T_base() const { return world_->config().world_T_robot_base; }
+
+std::vector<ObjectTruth> SimGroundTruth::Objects() const {
+  impl_->Sync(*world_);
+  std::vector<ObjectTruth> out;
+  for (int i = 0; i < world_->num_objects(); ++i) {
+    const world::ObjectSpec& spec = world_->object_spec(i);
+    ObjectTruth o;
+    o.name = spec.name;
+    o.mass_kg = spec.mass_kg;
+    o.present = !world_->ObjectRemoved(i);
+    o.world_T_object = world_->ObjectPose(i);
+    if (spec.parts.empty()) {
+      o.geometry = spec.geometry;
+    } else {
+      o.geometry.type = robots::Geometry::Type::kBox;
+      o.geometry.box_size_m = impl_->object_box_size[i];
+      o.world_T_object = o.world_T_object * Eigen::Translation3d(impl_->object_box_centre[i]);
+    }
+    out.push_back(o);
+  }
+  if (task_) {
+    for (const scenarios::RelationEntity& e : task_->relation_scene().entities) {
+      // Only containers that are parts of another object (the pans of the beam).
+      if (!e.container || e.object < 0 || world_->object_spec(e.object).name == e.name) continue;
+      ObjectTruth o;
+      o.name = e.name;
+      o.mass_kg = 0.0;
+      o.present = !world_->ObjectRemoved(e.object);
+      o.geometry.type = robots::Geometry::Type::kBox;
+      o.geometry.box_size_m = e.interior_size_m;
+      Eigen::Isometry3d world_T_interior = world_->ObjectPose(e.object) * e.object_T_interior;
+      o.world_T_object = world_T_interior * Eigen::Translation3d(0, 0, e.interior_size_m.z() / 2);
+      out.push_back(o);
+    }
+  }
+  return out;
+}
+
+ObjectTruth SimGroundTruth::Object(const std::string& name) const {
+  for (ObjectTruth& o : Objects())
+    if (o.name == name) return o;
+  throw std::out_of_range("ground truth: no object named '" + name + "'");
+}
+
+std::vector<controllers::Triplet> SimGroundTruth::Goal() const {
+  return task_ ? task_->goal() : std::vector<controllers::Triplet>{};
+}
+
+std::vector<controllers::Triplet> SimGroundTruth::Relations() const {
+  return task_ ? task_->TrueRelations(*world_) : std::vector<controllers::Triplet>{};
+}
+
+bool SimGroundTruth::ArmCollisionFree(const Eigen::Matrix<double, 7, 1>& q,
+                                      const std::vector<std::string>& ignore) const {
+  Impl& m = *impl_;
+  m.Sync(*world_);
+  std::unordered_set<int> ignored;
+  for (const std::string& name : ignore) {
+    try {
+      ignored.insert(world_->ObjectIndex(name));
+    } catch (const std::out_of_range&) {
+      // A name that is not a world object (a pan, "table") ignores nothing.
+    }
+  }
+  const std::vector<Eigen::Isometry3d> pose = m.LinkPoses(*world_, q);
+
+  // Held objects move with the hand; they are left out as obstacles and checked as movers.
+  const std::vector<int> held = m.HeldObjects(*world_);
+  const Eigen::Isometry3d hand_now = world_->robot().LinkPose(m.hand_link);
+  std::vector<std::pair<int, Eigen::Isometry3d>> movers;
+  std::unordered_set<int> skip = ignored;
+  for (int i : held) {
+    skip.insert(i);
+    if (!ignored.count(i)) movers.push_back({i, pose[m.hand_link] * hand_now.inverse() * world_->ObjectPose(i)});
+  }
+
+  HitCallback hit;
+  hit.ignore = &skip;
+  for (size_t l = 1; l < m.links.size() && !hit.hit; ++l) {  // link 0 stands on the table
+    if (!m.links[l]) continue;
+    m.links[l]->setWorldTransform(ToBt(pose[l]));
+    m.collision.contactTest(m.links[l].get(), hit);
+  }
+  for (const auto& [i, world_T_object] : movers) {
+    if (hit.hit) break;
+    btCollisionObject* object = m.objects[i].get();
+    const btTransform saved = object->getWorldTransform();
+    object->setWorldTransform(ToBt(world_T_object));
+    // Not in the broadphase as an obstacle while it moves: skip.insert(i) above.
+    m.collision.contactTest(object, hit);
+    object->setWorldTransform(saved);
+  }
+  if (hit.hit) return false;
+
+  // Hand against the base links.
+  if (m.links[0]) m.links[0]->setWorldTransform(ToBt(pose[0]));
+  for (int a : m.hand_side) {
+    for (int b : m.base_side) {
+      if (!m.links[a] || !m.links[b]) continue;
+      HitCallback self;
+      m.collision.contactPairTest(m.links[a].get(), m.links[b].get(), self);
+      if (self.hit) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace tts::episode

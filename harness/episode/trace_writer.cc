@@ -1,0 +1,24 @@
+#include "harness/episode/trace_writer.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace tts::episode {
+
+TraceWriter::TraceWriter(const std::string& path) {
+  if (path.empty()) return;
+  out_.open(path, std::ios::out | std::ios::trunc);
+  if (!out_) throw std::runtime_error(path + ": cannot write the trace");
+}
+
+void TraceWriter::Write(double t_s, const std::string& type, nlohmann::ordered_json fields) {
+  if (!out_.is_open()) return;
+  nlohmann::ordered_json line;
+  line["t"] = std::round(t_s * 1e6) / 1e6;  // µs: enough, and stable text across runs
+  line["type"] = type;
+  for (auto& [key, value] : fields.items()) line[key] = value;
+  out_ << line.dump() << '\n';
+  out_.flush();
+}
+
+}  // namespace tts::episode

@@ -1,0 +1,59 @@
+#include "harness/episode/video_recorder.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+namespace tts::episode {
+
+struct VideoRecorder::Impl {
+  cv::VideoWriter writer;
+};
+
+VideoRecorder::VideoRecorder(const std::string& path, double fps, int view_height_px)
+    : impl_(std::make_unique<Impl>()), path_(path), fps_(fps), view_height_px_(view_height_px) {}
+
+VideoRecorder::~VideoRecorder() = default;
+
+void VideoRecorder::Add(const std::vector<robots::CameraFrame>& views, const FrameOverlay& overlay) {
+  constexpr int kBanner = 56;  // px of text above the views
+  std::vector<cv::Mat> scaled;
+  for (const robots::CameraFrame& v : views) {
+    const cv::Mat rgb(v.rgb.height, v.rgb.width, CV_8UC3, const_cast<uint8_t*>(v.rgb.data.data()));
+    cv::Mat bgr, big;
+    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+    const double s = static_cast<double>(view_height_px_) / v.rgb.height;
+    cv::resize(bgr, big, cv::Size(), s, s, s >= 2 ? cv::INTER_NEAREST : cv::INTER_AREA);
+    scaled.push_back(big);
+  }
+  cv::Mat row;
+  cv::hconcat(scaled, row);
+  cv::Mat frame(row.rows + kBanner, row.cols, CV_8UC3, cv::Scalar(30, 30, 30));
+  row.copyTo(frame(cv::Rect(0, kBanner, row.cols, row.rows)));
+
+  if (!overlay.perturbations.empty()) {
+    recent_perturbations_ = overlay.perturbations;
+    perturbation_shown_until_s_ = overlay.t_s + 2.0;  // keep it readable for 2 s
+  }
+  char time_text[32];
+  std::snprintf(time_text, sizeof time_text, "t = %6.2f s", overlay.t_s);
+  const cv::Scalar white(235, 235, 235), orange(40, 150, 255);
+  cv::putText(frame, time_text, {10, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.6, white, 1, cv::LINE_AA);
+  cv::putText(frame, "subgoal: " + (overlay.subgoal.empty() ? std::string("-") : overlay.subgoal), {160, 22},
+              cv::FONT_HERSHEY_SIMPLEX, 0.6, white, 1, cv::LINE_AA);
+  if (overlay.t_s <= perturbation_shown_until_s_)
+    for (size_t i = 0; i < recent_perturbations_.size() && i < 1; ++i)
+      cv::putText(frame, "PERTURBATION: " + recent_perturbations_[i], {10, 46}, cv::FONT_HERSHEY_SIMPLEX, 0.55,
+                  orange, 1, cv::LINE_AA);
+
+  if (!impl_->writer.isOpened()) {
+    impl_->writer.open(path_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps_, frame.size());
+    if (!impl_->writer.isOpened()) throw std::runtime_error(path_ + ": cannot open the video for writing");
+  }
+  impl_->writer.write(frame);
+  ++frames_;
+}
+
+}  // namespace tts::episode

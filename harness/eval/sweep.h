@@ -1,0 +1,38 @@
+#pragma once
+// An evaluation sweep: every (scenario, episode) of a controller, run in worker processes,
+// one result file per episode written atomically as it finishes. Rerunning the same sweep
+// resumes: episodes whose result file exists are skipped, so nothing is lost or run twice
+// after a worker or the whole sweep was killed. A worker that crashes leaves an error result
+// and the sweep goes on.
+
+#include <string>
+#include <vector>
+
+namespace tts::eval {
+
+struct SweepOptions {
+  std::vector<std::string> scenarios;  // setting names (scenarios/settings/<name>.yaml) or paths
+  std::string controller;
+  std::string controller_config;  // YAML, or empty for the defaults
+  int episodes = 20;              // per scenario
+  int jobs = 1;                   // worker processes at once
+  std::string out_dir;
+  bool write_traces = true;
+};
+
+struct SweepSummary {
+  int total = 0;
+  int already_done = 0;  // skipped because their result existed
+  int ran = 0;
+  int succeeded = 0;     // of those run now
+  int crashed = 0;       // workers that died without a result (recorded as errors)
+};
+
+// Paths of one episode's files under out_dir.
+std::string ResultPath(const std::string& out_dir, const std::string& controller, const std::string& scenario,
+                       int episode, uint64_t seed);
+
+// Throws config::ConfigError for a bad scenario or controller config before anything runs.
+SweepSummary RunSweep(const SweepOptions& options);
+
+}  // namespace tts::eval

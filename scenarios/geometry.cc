@@ -1,0 +1,69 @@
+#include "scenarios/geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tts::scenarios {
+
+void Aabb::Extend(const Aabb& other) {
+  min = min.cwiseMin(other.min);
+  max = max.cwiseMax(other.max);
+}
+
+Aabb ShapeAabb(const robots::Geometry& g, const Eigen::Isometry3d& frame_T_shape) {
+  const Eigen::Matrix3d R = frame_T_shape.linear();
+  const Eigen::Vector3d c = frame_T_shape.translation();
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  switch (g.type) {
+    case robots::Geometry::Type::kBox:
+      half = R.cwiseAbs() * (g.box_size_m / 2);
+      break;
+    case robots::Geometry::Type::kSphere:
+      half.setConstant(g.radius_m);
+      break;
+    case robots::Geometry::Type::kCylinder: {
+      // Disc of radius r about the axis a: extent r * sqrt(1 - a_i²) per world axis.
+      const Eigen::Vector3d a = R.col(2);
+      for (int i = 0; i < 3; ++i)
+        half[i] = std::abs(a[i]) * g.length_m / 2 + g.radius_m * std::sqrt(std::max(0.0, 1 - a[i] * a[i]));
+      break;
+    }
+    case robots::Geometry::Type::kCapsule: {
+      const Eigen::Vector3d a = R.col(2);
+      half = a.cwiseAbs() * (g.length_m / 2) + Eigen::Vector3d::Constant(g.radius_m);
+      break;
+    }
+    case robots::Geometry::Type::kMesh:
+      half.setZero();
+      break;
+  }
+  return {c - half, c + half};
+}
+
+Aabb ObjectAabb(const world::World& world, int object, const Eigen::Isometry3d& frame_T_world) {
+  const world::ObjectSpec& spec = world.object_spec(object);
+  const Eigen::Isometry3d frame_T_object = frame_T_world * world.ObjectPose(object);
+  Aabb box;
+  if (spec.parts.empty()) return ShapeAabb(spec.geometry, frame_T_object);
+  for (const robots::Shape& part : spec.parts) box.Extend(ShapeAabb(part.geometry, frame_T_object * part.link_T_shape));
+  return box;
+}
+
+Aabb SpecAabb(const world::ObjectSpec& spec) {
+  Aabb box;
+  if (spec.parts.empty()) return ShapeAabb(spec.geometry, spec.pose);
+  for (const robots::Shape& part : spec.parts) box.Extend(ShapeAabb(part.geometry, spec.pose * part.link_T_shape));
+  return box;
+}
+
+double FootprintOverlap(const Aabb& a, const Aabb& b) {
+  const double dx = std::min(a.max.x(), b.max.x()) - std::max(a.min.x(), b.min.x());
+  const double dy = std::min(a.max.y(), b.max.y()) - std::max(a.min.y(), b.min.y());
+  return dx > 0 && dy > 0 ? dx * dy : 0.0;
+}
+
+double FootprintArea(const Aabb& a) {
+  return std::max(0.0, a.max.x() - a.min.x()) * std::max(0.0, a.max.y() - a.min.y());
+}
+
+}  // namespace tts::scenarios

@@ -1,0 +1,119 @@
+#pragma once
+// Ground truth of triplets: hold(o, c) for c = (x, r, y), computed from the world's true
+// state by geometry (boxes, heights, the finger pads' poses), over the vocabulary of
+// ARCHITECTURE.md §5. docs/scenarios.md, "Relations", gives the same definitions.
+//
+// Object–object (x, r, y), with A(o) the world box of o (geometry.h), bottom/top its z range,
+// F(o) its xy footprint, and eps = RelationTolerances:
+//   in    y is a container and x has entered its interior: x's box centre, in the interior
+//         frame, is inside the interior's x–y rectangle, and x's bottom is between the floor
+//         (- in_floor_m) and the rim top.
+//   on    x rests on y: |bottom(x) - top(y)| <= on_gap_m and F(x) ∩ F(y) covers at least
+//         min_overlap of the smaller footprint. An object on two others is on each of them; a
+//         block leaning against another (its bottom on the table) is not on it.
+//   over  x is above y without touching: bottom(x) > top(y) + on_gap_m and the footprints
+//         overlap as for on. A cube held above a box's rim is over the box, not in it.
+//   apart none of the above.
+// The current relation of a pair (CurrentRelation) is the first that holds of in, on, over,
+// apart. Holds() tests exactly the named relation.
+//
+// Gripper–object (gripper, r, x), from the poses of panda_hand, panda_leftfinger and
+// panda_rightfinger (a finger link's origin lies on its pad's inner face):
+//   grasped      x is between the pads and both pads touch it: in the hand frame, A(x)
+//                overlaps the pads' x–z rectangle, and spans the gap between the pad faces
+//                to within grasp_gap_m on each side.
+//   over         not grasped, and the TCP (midway between the pad centres) is above x: its
+//                xy within F(x) grown by over_xy_margin_m, its height above x's box centre
+//                and at most over_max_height_m above top(x). (The pre-grasp pose.)
+//   not_grasped  not grasped (it also holds while the gripper is over x).
+// The current relation is the first that holds of grasped, over, not_grasped.
+//
+// Scale (left_pan, r, right_pan), from the beam's hinge angle a (rad, about the hinge axis;
+// a > 0 raises the left pan): lower if a < -tol, higher if a > tol, level otherwise, with tol
+// the scenario's level_tolerance_rad.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "controllers/triplet.h"
+#include "scenarios/geometry.h"
+#include "harness/world/world.h"
+
+namespace tts::scenarios {
+
+// Vocabulary (ARCHITECTURE.md §5).
+namespace rel {
+inline constexpr const char* kOn = "on";
+inline constexpr const char* kIn = "in";
+inline constexpr const char* kOver = "over";
+inline constexpr const char* kApart = "apart";
+inline constexpr const char* kGrasped = "grasped";
+inline constexpr const char* kNotGrasped = "not_grasped";
+inline constexpr const char* kLower = "lower";
+inline constexpr const char* kLevel = "level";
+inline constexpr const char* kHigher = "higher";
+}  // namespace rel
+inline constexpr const char* kGripper = "gripper";  // the name of the robot's hand in triplets
+
+struct RelationTolerances {
+  double on_gap_m = 0.01;
+  double min_overlap = 0.1;       // fraction of the smaller footprint
+  double in_floor_m = 0.01;
+  double grasp_gap_m = 0.004;
+  double over_xy_margin_m = 0.02;
+  double over_max_height_m = 0.30;
+};
+
+// Something relations are about: a world object, or a container inside one (a scale's pan).
+struct RelationEntity {
+  std::string name;
+  int object = -1;  // world object index
+  // A container's interior: a box whose frame sits at the centre of the floor's top surface
+  // (z up, in object_T_interior), of size x, y inside the walls and z from floor to rim top.
+  bool container = false;
+  Eigen::Isometry3d object_T_interior = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d interior_size_m = Eigen::Vector3d::Zero();
+  // A pan is a part of a bigger object (the beam): its box is this box in the object frame
+  // rather than the whole object's. Empty: the object's own box.
+  std::optional<Aabb> object_box;
+};
+
+struct ScaleBinding {
+  std::string left_pan = "left_pan", right_pan = "right_pan";
+  int beam_object = -1;  // has the hinge
+  double level_tolerance_rad = 0.04;
+};
+
+struct RelationScene {
+  std::vector<RelationEntity> entities;
+  std::optional<ScaleBinding> scale;
+  RelationTolerances tolerances;
+
+  const RelationEntity* Find(const std::string& name) const;  // nullptr if none
+  const RelationEntity& Get(const std::string& name) const;   // throws std::out_of_range
+};
+
+// hold(o, c). Throws std::invalid_argument for a relation outside the vocabulary or one that
+// does not apply to the pair (e.g. (gripper, on, x)), std::out_of_range for an unknown name.
+// A removed object holds nothing but apart / not_grasped.
+bool Holds(const world::World& world, const RelationScene& scene, const controllers::Triplet& c);
+// The relation of the pair now, as defined above (first that holds).
+std::string CurrentRelation(const world::World& world, const RelationScene& scene,
+                            const std::string& x, const std::string& y);
+
+// The parts of the definitions, for triggers and the expert.
+Aabb EntityAabb(const world::World& world, const RelationEntity& e,
+                const Eigen::Isometry3d& frame_T_world = Eigen::Isometry3d::Identity());
+Eigen::Isometry3d InteriorPose(const world::World& world, const RelationEntity& container);  // world_T_interior
+bool ObjectGrasped(const world::World& world, int object, const RelationTolerances& tol = {});
+// Grasped and off every support: its bottom is more than on_gap_m above the table and it is
+// on no other entity of the scene.
+bool ObjectLifted(const world::World& world, const RelationScene& scene, int object);
+// The TCP point midway between the pads' centres and the gap between the pad faces (m).
+Eigen::Vector3d GripperTcp(const world::World& world);
+double GripperGap(const world::World& world);
+
+}  // namespace tts::scenarios

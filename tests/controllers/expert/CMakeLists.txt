@@ -1,0 +1,2 @@
+tts_test(ompl_planner_test SRCS ompl_planner_test.cc DEPS tts_controller_expert)
+tts_test(primitive_executor_test SRCS primitive_executor_test.cc DEPS tts_controller_expert)

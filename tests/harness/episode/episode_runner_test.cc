@@ -1,0 +1,90 @@
+// The episode runner: same seed, same trace; the idle controller never succeeds; modelled
+// compute time holds the robot while the clock runs.
+
+#include "harness/episode/episode_runner.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "controllers/idle/idle_controller.h"
+#include "harness/config/data_path.h"
+#include "scenarios/scenario_spec.h"
+
+namespace tts::episode {
+namespace {
+
+scenarios::ScenarioSpec ShortScenario(const std::string& setting, double time_limit_s) {
+  scenarios::ScenarioSpec spec = scenarios::LoadScenario(config::ResolveDataPath("scenarios/settings/" + setting + ".yaml"));
+  spec.time_limit_s = time_limit_s;
+  return spec;
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// Sleeps: reports 2 s of compute every step and checks that time advanced by it.
+class SlowThinker final : public controllers::Controller {
+ public:
+  std::vector<double> step_times;
+  controllers::ControllerSpecs specs() const override {
+    controllers::ControllerSpecs s;
+    s.name = "slow_thinker";
+    return s;
+  }
+  void Reset(const controllers::EpisodeInfo&, const controllers::GroundTruth*) override {}
+  controllers::Action Step(const controllers::Observation& o, controllers::StepReport* report) override {
+    step_times.push_back(o.t_s);
+    report->compute_time_s = 2.0;
+    controllers::Action a;
+    a.base_T_tcp_target = o.robot.base_T_tcp;
+    a.gripper_width_m = o.robot.gripper_width_m;
+    return a;
+  }
+};
+
+TEST(EpisodeRunner, SameSeedSameTraceDifferentSeedDifferentTrace) {
+  const scenarios::ScenarioSpec spec = ShortScenario("ss_seen", 2.0);
+  const std::string dir = ::testing::TempDir();
+  auto run = [&](uint64_t seed, const std::string& name) {
+    controllers::IdleController idle;
+    RunOptions o;
+    o.trace_path = dir + "/" + name;
+    RunEpisode(spec, seed, &idle, o);
+    return Slurp(o.trace_path);
+  };
+  const std::string a = run(7, "a.jsonl"), b = run(7, "b.jsonl"), c = run(8, "c.jsonl");
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST(EpisodeRunner, IdleRunsOutOfTimeAndSaysWhy) {
+  controllers::IdleController idle;
+  const metrics::ResultRecord r = RunEpisode(ShortScenario("dpp_seen", 1.5), 3, &idle, {});
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.outcome, "time_limit");
+  EXPECT_NE(r.failure_reason.find("time limit"), std::string::npos) << r.failure_reason;
+  EXPECT_NEAR(r.sim_time_s, 1.5, 0.1);
+  EXPECT_EQ(r.family, "dpp");
+  EXPECT_FALSE(r.privileged);
+  EXPECT_GT(r.subgoals_total, 0);
+  EXPECT_NO_THROW(metrics::ValidateResult(r));
+}
+
+TEST(EpisodeRunner, ModelledComputeTimeAdvancesTheClock) {
+  SlowThinker thinker;
+  RunEpisode(ShortScenario("ss_seen", 7.0), 1, &thinker, {});
+  ASSERT_GE(thinker.step_times.size(), 3u);
+  for (size_t i = 1; i < thinker.step_times.size(); ++i)
+    EXPECT_NEAR(thinker.step_times[i] - thinker.step_times[i - 1], 2.0 + 1.0 / 15, 0.01);
+}
+
+}  // namespace
+}  // namespace tts::episode

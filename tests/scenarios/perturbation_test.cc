@@ -1,0 +1,168 @@
+// Scripted perturbations fire on their triggers, change the world through World's API, keep
+// the episode solvable and describe themselves for the trace.
+
+#include <gtest/gtest.h>
+
+#include "robots/bullet/bullet_robot.h"
+#include "scenarios/balance.h"
+#include "scenarios/task.h"
+#include "tests/scenarios/episode_world.h"
+
+namespace tts::scenarios {
+namespace {
+
+using testing::EpisodeWorld;
+using testing::Setting;
+
+int PresentFrogs(const Task& task, const world::World& w) {
+  int n = 0;
+  for (int o = 0; o < w.num_objects(); ++o) n += !w.ObjectRemoved(o) && task.objects()[o].role == TaskObject::Role::kFrog;
+  return n;
+}
+
+// Puts `object` between the finger pads, the fingers closed on it, the arm where it is (the
+// ready pose, 0.3 m or more above the table): a grasped object in the air, by hand.
+void PutBetweenFingers(EpisodeWorld* ew, int object) {
+  const world::ObjectSpec& spec = ew->world.object_spec(object);
+  const robots::BulletRobot& robot = ew->world.robot();
+  const Eigen::Isometry3d hand = robot.LinkPose(robot.description().LinkIndex("panda_hand"));
+  Eigen::Isometry3d pose = hand;
+  double width = 0;
+  switch (spec.geometry.type) {
+    case robots::Geometry::Type::kBox:
+      width = spec.geometry.box_size_m.y();
+      break;
+    case robots::Geometry::Type::kCapsule:
+    case robots::Geometry::Type::kCylinder:
+      // Its axis along the hand's x, across the pads.
+      pose.linear() = hand.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      width = 2 * spec.geometry.radius_m;
+      break;
+    default:
+      width = 2 * spec.geometry.radius_m;
+  }
+  ew->backend.Reset(ew->backend.ReadState().q, width);
+  pose.translation() = GripperTcp(ew->world);
+  ew->world.SetObjectPose(object, pose);
+}
+
+TEST(Perturbation, DsbAddsFrogsAtItsTimeOnce) {
+  const ScenarioSpec spec = Setting("dsb_perturbed");
+  Task task(spec, spec.EpisodeSeed(0));
+  EpisodeWorld ew(&task);
+  const int before = PresentFrogs(task, ew.world);
+  ew.Simulate(2.0);
+  EXPECT_TRUE(task.Perturb(&ew.world, 2.0).empty());
+  EXPECT_TRUE(task.Perturb(&ew.world, 24.9).empty());
+  const std::vector<PerturbationEvent> events = task.Perturb(&ew.world, 25.0);
+  ASSERT_EQ(events.size(), 1u);
+  const PerturbationEvent& e = events[0];
+  EXPECT_EQ(e.name, "more_frogs");
+  EXPECT_EQ(e.effect, "add_frogs");
+  EXPECT_EQ(e.trigger, "time 25.0 s");
+  EXPECT_DOUBLE_EQ(e.t_s, 25.0);
+  ASSERT_GE(e.added.size(), 1u);
+  ASSERT_LE(e.added.size(), 2u);
+  EXPECT_EQ(PresentFrogs(task, ew.world), before + static_cast<int>(e.added.size()));
+  EXPECT_NE(e.description.find("added"), std::string::npos) << e.description;
+  EXPECT_NE(e.description.find("left_pan"), std::string::npos) << e.description;
+  EXPECT_EQ(task.objects().back().spec.name, e.added.back());
+  EXPECT_TRUE(task.Perturb(&ew.world, 26.0).empty()) << "fires once";
+  ew.Simulate(2.0);
+  for (const std::string& frog : e.added)
+    EXPECT_EQ(CurrentRelation(ew.world, task.relation_scene(), frog, "left_pan"), "in") << frog;
+  EXPECT_EQ(ew.world.HealthProblem(), "");
+}
+
+TEST(Perturbation, DsbRemovesAFrogWhenTheFirstWeightLandsAndStaysSolvable) {
+  const ScenarioSpec spec = Setting("dsb_perturbed");
+  for (int episode = 0; episode < 3; ++episode) {
+    Task task(spec, spec.EpisodeSeed(episode));
+    EpisodeWorld ew(&task);
+    ew.Simulate(2.0);
+    const int before = PresentFrogs(task, ew.world);
+    EXPECT_TRUE(task.Perturb(&ew.world, 2.0).empty());
+    // A weight into the right tray.
+    const std::string weight = task.balance()->weights[0].first;
+    Eigen::Isometry3d pose = InteriorPose(ew.world, task.relation_scene().Get("right_pan"));
+    pose.translation() += pose.linear() * Eigen::Vector3d(0, 0, 0.022);
+    ew.world.SetObjectPose(ew.world.ObjectIndex(weight), pose);
+    ew.Simulate(1.0);
+    const std::vector<PerturbationEvent> events = task.Perturb(&ew.world, 3.0);
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].name, "fewer_frogs");
+    EXPECT_EQ(events[0].trigger.rfind("weight_placed k=1", 0), 0u) << events[0].trigger;
+    EXPECT_EQ(events[0].removed.size(), 1u);
+    EXPECT_EQ(PresentFrogs(task, ew.world), before - 1);
+    EXPECT_TRUE(task.Perturb(&ew.world, 3.1).empty());
+    // Whatever fires, some subset of the weights still balances the frogs.
+    task.Perturb(&ew.world, 30.0);
+    std::vector<double> masses;
+    for (const auto& w : task.balance()->weights) masses.push_back(w.second);
+    EXPECT_TRUE(BalancingSubset(spec.balance, PresentFrogs(task, ew.world) * task.balance()->frog_mass_kg, masses, 0.02))
+        << "seed " << task.seed();
+  }
+}
+
+TEST(Perturbation, DppTakesTheGraspedTargetOutOfTheGripper) {
+  const ScenarioSpec spec = Setting("dpp_perturbed");
+  for (int episode = 0; episode < 12; ++episode) {
+    Task task(spec, spec.EpisodeSeed(episode));
+    EpisodeWorld ew(&task);
+    EXPECT_TRUE(task.Perturb(&ew.world, 0.0).empty());
+    const std::string target = task.targets()[0];
+    const int o = ew.world.ObjectIndex(target);
+    PutBetweenFingers(&ew, o);
+    ASSERT_EQ(CurrentRelation(ew.world, task.relation_scene(), kGripper, target), "grasped") << target;
+    const std::vector<PerturbationEvent> events = task.Perturb(&ew.world, 4.0);
+    ASSERT_EQ(events.size(), 1u);
+    const PerturbationEvent& e = events[0];
+    EXPECT_EQ(e.effect, "take_from_gripper");
+    EXPECT_EQ(e.trigger, "target_grasped (" + target + ")");
+    EXPECT_EQ(e.moved, std::vector<std::string>{target});
+    EXPECT_NE(e.description.find("took " + target + " out of the gripper"), std::string::npos) << e.description;
+    // Back on the table in its region, out of the hand, and the episode goes on.
+    EXPECT_EQ(CurrentRelation(ew.world, task.relation_scene(), kGripper, target), "not_grasped");
+    EXPECT_NEAR(ObjectAabb(ew.world, o).min.z(), 0.0, 0.002);
+    const RegionSpec* region = spec.Region("objects_area");
+    const Eigen::Vector3d at = ew.world.ObjectPose(o).translation();
+    EXPECT_LE(std::abs(at.x() - region->centre_m.x()), region->size_m.x() / 2);
+    EXPECT_LE(std::abs(at.y() - region->centre_m.y()), region->size_m.y() / 2);
+    EXPECT_GT((at.head<2>() - GripperTcp(ew.world).head<2>()).norm(), 0.08);
+    ew.Simulate(1.0);
+    EXPECT_EQ(ew.world.HealthProblem(), "");
+    // Once only: grasped again, it stays.
+    PutBetweenFingers(&ew, o);
+    EXPECT_TRUE(task.Perturb(&ew.world, 8.0).empty());
+  }
+}
+
+TEST(Perturbation, AGraspOnTheTableIsNotATrigger) {
+  const ScenarioSpec spec = Setting("dpp_perturbed");
+  Task task(spec, 3);
+  EpisodeWorld ew(&task);
+  // The fingers closed on the target while it still rests on the table: not lifted yet.
+  const int o = ew.world.ObjectIndex(task.targets()[0]);
+  PutBetweenFingers(&ew, o);
+  Eigen::Isometry3d pose = ew.world.ObjectPose(o);
+  pose.translation().z() = pose.translation().z() - ObjectAabb(ew.world, o).min.z();
+  ew.world.SetObjectPose(o, pose);
+  EXPECT_TRUE(task.Perturb(&ew.world, 1.0).empty());
+}
+
+TEST(Perturbation, TheSameSeedAndStatesGiveTheSameEvents) {
+  const ScenarioSpec spec = Setting("dpp_perturbed");
+  std::string first;
+  for (int run = 0; run < 2; ++run) {
+    Task task(spec, 77);
+    EpisodeWorld ew(&task);
+    PutBetweenFingers(&ew, ew.world.ObjectIndex(task.targets()[0]));
+    const std::vector<PerturbationEvent> events = task.Perturb(&ew.world, 1.0);
+    ASSERT_EQ(events.size(), 1u);
+    if (run == 0) first = events[0].description;
+    else EXPECT_EQ(events[0].description, first);
+  }
+}
+
+}  // namespace
+}  // namespace tts::scenarios
