@@ -169,7 +169,9 @@ void Episode::ApplyPending() {
 
 void Episode::PerturbationStep() {
   for (const scenarios::PerturbationEvent& e : task_.Perturb(&rig_->world(), t())) {
-    trace_.Write(t(), "perturbation", {{"what", e.description}});
+    trace_.Write(t(), "perturbation", {{"name", e.name}, {"trigger", e.trigger}, {"effect", e.effect},
+                                       {"what", e.description}, {"added", e.added}, {"removed", e.removed},
+                                       {"moved", e.moved}});
     step_perturbations_.push_back(e.description);
   }
   queue_.Schedule(step_ + control_period_, EventKind::kPerturbation);

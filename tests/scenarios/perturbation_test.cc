@@ -1,7 +1,12 @@
 // Scripted perturbations fire on their triggers, change the world through World's API, keep
 // the episode solvable and describe themselves for the trace.
 
+#include <fstream>
+#include <sstream>
+
 #include <gtest/gtest.h>
+
+#include "harness/config/data_path.h"
 
 #include "robots/bullet/bullet_robot.h"
 #include "scenarios/balance.h"
@@ -148,6 +153,26 @@ TEST(Perturbation, AGraspOnTheTableIsNotATrigger) {
   pose.translation().z() = pose.translation().z() - ObjectAabb(ew.world, o).min.z();
   ew.world.SetObjectPose(o, pose);
   EXPECT_TRUE(task.Perturb(&ew.world, 1.0).empty());
+}
+
+TEST(Perturbation, APlacedTriggerFiresWhenAGoalRelationHolds) {
+  std::ifstream file(config::ResolveDataPath("scenarios/settings/ss_seen.yaml"));
+  std::stringstream text;
+  text << file.rdbuf() << "perturbations:\n"
+       << "  - {name: knock, trigger: {type: placed, k: 1}, effect: {type: take_from_gripper}}\n";
+  const ScenarioSpec spec = ParseScenario(text.str(), "ss_knock.yaml");
+  Task task(spec, 4);
+  EpisodeWorld ew(&task);
+  EXPECT_TRUE(task.Perturb(&ew.world, 0.5).empty());
+  const Eigen::Vector3d base = ew.world.ObjectPose(ew.world.ObjectIndex("red_block")).translation();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = base + Eigen::Vector3d(0, 0, 0.0455);
+  ew.world.SetObjectPose(ew.world.ObjectIndex("yellow_block"), pose);
+  ew.Simulate(0.5);
+  const std::vector<PerturbationEvent> events = task.Perturb(&ew.world, 1.0);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].trigger, "placed k=1 (1 goal relations hold)");
+  EXPECT_NE(events[0].description.find("nothing"), std::string::npos) << "nothing was grasped: " << events[0].description;
 }
 
 TEST(Perturbation, TheSameSeedAndStatesGiveTheSameEvents) {
