@@ -205,7 +205,7 @@ void Episode::ProgressCheck() {
     std::string missing;
     const std::vector<Triplet> goal = task_.goal();
     for (const Triplet& g : goal)
-      if (std::find(now.begin(), now.end(), g) == now.end()) missing += (missing.empty() ? "" : ", ") + g.ToString();
+      if (!scenarios::Holds(world, task_.relation_scene(), g)) missing += (missing.empty() ? "" : ", ") + g.ToString();
     Finish(metrics::kOutcomeTimeLimit, "time limit: not holding " + (missing.empty() ? std::string("for 1 s") : missing));
     return;
   }
@@ -258,8 +258,7 @@ metrics::ResultRecord Episode::Run() {
   const std::vector<Triplet> goal = task_.goal();
   record_.subgoals_total = static_cast<int>(goal.size());
   if (rig_) {
-    const std::vector<Triplet> now = task_.TrueRelations(rig_->world());
-    for (const Triplet& g : goal) record_.subgoals_reached += std::find(now.begin(), now.end(), g) != now.end();
+    for (const Triplet& g : goal) record_.subgoals_reached += scenarios::Holds(rig_->world(), task_.relation_scene(), g);
     record_.sim_time_s = t();
   }
   record_.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

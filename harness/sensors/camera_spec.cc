@@ -17,7 +17,7 @@ std::vector<CameraSpec> DefaultCameras(int width, int height) {
   CameraSpec third;
   third.name = "third_person";
   third.K = K;
-  third.mount_T_cam = render::LookAt({1.55, 0.75, 1.0}, {0.35, 0.0, 0.25});
+  third.mount_T_cam = render::LookAt({1.3, 0.55, 0.95}, {0.42, 0.0, 0.22});
   CameraSpec wrist;
   wrist.name = "eye_in_hand";
   wrist.K = K;
