@@ -1,6 +1,8 @@
-# Dynamic scale balancing, perturbed (Table I "DSB Perturbed"): 1-2 frogs are added at 25 s
-# and one is taken away when the first weight lands in right_pan; every frog count this can
-# give is checked solvable when the episode is drawn. Every key: docs/scenarios.md.
+# Dynamic scale balancing, perturbed (Table I "DSB Perturbed"): 2 frogs are added at 6 s
+# (while the first weight is on its way, so the plan made at the start no longer balances)
+# and 2 are taken away when the second weight lands in right_pan (so a weight may have to
+# come back out); every frog count this can give is checked solvable when the episode is
+# drawn. Every key: docs/scenarios.md.
 # Units: metres, kilograms, radians, seconds; world frame: robot base at the origin, table top
 # z = 0, x forward, y to the robot's left. A frog pile lies in left_pan (+y); the robot is to
 # balance it with weights in right_pan (-y).
@@ -42,8 +44,8 @@ objects:
 
 perturbations:
   - name: more_frogs
-    trigger: {type: time, time_s: 25}
-    effect: {type: add_frogs, count: [1, 2]}
+    trigger: {type: time, time_s: 6}
+    effect: {type: add_frogs, count: 2}
   - name: fewer_frogs
-    trigger: {type: weight_placed, k: 1}
-    effect: {type: remove_frogs, count: 1}
+    trigger: {type: weight_placed, k: 2}
+    effect: {type: remove_frogs, count: 2}
