@@ -206,7 +206,9 @@ class TaskBuilder {
       std::vector<int> counts(s_.perturbations.size(), 0);
       for (size_t p = 0; p < s_.perturbations.size(); ++p) counts[p] = s_.perturbations[p].count.Draw(rng_);
 
-      // Every combination of how often each frog perturbation fired.
+      // Every combination of how often each frog perturbation fired, and of how many frogs
+      // each firing really moved: an addition may find less room in the tray than it asks
+      // for and a removal fewer frogs, so every count in between must be solvable too.
       std::vector<int> reachable{n0};
       bool ok = true;
       for (size_t p = 0; p < s_.perturbations.size() && ok; ++p) {
@@ -215,7 +217,7 @@ class TaskBuilder {
         const int delta = ps.effect == EffectType::kAddFrogs ? counts[p] : -counts[p];
         std::vector<int> next;
         for (int n : reachable)
-          for (int f = 0; f <= ps.repeat; ++f) next.push_back(n + f * delta);
+          for (int j = 0; j <= ps.repeat * std::abs(delta); ++j) next.push_back(n + (delta > 0 ? j : -j));
         std::sort(next.begin(), next.end());
         next.erase(std::unique(next.begin(), next.end()), next.end());
         reachable = next;

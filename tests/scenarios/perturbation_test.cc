@@ -58,50 +58,59 @@ TEST(Perturbation, DsbAddsFrogsAtItsTimeOnce) {
   const int before = PresentFrogs(task, ew.world);
   ew.Simulate(2.0);
   EXPECT_TRUE(task.Perturb(&ew.world, 2.0).empty());
-  EXPECT_TRUE(task.Perturb(&ew.world, 24.9).empty());
-  const std::vector<PerturbationEvent> events = task.Perturb(&ew.world, 25.0);
+  EXPECT_TRUE(task.Perturb(&ew.world, 5.9).empty());
+  const std::vector<PerturbationEvent> events = task.Perturb(&ew.world, 6.0);
   ASSERT_EQ(events.size(), 1u);
   const PerturbationEvent& e = events[0];
   EXPECT_EQ(e.name, "more_frogs");
   EXPECT_EQ(e.effect, "add_frogs");
-  EXPECT_EQ(e.trigger, "time 25.0 s");
-  EXPECT_DOUBLE_EQ(e.t_s, 25.0);
+  EXPECT_EQ(e.trigger, "time 6.0 s");
+  EXPECT_DOUBLE_EQ(e.t_s, 6.0);
   ASSERT_GE(e.added.size(), 1u);
   ASSERT_LE(e.added.size(), 2u);
   EXPECT_EQ(PresentFrogs(task, ew.world), before + static_cast<int>(e.added.size()));
   EXPECT_NE(e.description.find("added"), std::string::npos) << e.description;
   EXPECT_NE(e.description.find("left_pan"), std::string::npos) << e.description;
   EXPECT_EQ(task.objects().back().spec.name, e.added.back());
-  EXPECT_TRUE(task.Perturb(&ew.world, 26.0).empty()) << "fires once";
+  EXPECT_TRUE(task.Perturb(&ew.world, 7.0).empty()) << "fires once";
   ew.Simulate(2.0);
   for (const std::string& frog : e.added)
     EXPECT_EQ(CurrentRelation(ew.world, task.relation_scene(), frog, "left_pan"), "in") << frog;
   EXPECT_EQ(ew.world.HealthProblem(), "");
 }
 
-TEST(Perturbation, DsbRemovesAFrogWhenTheFirstWeightLandsAndStaysSolvable) {
+// dsb_perturbed: frogs are added at 6 s and two are taken away once two weights are in
+// right_pan; whatever fires, the episode stays solvable.
+TEST(Perturbation, DsbAddsFrogsOnTimeAndRemovesThemWhenTwoWeightsLand) {
   const ScenarioSpec spec = Setting("dsb_perturbed");
   for (int episode = 0; episode < 3; ++episode) {
     Task task(spec, spec.EpisodeSeed(episode));
     EpisodeWorld ew(&task);
     ew.Simulate(2.0);
-    const int before = PresentFrogs(task, ew.world);
+    const int initial = PresentFrogs(task, ew.world);
     EXPECT_TRUE(task.Perturb(&ew.world, 2.0).empty());
-    // A weight into the right tray.
-    const std::string weight = task.balance()->weights[0].first;
-    Eigen::Isometry3d pose = InteriorPose(ew.world, task.relation_scene().Get("right_pan"));
-    pose.translation() += pose.linear() * Eigen::Vector3d(0, 0, 0.022);
-    ew.world.SetObjectPose(ew.world.ObjectIndex(weight), pose);
+    std::vector<PerturbationEvent> events = task.Perturb(&ew.world, 6.0);
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].name, "more_frogs");
+    EXPECT_LE(events[0].added.size(), 2u);
     ew.Simulate(1.0);
-    const std::vector<PerturbationEvent> events = task.Perturb(&ew.world, 3.0);
+    const int after_adding = PresentFrogs(task, ew.world);
+    EXPECT_EQ(after_adding, initial + static_cast<int>(events[0].added.size()));
+    // Two weights side by side into the right tray.
+    for (int k = 0; k < 2; ++k) {
+      const std::string weight = task.balance()->weights[k].first;
+      Eigen::Isometry3d pose = InteriorPose(ew.world, task.relation_scene().Get("right_pan"));
+      pose.translation() += pose.linear() * Eigen::Vector3d(k == 0 ? -0.035 : 0.035, 0, 0.022);
+      ew.world.SetObjectPose(ew.world.ObjectIndex(weight), pose);
+    }
+    ew.Simulate(1.0);
+    events = task.Perturb(&ew.world, 8.0);
     ASSERT_EQ(events.size(), 1u);
     EXPECT_EQ(events[0].name, "fewer_frogs");
-    EXPECT_EQ(events[0].trigger.rfind("weight_placed k=1", 0), 0u) << events[0].trigger;
-    EXPECT_EQ(events[0].removed.size(), 1u);
-    EXPECT_EQ(PresentFrogs(task, ew.world), before - 1);
-    EXPECT_TRUE(task.Perturb(&ew.world, 3.1).empty());
-    // Whatever fires, some subset of the weights still balances the frogs.
-    task.Perturb(&ew.world, 30.0);
+    EXPECT_EQ(events[0].trigger.rfind("weight_placed k=2", 0), 0u) << events[0].trigger;
+    EXPECT_EQ(events[0].removed.size(), 2u);
+    EXPECT_EQ(PresentFrogs(task, ew.world), after_adding - 2);
+    EXPECT_TRUE(task.Perturb(&ew.world, 8.1).empty());
     std::vector<double> masses;
     for (const auto& w : task.balance()->weights) masses.push_back(w.second);
     EXPECT_TRUE(BalancingSubset(spec.balance, PresentFrogs(task, ew.world) * task.balance()->frog_mass_kg, masses, 0.02))

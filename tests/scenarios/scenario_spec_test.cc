@@ -129,11 +129,11 @@ TEST(ScenarioSpec, AnEmptyStackingOrderIsRefused) {
 }
 
 TEST(ScenarioSpec, AnUnknownPerturbationTriggerOrEffectIsRefused) {
-  EXPECT_REFUSED(Edited("dsb_perturbed", "type: time, time_s: 25", "type: sunrise, time_s: 25"),
+  EXPECT_REFUSED(Edited("dsb_perturbed", "type: time, time_s: 6", "type: sunrise, time_s: 6"),
                  "perturbations[0].trigger.type", "one of time, target_grasped, weight_placed, placed");
   EXPECT_REFUSED(Edited("dsb_perturbed", "type: add_frogs", "type: add_toads"), "perturbations[0].effect.type",
                  "one of add_frogs, remove_frogs, take_from_gripper");
-  EXPECT_REFUSED(Edited("dsb_perturbed", "type: weight_placed, k: 1", "type: weight_placed, k: 4"),
+  EXPECT_REFUSED(Edited("dsb_perturbed", "type: weight_placed, k: 2", "type: weight_placed, k: 4"),
                  "perturbations[1].trigger.k", "at most the number of weights");
   EXPECT_REFUSED(Edited("dpp_perturbed", "type: take_from_gripper", "type: add_frogs, count: 1"),
                  "perturbations[0].effect.type", "add_frogs / remove_frogs are dsb's");
