@@ -3,17 +3,10 @@
 #include <cmath>
 #include <limits>
 
+#include "scenarios/geometry.h"
+
 namespace tts::scenarios {
 namespace {
-
-robots::Shape Box(const Eigen::Vector3d& size, const Eigen::Vector3d& at, const Eigen::Vector4d& rgba) {
-  robots::Shape s;
-  s.geometry.type = robots::Geometry::Type::kBox;
-  s.geometry.box_size_m = size;
-  s.link_T_shape.translation() = at;
-  s.rgba = rgba;
-  return s;
-}
 
 // Dimensions of the parts (m), chosen so the beam clears the stand up to ~0.5 rad of tilt.
 constexpr double kBarWidth = 0.02;       // across the beam (x)
@@ -39,7 +32,7 @@ BalanceModel MakeBalance(const BalanceSpec& s) {
   beam.com_m = Eigen::Vector3d(0, 0, -s.com_below_pivot_m);
   beam.angular_damping = s.angular_damping;
   beam.pose.translation() = pivot;
-  beam.parts.push_back(Box({kBarWidth, 2 * L, kBarThickness}, {0, 0, 0}, s.beam_rgba));
+  beam.parts.push_back(BoxPart({kBarWidth, 2 * L, kBarThickness}, {0, 0, 0}, s.beam_rgba));
   const double floor_bottom = kBarThickness / 2;
   m.tray_floor_height_m = floor_bottom + kTrayWall;
   const Eigen::Vector2d in = s.tray_inner_m;  // x across, y along
@@ -47,11 +40,11 @@ BalanceModel MakeBalance(const BalanceSpec& s) {
   const double rim_z = m.tray_floor_height_m + s.tray_rim_m / 2;
   for (const double side : {1.0, -1.0}) {  // +y: left pan
     const double y = side * L;
-    beam.parts.push_back(Box({out.x(), out.y(), kTrayWall}, {0, y, floor_bottom + kTrayWall / 2}, s.beam_rgba));
-    beam.parts.push_back(Box({out.x(), kTrayWall, s.tray_rim_m}, {0, y + (in.y() + kTrayWall) / 2, rim_z}, s.beam_rgba));
-    beam.parts.push_back(Box({out.x(), kTrayWall, s.tray_rim_m}, {0, y - (in.y() + kTrayWall) / 2, rim_z}, s.beam_rgba));
-    beam.parts.push_back(Box({kTrayWall, in.y(), s.tray_rim_m}, {(in.x() + kTrayWall) / 2, y, rim_z}, s.beam_rgba));
-    beam.parts.push_back(Box({kTrayWall, in.y(), s.tray_rim_m}, {-(in.x() + kTrayWall) / 2, y, rim_z}, s.beam_rgba));
+    beam.parts.push_back(BoxPart({out.x(), out.y(), kTrayWall}, {0, y, floor_bottom + kTrayWall / 2}, s.beam_rgba));
+    beam.parts.push_back(BoxPart({out.x(), kTrayWall, s.tray_rim_m}, {0, y + (in.y() + kTrayWall) / 2, rim_z}, s.beam_rgba));
+    beam.parts.push_back(BoxPart({out.x(), kTrayWall, s.tray_rim_m}, {0, y - (in.y() + kTrayWall) / 2, rim_z}, s.beam_rgba));
+    beam.parts.push_back(BoxPart({kTrayWall, in.y(), s.tray_rim_m}, {(in.x() + kTrayWall) / 2, y, rim_z}, s.beam_rgba));
+    beam.parts.push_back(BoxPart({kTrayWall, in.y(), s.tray_rim_m}, {-(in.x() + kTrayWall) / 2, y, rim_z}, s.beam_rgba));
 
     RelationEntity pan;
     pan.name = side > 0 ? "left_pan" : "right_pan";
@@ -75,11 +68,11 @@ BalanceModel MakeBalance(const BalanceSpec& s) {
   const double base_t = 0.012;
   const double post_top = h - kYokeDrop - 0.01;
   const double upright_x = kBarWidth / 2 + kUprightGap + 0.004;
-  stand.parts.push_back(Box({0.12, 0.10, base_t}, {0, 0, base_t / 2}, s.stand_rgba));
-  stand.parts.push_back(Box({kPostWidth, kPostWidth, post_top - base_t}, {0, 0, (post_top + base_t) / 2}, s.stand_rgba));
-  stand.parts.push_back(Box({2 * upright_x + 0.008, kPostWidth, 0.01}, {0, 0, post_top + 0.005}, s.stand_rgba));
+  stand.parts.push_back(BoxPart({0.12, 0.10, base_t}, {0, 0, base_t / 2}, s.stand_rgba));
+  stand.parts.push_back(BoxPart({kPostWidth, kPostWidth, post_top - base_t}, {0, 0, (post_top + base_t) / 2}, s.stand_rgba));
+  stand.parts.push_back(BoxPart({2 * upright_x + 0.008, kPostWidth, 0.01}, {0, 0, post_top + 0.005}, s.stand_rgba));
   for (const double side : {1.0, -1.0})
-    stand.parts.push_back(Box({0.008, kPostWidth, h + 0.015 - post_top}, {side * upright_x, 0, (h + 0.015 + post_top) / 2}, s.stand_rgba));
+    stand.parts.push_back(BoxPart({0.008, kPostWidth, h + 0.015 - post_top}, {side * upright_x, 0, (h + 0.015 + post_top) / 2}, s.stand_rgba));
   return m;
 }
 

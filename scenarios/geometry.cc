@@ -66,4 +66,13 @@ double FootprintArea(const Aabb& a) {
   return std::max(0.0, a.max.x() - a.min.x()) * std::max(0.0, a.max.y() - a.min.y());
 }
 
+robots::Shape BoxPart(const Eigen::Vector3d& size, const Eigen::Vector3d& at, const Eigen::Vector4d& rgba) {
+  robots::Shape s;
+  s.geometry.type = robots::Geometry::Type::kBox;
+  s.geometry.box_size_m = size;
+  s.link_T_shape.translation() = at;
+  s.rgba = rgba;
+  return s;
+}
+
 }  // namespace tts::scenarios

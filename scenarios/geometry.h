@@ -20,6 +20,9 @@ struct Aabb {
 
 // Box of a primitive (box, sphere, cylinder or capsule along its z) at frame_T_shape.
 Aabb ShapeAabb(const robots::Geometry& geometry, const Eigen::Isometry3d& frame_T_shape);
+
+// A box part of a compound object: edge lengths `size`, centred at `at` in the object frame.
+robots::Shape BoxPart(const Eigen::Vector3d& size, const Eigen::Vector3d& at, const Eigen::Vector4d& rgba);
 // Box of a whole object (every part of a compound) at its current pose, in the frame
 // frame_T_world (identity: the world frame).
 Aabb ObjectAabb(const world::World& world, int object,

@@ -1,18 +1,8 @@
 #include "scenarios/open_box.h"
 
+#include "scenarios/geometry.h"
+
 namespace tts::scenarios {
-namespace {
-
-robots::Shape Box(const Eigen::Vector3d& size, const Eigen::Vector3d& at, const Eigen::Vector4d& rgba) {
-  robots::Shape s;
-  s.geometry.type = robots::Geometry::Type::kBox;
-  s.geometry.box_size_m = size;
-  s.link_T_shape.translation() = at;
-  s.rgba = rgba;
-  return s;
-}
-
-}  // namespace
 
 world::ObjectSpec MakeOpenBox(const ContainerSpec& c) {
   world::ObjectSpec box;
@@ -24,11 +14,11 @@ world::ObjectSpec MakeOpenBox(const ContainerSpec& c) {
   const double w = c.wall_m, h = c.height_m - c.wall_m;  // wall height above the floor
   const Eigen::Vector2d in = c.inner_size_m;
   const Eigen::Vector2d out = in + Eigen::Vector2d::Constant(2 * w);
-  box.parts.push_back(Box({out.x(), out.y(), w}, {0, 0, w / 2}, c.rgba));
-  box.parts.push_back(Box({out.x(), w, h}, {0, (in.y() + w) / 2, w + h / 2}, c.rgba));
-  box.parts.push_back(Box({out.x(), w, h}, {0, -(in.y() + w) / 2, w + h / 2}, c.rgba));
-  box.parts.push_back(Box({w, in.y(), h}, {(in.x() + w) / 2, 0, w + h / 2}, c.rgba));
-  box.parts.push_back(Box({w, in.y(), h}, {-(in.x() + w) / 2, 0, w + h / 2}, c.rgba));
+  box.parts.push_back(BoxPart({out.x(), out.y(), w}, {0, 0, w / 2}, c.rgba));
+  box.parts.push_back(BoxPart({out.x(), w, h}, {0, (in.y() + w) / 2, w + h / 2}, c.rgba));
+  box.parts.push_back(BoxPart({out.x(), w, h}, {0, -(in.y() + w) / 2, w + h / 2}, c.rgba));
+  box.parts.push_back(BoxPart({w, in.y(), h}, {(in.x() + w) / 2, 0, w + h / 2}, c.rgba));
+  box.parts.push_back(BoxPart({w, in.y(), h}, {-(in.x() + w) / 2, 0, w + h / 2}, c.rgba));
   return box;
 }
 

@@ -366,14 +366,7 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
   spec.time_limit_s = Positive(root["time_limit_s"], "a positive time limit (s)");
   if (root.Has("success_hold_s"))
     spec.success_hold_s = NonNegative(root["success_hold_s"], "a time >= 0 s");
-  if (root.Has("cameras")) {
-    const ConfigNode c = root["cameras"];
-    c.RequireOnlyKeys({"width", "height"});
-    spec.camera_width = c.Get("width", spec.camera_width);
-    spec.camera_height = c.Get("height", spec.camera_height);
-    if (spec.camera_width < 8 || spec.camera_width > 4096) c["width"].Fail("a width in [8, 4096] px");
-    if (spec.camera_height < 8 || spec.camera_height > 4096) c["height"].Fail("a height in [8, 4096] px");
-  }
+  if (root.Has("cameras")) world::ReadCameraSize(root["cameras"], &spec.camera_width, &spec.camera_height);
   if (root.Has("seeds")) {
     const ConfigNode s = root["seeds"];
     if (s.IsSequence()) {

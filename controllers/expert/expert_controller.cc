@@ -22,6 +22,12 @@ std::string Mm(double m) {
 
 }  // namespace
 
+double ExpertController::Bearing(const Eigen::Vector3d& world_point) const {
+  const Eigen::Vector3d p = world_T_base_.inverse() * world_point;
+  const Eigen::Vector3d x = world_T_base_.linear().col(0);
+  return std::atan2(p.y(), p.x()) + std::atan2(x.y(), x.x());  // world yaw of the base-to-point line
+}
+
 ExpertController::ExpertController(ExpertOptions options)
     : options_(options), executor_(ExecutorOptions{1.0 / options.control_rate_hz}) {}
 
@@ -101,17 +107,18 @@ void ExpertController::Fail(const std::string& why, StepReport* report) {
 void ExpertController::StartPick(const Observation& obs, StepReport* report) {
   if (t_s_ < retry_at_s_) return;
   const std::optional<MoveDecision> d = logic_->Next(*truth_, t_s_);
+  for (std::string& e : logic_->TakeEvents()) report->events.push_back(std::move(e));
   if (!d) return;  // nothing to do now: hold
   decision_ = *d;
   report->events.push_back("decide: " + d->why);
   const ObjectTruth object = truth_->Object(d->object);
-  const std::optional<Grasp> g = TopDownGrasp(object);
+  const std::optional<Grasp> g = TopDownGrasp(object, 0.075, Bearing(object.world_T_object.translation()));
   if (!g) return Fail("no top-down grasp fits " + d->object, report);
   grasp_ = *g;
   const double opening = std::min(kOpenWidth, grasp_.width_m + 0.02);
   if (obs.robot.gripper_width_m < opening - 0.005 || obs.robot.gripper_width_m > opening + 0.015)
     executor_.Push(Primitive::Gripper("open", opening, options_.grasp_force_n));
-  Eigen::Isometry3d hover = TopDownPose(grasp_.tcp_world, grasp_.yaw_rad);
+  Eigen::Isometry3d hover = grasp_.Pose();
   hover.translation().z() += options_.hover_m;
   std::string why;
   if (!Transit(obs, hover, {}, &why)) return Fail("no path over " + d->object + ": " + why, report);
@@ -127,13 +134,13 @@ void ExpertController::Advance(const Observation& obs, StepReport* report) {
     case Phase::kToPick: {
       // The object may have moved meanwhile (knocked, perturbed): then decide again.
       const ObjectTruth object = truth_->Object(decision_.object);
-      const std::optional<Grasp> g = TopDownGrasp(object);
+      const std::optional<Grasp> g = TopDownGrasp(object, 0.075, Bearing(object.world_T_object.translation()));
       if (!object.present || !g || (g->tcp_world - grasp_.tcp_world).norm() > 0.01) {
         phase_ = Phase::kIdle;
         report->events.push_back("replan: " + decision_.object + " moved");
         return;
       }
-      if (!Linear(obs, TopDownPose(grasp_.tcp_world, grasp_.yaw_rad), options_.descend_speed_mps))
+      if (!Linear(obs, grasp_.Pose(), options_.descend_speed_mps))
         return Fail("no straight descent to " + decision_.object, report);
       subgoal_ = Triplet{"gripper", "grasped", decision_.object};
       phase_ = Phase::kDescend;
@@ -186,7 +193,10 @@ void ExpertController::Advance(const Observation& obs, StepReport* report) {
         turn = *place->heading_rad - heading;
         turn = turn - sym * std::round(turn / sym);  // within ±sym/2
       }
-      // The new yaw and offset, trying the symmetric alternatives if one is out of reach.
+      // The hand is symmetric and so are the placements: of the turns equal modulo pi, the one
+      // ending nearest the destination's bearing (nearest the rest posture).
+      const double bearing = Bearing(place->point_world);
+      turn += M_PI * std::round((bearing - (yaw + turn)) / M_PI);
       const Eigen::Vector2d turned = Eigen::Rotation2Dd(turn) * offset;
       Eigen::Vector3d release;
       release << place->point_world.head<2>() - turned, place->point_world.z() + place->clearance_m + below;
@@ -204,6 +214,7 @@ void ExpertController::Advance(const Observation& obs, StepReport* report) {
       }
       grasp_.tcp_world = release_pose.translation();  // remembered for the lowering
       grasp_.yaw_rad = TopDownYaw(release_pose.linear());
+      grasp_.world_R_tcp = release_pose.linear();
       subgoal_ = place->over;
       placed_ = place->placed;
       release_opening_ = place->release_opening_m > 0 ? place->release_opening_m : obs.robot.gripper_width_m + 0.03;
@@ -211,7 +222,7 @@ void ExpertController::Advance(const Observation& obs, StepReport* report) {
       return;
     }
     case Phase::kToPlace:
-      if (!Linear(obs, TopDownPose(grasp_.tcp_world, grasp_.yaw_rad), options_.lower_speed_mps))
+      if (!Linear(obs, grasp_.Pose(), options_.lower_speed_mps))
         return Fail("no straight lowering", report);
       subgoal_ = placed_;
       phase_ = Phase::kLower;
@@ -239,22 +250,40 @@ void ExpertController::Advance(const Observation& obs, StepReport* report) {
 
 bool ExpertController::Transit(const Observation& obs, const Eigen::Isometry3d& world_T_tcp,
                                const std::vector<std::string>& ignore, std::string* why) {
-  const Vector7d start = obs.robot.q;
   const Eigen::Isometry3d base_T_world = world_T_base_.inverse();
   auto valid = [&](const Vector7d& q) { return truth_->ArmCollisionFree(q, ignore); };
+  // Up, over, down: the arm first rises straight to the higher of the two hover heights,
+  // transits at that height and comes straight down at the end. A diagonal joint-space path
+  // would be free only by the planner's clearance, and the arm does not follow the path
+  // exactly between control steps (each joint's servo runs on its own profile).
+  const Eigen::Isometry3d start_world = CommandedWorldTcp();
+  Eigen::Isometry3d goal_world = world_T_tcp;
+  std::vector<Eigen::Isometry3d> targets;
+  Vector7d q = obs.robot.q;
+  // The arm's commanded configuration: IK of the present target, from the measured joints.
+  if (std::optional<Vector7d> qc = arm_.Solve(executor_.arm_target(), q, seed_ + queries_++)) q = *qc;
+  const double high = std::max(start_world.translation().z(), goal_world.translation().z());
+  if (start_world.translation().z() < high - 0.02) {
+    Eigen::Isometry3d up = start_world;
+    up.translation().z() = high;
+    if (!LinearPath(base_T_world * start_world, base_T_world * up, q, options_.descend_speed_mps * 2, &targets, &q)) {
+      *why = "no straight rise";
+      return false;
+    }
+  }
+  const Vector7d start = q;
   // Leaving the start's neighbourhood is allowed even if it touches something (a released
   // object just below the fingers).
-  auto valid_from_start = [&](const Vector7d& q) {
-    return (q - start).cwiseAbs().maxCoeff() < 0.05 || valid(q);
-  };
-  Eigen::Isometry3d target = world_T_tcp;
+  auto valid_from_start = [&](const Vector7d& x) { return (x - start).cwiseAbs().maxCoeff() < 0.05 || valid(x); };
   std::optional<Vector7d> goal;
+  Eigen::Isometry3d over = goal_world;
+  over.translation().z() = std::max(high, goal_world.translation().z());
   for (int raise = 0; raise < 4 && !goal; ++raise) {
-    if (raise > 0) target.translation().z() += 0.04;
+    if (raise > 0) over.translation().z() += 0.04;
     for (const Vector7d& seed : {start, Vector7d(robots::PandaReadyPose())}) {
-      std::optional<Vector7d> q = arm_.Solve(base_T_world * target, seed, seed_ + queries_++);
-      if (q && valid(*q)) {
-        goal = q;
+      std::optional<Vector7d> qg = arm_.Solve(base_T_world * over, seed, seed_ + queries_++);
+      if (qg && valid(*qg)) {
+        goal = qg;
         break;
       }
     }
@@ -276,29 +305,37 @@ bool ExpertController::Transit(const Observation& obs, const Eigen::Isometry3d& 
   limits.max_tcp_accel_mps2 = 1.5;
   const std::vector<Vector7d> dense = Densify(path.waypoints, 0.02);
   std::vector<Eigen::Vector3d> tcp;
-  for (const Vector7d& q : dense) tcp.push_back(arm_.FK(q).translation());
-  std::vector<Eigen::Isometry3d> targets;
-  for (const Vector7d& q : TimeParameterize(dense, limits, 1.0 / options_.control_rate_hz, &tcp))
-    targets.push_back(arm_.FK(q));
+  for (const Vector7d& x : dense) tcp.push_back(arm_.FK(x).translation());
+  for (const Vector7d& x : TimeParameterize(dense, limits, 1.0 / options_.control_rate_hz, &tcp))
+    targets.push_back(arm_.FK(x));
+  q = *goal;
+  if (over.translation().z() > goal_world.translation().z() + 0.02 &&
+      !LinearPath(base_T_world * over, base_T_world * goal_world, q, options_.descend_speed_mps * 2, &targets, &q)) {
+    *why = "no straight descent to the hover pose";
+    return false;
+  }
   executor_.Push(Primitive::Move("transit", std::move(targets)));
   return true;
 }
 
 bool ExpertController::Linear(const Observation& obs, const Eigen::Isometry3d& world_T_tcp, double speed_mps) {
-  const Eigen::Isometry3d base_T_world = world_T_base_.inverse();
-  const Eigen::Isometry3d from = executor_.arm_target();
-  const Eigen::Isometry3d to = base_T_world * world_T_tcp;
+  Vector7d q = obs.robot.q;
+  if (std::optional<Vector7d> qc = arm_.Solve(executor_.arm_target(), q, seed_ + queries_++)) q = *qc;
+  std::vector<Eigen::Isometry3d> targets;
+  if (!LinearPath(executor_.arm_target(), world_T_base_.inverse() * world_T_tcp, q, speed_mps, &targets, &q))
+    return false;
+  executor_.Push(Primitive::Move("linear", std::move(targets)));
+  return true;
+}
+
+bool ExpertController::LinearPath(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, const Vector7d& q_from,
+                                  double speed_mps, std::vector<Eigen::Isometry3d>* targets, Vector7d* q_to) {
   const double distance = (to.translation() - from.translation()).norm();
   const double angle = Eigen::AngleAxisd(from.linear().transpose() * to.linear()).angle();
   const int n = std::max(2, static_cast<int>(std::ceil(std::max(distance / 0.005, angle / 0.02))));
   const Eigen::Quaterniond q0(from.linear()), q1(to.linear());
-  std::vector<Vector7d> path;
-  std::vector<Eigen::Vector3d> tcp;
-  Vector7d seed = obs.robot.q;
-  // The arm's commanded configuration: IK of the present target, from the measured joints.
-  if (std::optional<Vector7d> q = arm_.Solve(from, seed, seed_ + queries_++)) seed = *q;
-  path.push_back(seed);
-  tcp.push_back(from.translation());
+  std::vector<Vector7d> path{q_from};
+  std::vector<Eigen::Vector3d> tcp{from.translation()};
   for (int k = 1; k <= n; ++k) {
     const double s = static_cast<double>(k) / n;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -314,10 +351,9 @@ bool ExpertController::Linear(const Observation& obs, const Eigen::Isometry3d& w
   limits.max_acceleration = ArmModel::MaxAcceleration() * 0.3;
   limits.max_tcp_speed_mps = speed_mps;
   limits.max_tcp_accel_mps2 = 0.5;
-  std::vector<Eigen::Isometry3d> targets;
   for (const Vector7d& q : TimeParameterize(path, limits, 1.0 / options_.control_rate_hz, &tcp))
-    targets.push_back(arm_.FK(q));
-  executor_.Push(Primitive::Move("linear", std::move(targets)));
+    targets->push_back(arm_.FK(q));
+  *q_to = path.back();
   return true;
 }
 

@@ -62,6 +62,12 @@ class ExpertController final : public Controller {
   bool Transit(const Observation& obs, const Eigen::Isometry3d& world_T_tcp, const std::vector<std::string>& ignore,
                std::string* why);
   bool Linear(const Observation& obs, const Eigen::Isometry3d& world_T_tcp, double speed_mps);
+  // A straight TCP segment (base frame) from configuration q_from, timed at speed_mps: appends
+  // the per-step targets and gives the end configuration.
+  bool LinearPath(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, const Vector7d& q_from,
+                  double speed_mps, std::vector<Eigen::Isometry3d>* targets, Vector7d* q_to);
+  // World yaw of the line from the robot base to a point (where the wrist rests facing it).
+  double Bearing(const Eigen::Vector3d& world_point) const;
   Eigen::Isometry3d WorldTcp(const Observation& obs) const { return world_T_base_ * obs.robot.base_T_tcp; }
   Eigen::Isometry3d CommandedWorldTcp() const { return world_T_base_ * executor_.arm_target(); }
 

@@ -70,11 +70,23 @@ std::optional<Grasp> TopDownGrasp(const ObjectTruth& object, double max_width_m,
     if (a <= -M_PI / 2) a += M_PI;
     return a;
   };
-  yaw = half_turn(yaw);
-  if (f.length_m - f.width_m < 0.005 && std::abs(half_turn(yaw + M_PI / 2 - preferred_yaw_rad)) <
-                                             std::abs(half_turn(yaw - preferred_yaw_rad)))
-    yaw = half_turn(yaw + M_PI / 2);
+  double offset = half_turn(yaw - preferred_yaw_rad);
+  if (f.length_m - f.width_m < 0.005 && std::abs(half_turn(offset + M_PI / 2)) < std::abs(offset))
+    offset = half_turn(offset + M_PI / 2);
+  yaw = WrapAngle(preferred_yaw_rad + offset);
   g.yaw_rad = yaw;
+  g.world_R_tcp = TopDownPose(Eigen::Vector3d::Zero(), yaw).linear();
+  {
+    // The object's most vertical axis, signed upward; tilt the grasp with it (up to 0.5 rad).
+    const Eigen::Matrix3d R = object.world_T_object.linear();
+    int up = 0;
+    for (int k = 1; k < 3; ++k)
+      if (std::abs(R(2, k)) > std::abs(R(2, up))) up = k;
+    Eigen::Vector3d axis = R.col(up) * (R(2, up) < 0 ? -1.0 : 1.0);
+    const double tilt = std::acos(std::clamp(axis.z(), -1.0, 1.0));
+    if (object.geometry.type == robots::Geometry::Type::kBox && tilt > 0.03 && tilt < 0.5)
+      g.world_R_tcp = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix() * g.world_R_tcp;
+  }
   const Box3 box = WorldBox(object);
   g.tcp_world = object.world_T_object.translation();
   // Pads reach 11 mm below the TCP: keep them 3 mm off whatever the object stands on; grasp
@@ -82,6 +94,13 @@ std::optional<Grasp> TopDownGrasp(const ObjectTruth& object, double max_width_m,
   g.tcp_world.z() = std::max({box.centre().z(), box.max.z() - 0.035, box.min.z() + 0.014});
   g.tcp_world.z() = std::min(g.tcp_world.z(), box.max.z() - 0.005);
   return g;
+}
+
+Eigen::Isometry3d Grasp::Pose() const {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = world_R_tcp;
+  pose.translation() = tcp_world;
+  return pose;
 }
 
 const ObjectTruth* FindObject(const std::vector<ObjectTruth>& objects, const std::string& name) {

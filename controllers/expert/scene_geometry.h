@@ -26,13 +26,17 @@ struct Grasp {
   Eigen::Vector3d tcp_world = Eigen::Vector3d::Zero();
   double yaw_rad = 0.0;
   double width_m = 0.0;
+  // TopDownPose's rotation at yaw_rad, tilted with the object when it does not stand upright
+  // (a block in a tilted tray): the pads then meet its faces flat.
+  Eigen::Matrix3d world_R_tcp = Eigen::Matrix3d::Identity();
+  Eigen::Isometry3d Pose() const;
 };
 // Closes across the object's narrowest horizontal extent (a box's shorter side, a lying
-// cylinder's diameter), at its centre height but keeping the fingertips off the table; yaw
-// wrapped into (-pi/2, pi/2] (the hand is symmetric). nullopt if the object is wider than the
-// open gripper in every horizontal direction.
-// A footprint within 5 mm of square may be grasped either way: the yaw nearer
-// `preferred_yaw_rad` (modulo pi) is taken.
+// cylinder's diameter), at its centre height but keeping the fingertips off the table. The
+// hand is symmetric, so the yaw is taken within pi/2 of `preferred_yaw_rad` (the expert passes
+// the object's bearing from the base, which keeps the wrist near its rest posture); a
+// footprint within 5 mm of square may be grasped either way and the nearer yaw is taken.
+// nullopt if the object is wider than the open gripper in every horizontal direction.
 std::optional<Grasp> TopDownGrasp(const ObjectTruth& object, double max_width_m = 0.075,
                                   double preferred_yaw_rad = 0.0);
 

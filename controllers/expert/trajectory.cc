@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace tts::controllers::expert {
 
@@ -22,6 +24,13 @@ std::vector<Vector7d> TimeParameterize(const std::vector<Vector7d>& path, const 
                                        double dt_s, const std::vector<Eigen::Vector3d>* tcp) {
   std::vector<Vector7d> samples;
   if (path.size() < 2) return samples;
+  if (path.size() == 2) {
+    // One segment cannot start and end at rest at constant acceleration: split it.
+    const std::vector<Vector7d> split = {path[0], (path[0] + path[1]) / 2, path[1]};
+    std::vector<Eigen::Vector3d> split_tcp;
+    if (tcp) split_tcp = {(*tcp)[0], ((*tcp)[0] + (*tcp)[1]) / 2, (*tcp)[1]};
+    return TimeParameterize(split, limits, dt_s, tcp ? &split_tcp : nullptr);
+  }
   const std::size_t n = path.size() - 1;  // segments
   // Path parameter: joint-space length. Per segment: length, speed and acceleration caps.
   std::vector<double> len(n), vcap(n), acap(n);
@@ -68,9 +77,13 @@ std::vector<Vector7d> TimeParameterize(const std::vector<Vector7d>& path, const 
   std::vector<double> t(n + 1, 0.0);
   for (std::size_t k = 0; k < n; ++k) {
     const double vs = v[k] + v[k + 1];
-    t[k + 1] = t[k] + (len[k] < 1e-12 ? 0.0 : (vs > 1e-12 ? 2 * len[k] / vs : kInf));
+    // (Both ends at rest only on a zero-length neighbourhood: then as a bang-bang move.)
+    t[k + 1] = t[k] + (len[k] < 1e-12 ? 0.0 : (vs > 1e-12 ? 2 * len[k] / vs : 2 * std::sqrt(len[k] / acap[k])));
   }
   const double total = t[n];
+  if (!(total < 600.0))
+    throw std::runtime_error("TimeParameterize: a path of " + std::to_string(n) + " segments would take " +
+                             std::to_string(total) + " s (expected a finite, reasonable duration)");
   std::size_t seg = 0;
   for (int step = 1;; ++step) {
     const double ts = std::min(step * dt_s, total);

@@ -27,8 +27,9 @@
 //   links posed by forward kinematics at q with the fingers at their current opening, the
 //   table and every present object at its current pose. An object now held between the pads
 //   moves with the hand and is checked against the scene (not against the fingers). Contacts
-//   closer than kClearanceM count as collisions; hand and fingers are also checked against the
+//   closer than a clearance count as collisions; hand and fingers are also checked against the
 //   three links nearest the base. Other self-collisions are not checked.
+//   (kClearanceM / kHeldClearanceM below.)
 
 namespace tts::episode {
 namespace {
@@ -37,7 +38,10 @@ using controllers::ObjectTruth;
 using robots::ToBt;
 using robots::ToEigen;
 
-constexpr double kClearanceM = 0.003;
+// Contacts closer than this count as collisions: robot links, and (larger, since a held
+// object swings a little in the pads and the arm tracks its targets with a lag) held objects.
+constexpr double kClearanceM = 0.005;
+constexpr double kHeldClearanceM = 0.015;
 constexpr int kTableIndex = -1;
 
 // Box of a primitive at frame_T_shape, in the frame.
@@ -66,20 +70,45 @@ Eigen::Isometry3d JointMotion(const robots::Joint& j, double q) {
 }
 
 struct HitCallback final : btCollisionWorld::ContactResultCallback {
-  const std::unordered_set<int>* ignore = nullptr;
   bool hit = false;
-  HitCallback() { m_closestDistanceThreshold = kClearanceM; }
-  bool needsCollision(btBroadphaseProxy* proxy) const override {
-    if (hit) return false;
-    const auto* object = static_cast<const btCollisionObject*>(proxy->m_clientObject);
-    return !ignore || !ignore->count(object->getUserIndex());
+  double clearance = kClearanceM;
+  explicit HitCallback(double clearance_m = kClearanceM) : clearance(clearance_m) {
+    m_closestDistanceThreshold = clearance_m;
   }
   btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int,
                            const btCollisionObjectWrapper*, int, int) override {
-    if (cp.getDistance() < kClearanceM) hit = true;
+    if (cp.getDistance() < clearance) hit = true;
     return 0;
   }
 };
+
+struct Candidates final : btBroadphaseAabbCallback {
+  std::vector<btCollisionObject*> objects;
+  bool process(const btBroadphaseProxy* proxy) override {
+    objects.push_back(static_cast<btCollisionObject*>(proxy->m_clientObject));
+    return true;
+  }
+};
+
+// Whether `object` (posed, not necessarily in `world`) comes closer than `clearance_m` to an
+// object of `world` whose user index is not in `skip`. (btCollisionWorld::contactTest queries
+// the broadphase with the object's tight box, so it misses boxes a few mm apart; pair tests
+// on an enlarged query box do not.)
+bool Touches(btCollisionWorld* world, btCollisionObject* object, double clearance_m,
+             const std::unordered_set<int>& skip) {
+  btVector3 lo, hi;
+  object->getCollisionShape()->getAabb(object->getWorldTransform(), lo, hi);
+  const btVector3 grow(clearance_m, clearance_m, clearance_m);
+  Candidates candidates;
+  world->getBroadphase()->aabbTest(lo - grow, hi + grow, candidates);
+  for (btCollisionObject* other : candidates.objects) {
+    if (other == object || skip.count(other->getUserIndex())) continue;
+    HitCallback hit(clearance_m);
+    world->contactPairTest(object, other, hit);
+    if (hit.hit) return true;
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -187,9 +216,9 @@ SimGroundTruth::SimGroundTruth(const world::World* world, const scenarios::Task*
     object->setUserIndex(-100 - static_cast<int>(l));
     m.links[l] = std::move(object);
   }
-  for (const std::string& name : {"panda_hand", "panda_leftfinger", "panda_rightfinger"})
+  for (const char* name : {"panda_hand", "panda_leftfinger", "panda_rightfinger"})
     m.hand_side.push_back(d.LinkIndex(name));
-  for (const std::string& name : {"panda_link0", "panda_link1", "panda_link2"})
+  for (const char* name : {"panda_link0", "panda_link1", "panda_link2"})
     m.base_side.push_back(d.LinkIndex(name));
 
   const world::WorldConfig& c = world_->config();
@@ -283,23 +312,20 @@ bool SimGroundTruth::ArmCollisionFree(const Eigen::Matrix<double, 7, 1>& q,
     if (!ignored.count(i)) movers.push_back({i, pose[m.hand_link] * hand_now.inverse() * world_->ObjectPose(i)});
   }
 
-  HitCallback hit;
-  hit.ignore = &skip;
-  for (size_t l = 1; l < m.links.size() && !hit.hit; ++l) {  // link 0 stands on the table
+  for (size_t l = 1; l < m.links.size(); ++l) {  // link 0 stands on the table
     if (!m.links[l]) continue;
     m.links[l]->setWorldTransform(ToBt(pose[l]));
-    m.collision.contactTest(m.links[l].get(), hit);
+    if (Touches(&m.collision, m.links[l].get(), kClearanceM, skip)) return false;
   }
   for (const auto& [i, world_T_object] : movers) {
-    if (hit.hit) break;
     btCollisionObject* object = m.objects[i].get();
     const btTransform saved = object->getWorldTransform();
     object->setWorldTransform(ToBt(world_T_object));
-    // Not in the broadphase as an obstacle while it moves: skip.insert(i) above.
-    m.collision.contactTest(object, hit);
+    // Not an obstacle to itself or the hand: skip holds it.
+    const bool touches = Touches(&m.collision, object, kHeldClearanceM, skip);
     object->setWorldTransform(saved);
+    if (touches) return false;
   }
-  if (hit.hit) return false;
 
   // Hand against the base links.
   if (m.links[0]) m.links[0]->setWorldTransform(ToBt(pose[0]));

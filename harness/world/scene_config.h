@@ -9,6 +9,10 @@
 #include "harness/world/world.h"
 #include "robots/robot_backend.h"
 
+namespace tts::config {
+class ConfigNode;
+}
+
 namespace tts::world {
 
 struct SceneConfig {
@@ -22,5 +26,9 @@ struct SceneConfig {
 
 // Throws config::ConfigError naming the file, the key and what was expected.
 SceneConfig LoadSceneConfig(const std::string& path);
+
+// Reads a `cameras: {width, height}` map (each in [8, 4096] px) into width and height,
+// keeping the values given for absent keys.
+void ReadCameraSize(const config::ConfigNode& cameras, int* width, int* height);
 
 }  // namespace tts::world

@@ -13,6 +13,9 @@ instruction: "put {placements}"
 
 regions:
   - {name: objects_area, centre: [0.40, 0.0], size: [0.20, 0.50]}
+  # Where a snatched target is put back: wider than objects_area, since the hand, low over
+  # the table at that moment, keeps part of it busy.
+  - {name: snatch_area, centre: [0.42, 0.0], size: [0.30, 0.64]}
 
 containers:                      # open boxes: floor + 4 walls, static
   - {name: blue_box, label: blue box, inner_size: [0.16, 0.16], height: 0.06, wall: 0.01,
@@ -48,4 +51,4 @@ objects:                         # capsules lie (rpy turns their axis from z to 
 perturbations:
   - name: snatch
     trigger: {type: target_grasped}
-    effect: {type: take_from_gripper}    # back into the target's own region (objects_area)
+    effect: {type: take_from_gripper, region: snatch_area}

@@ -135,10 +135,10 @@ TEST(Perturbation, DppTakesTheGraspedTargetOutOfTheGripper) {
     EXPECT_EQ(e.trigger, "target_grasped (" + target + ")");
     EXPECT_EQ(e.moved, std::vector<std::string>{target});
     EXPECT_NE(e.description.find("took " + target + " out of the gripper"), std::string::npos) << e.description;
-    // Back on the table in its region, out of the hand, and the episode goes on.
+    // Back on the table in the perturbation's region, out of the hand, and the episode goes on.
     EXPECT_EQ(CurrentRelation(ew.world, task.relation_scene(), kGripper, target), "not_grasped");
     EXPECT_NEAR(ObjectAabb(ew.world, o).min.z(), 0.0, 0.002);
-    const RegionSpec* region = spec.Region("objects_area");
+    const RegionSpec* region = spec.Region("snatch_area");
     const Eigen::Vector3d at = ew.world.ObjectPose(o).translation();
     EXPECT_LE(std::abs(at.x() - region->centre_m.x()), region->size_m.x() / 2);
     EXPECT_LE(std::abs(at.y() - region->centre_m.y()), region->size_m.y() / 2);

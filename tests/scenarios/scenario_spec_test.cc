@@ -135,7 +135,7 @@ TEST(ScenarioSpec, AnUnknownPerturbationTriggerOrEffectIsRefused) {
                  "one of add_frogs, remove_frogs, take_from_gripper");
   EXPECT_REFUSED(Edited("dsb_perturbed", "type: weight_placed, k: 2", "type: weight_placed, k: 4"),
                  "perturbations[1].trigger.k", "at most the number of weights");
-  EXPECT_REFUSED(Edited("dpp_perturbed", "type: take_from_gripper", "type: add_frogs, count: 1"),
+  EXPECT_REFUSED(Edited("dpp_perturbed", "type: take_from_gripper, region: snatch_area", "type: add_frogs, count: 1"),
                  "perturbations[0].effect.type", "add_frogs / remove_frogs are dsb's");
   EXPECT_REFUSED(Edited("dpp_perturbed", "type: target_grasped", "type: time"), "perturbations[0].trigger.time_s", "missing");
 }

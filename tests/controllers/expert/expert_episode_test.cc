@@ -1,0 +1,86 @@
+// The expert end to end in the simulator: one seed each of ss_seen and dpp_perturbed (which
+// includes dpp_seen's task plus the snatch perturbation) and dsb_perturbed must succeed, and
+// the same seed must give the same trace.
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "controllers/expert/expert_controller.h"
+#include "harness/config/data_path.h"
+#include "harness/episode/episode_runner.h"
+#include "scenarios/scenario_spec.h"
+
+namespace tts::controllers::expert {
+namespace {
+
+scenarios::ScenarioSpec Load(const std::string& setting) {
+  return scenarios::LoadScenario(config::ResolveDataPath("scenarios/settings/" + setting + ".yaml"));
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+metrics::ResultRecord RunExpert(const std::string& setting, int episode, const std::string& trace = "") {
+  const scenarios::ScenarioSpec spec = Load(setting);
+  ExpertController expert;
+  episode::RunOptions options;
+  options.trace_path = trace;
+  options.episode_index = episode;
+  return episode::RunEpisode(spec, spec.EpisodeSeed(episode), &expert, options);
+}
+
+TEST(ExpertEpisodeTest, DeclaresItselfPrivileged) {
+  EXPECT_TRUE(ExpertController().specs().privileged);
+  EXPECT_EQ(ExpertController().specs().name, "expert");
+}
+
+TEST(ExpertEpisodeTest, StacksTheBlocks) {
+  const metrics::ResultRecord r = RunExpert("ss_seen", 0);
+  EXPECT_TRUE(r.success) << r.failure_reason;
+  EXPECT_TRUE(r.privileged);
+}
+
+TEST(ExpertEpisodeTest, PutsObjectsIntoBoxes) {
+  const metrics::ResultRecord r = RunExpert("dpp_seen", 0);
+  EXPECT_TRUE(r.success) << r.failure_reason;
+}
+
+TEST(ExpertEpisodeTest, RegraspsAfterTheTargetIsTakenOutOfTheGripper) {
+  const std::string trace = (std::filesystem::temp_directory_path() / "expert_dpp_perturbed.jsonl").string();
+  const metrics::ResultRecord r = RunExpert("dpp_perturbed", 0, trace);
+  EXPECT_TRUE(r.success) << r.failure_reason;
+  const std::string text = Slurp(trace);
+  EXPECT_NE(text.find("took"), std::string::npos) << "the perturbation did not fire";
+  EXPECT_NE(text.find("replan"), std::string::npos) << "the expert did not notice";
+  std::filesystem::remove(trace);
+}
+
+TEST(ExpertEpisodeTest, BalancesTheScaleAndReplansAfterFrogsChange) {
+  const std::string trace = (std::filesystem::temp_directory_path() / "expert_dsb_perturbed.jsonl").string();
+  const metrics::ResultRecord r = RunExpert("dsb_perturbed", 5, trace);  // frogs removed, then added
+  EXPECT_TRUE(r.success) << r.failure_reason;
+  const std::string text = Slurp(trace);
+  EXPECT_NE(text.find("take "), std::string::npos) << "expected a weight to come back out";
+  std::filesystem::remove(trace);
+}
+
+TEST(ExpertEpisodeTest, SameSeedSameTrace) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string a = (dir / "expert_same_a.jsonl").string(), b = (dir / "expert_same_b.jsonl").string();
+  RunExpert("ss_seen", 1, a);
+  RunExpert("ss_seen", 1, b);
+  // Traces carry wall-clock fields nowhere but the outcome line's neighbours; compare events.
+  EXPECT_EQ(Slurp(a), Slurp(b));
+  std::filesystem::remove(a);
+  std::filesystem::remove(b);
+}
+
+}  // namespace
+}  // namespace tts::controllers::expert
