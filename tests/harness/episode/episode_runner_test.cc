@@ -49,6 +49,35 @@ class SlowThinker final : public controllers::Controller {
   }
 };
 
+// Throws on its third step.
+class Crasher final : public controllers::Controller {
+ public:
+  controllers::ControllerSpecs specs() const override {
+    controllers::ControllerSpecs s;
+    s.name = "crasher";
+    return s;
+  }
+  void Reset(const controllers::EpisodeInfo&, const controllers::GroundTruth*) override { steps_ = 0; }
+  controllers::Action Step(const controllers::Observation& o, controllers::StepReport*) override {
+    if (++steps_ == 3) throw std::runtime_error("policy exploded");
+    controllers::Action a;
+    a.base_T_tcp_target = o.robot.base_T_tcp;
+    return a;
+  }
+
+ private:
+  int steps_ = 0;
+};
+
+TEST(EpisodeRunner, AControllerThatThrowsEndsTheEpisodeAsAnErrorNotACrash) {
+  Crasher crasher;
+  const metrics::ResultRecord r = RunEpisode(ShortScenario("ss_seen", 5.0), 0, &crasher, {});
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.outcome, "error");
+  EXPECT_NE(r.error.find("policy exploded"), std::string::npos) << r.error;
+  EXPECT_NO_THROW(metrics::ValidateResult(r));
+}
+
 TEST(EpisodeRunner, SameSeedSameTraceDifferentSeedDifferentTrace) {
   const scenarios::ScenarioSpec spec = ShortScenario("ss_seen", 2.0);
   const std::string dir = ::testing::TempDir();
