@@ -1,21 +1,16 @@
 // Grasping by physics: friction between the pads and the object holds it; nothing attaches.
 
-#include <cstdlib>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "harness/config/data_path.h"
 #include "harness/demo/pick_demo.h"
 #include "harness/world/world.h"
 #include "robots/bullet/bullet_robot.h"
 
 namespace tts {
 namespace {
-
-std::string DataPath(const std::string& relative) {
-  const char* dir = std::getenv("TTS_DATA_DIR");
-  return std::string(dir ? dir : TTS_SOURCE_DATA_DIR) + "/" + relative;
-}
 
 struct Rig {
   world::World world;
@@ -28,8 +23,8 @@ struct Rig {
 
 world::WorldConfig Config() {
   world::WorldConfig c;
-  c.physics = world::LoadPhysicsConfig(DataPath("harness/config/physics.yaml"));
-  c.robot_urdf = DataPath("robots/franka_panda/panda.urdf");
+  c.physics = world::LoadPhysicsConfig(config::ResolveDataPath("harness/config/physics.yaml"));
+  c.robot_urdf = config::ResolveDataPath("robots/franka_panda/panda.urdf");
   return c;
 }
 
