@@ -9,11 +9,24 @@
 namespace tts::controllers {
 namespace {
 
+// For controllers without settings: a config file given anyway is refused rather than
+// silently ignored.
+void RequireNoConfig(const std::string& name, const std::string& config_path) {
+  if (!config_path.empty())
+    throw std::invalid_argument("controller '" + name + "' has no settings; leave out its config file ('" +
+                                config_path + "')");
+}
+
 const std::map<std::string, ControllerFactory>& Factories() {
   static const std::map<std::string, ControllerFactory> factories = {
-      {"idle", [](const std::string&) { return std::make_unique<IdleController>(); }},
-      // The expert has no config keys yet: a config file is accepted and ignored.
-      {"expert", [](const std::string&) { return std::make_unique<expert::ExpertController>(); }},
+      {"idle", [](const std::string& config) {
+         RequireNoConfig("idle", config);
+         return std::make_unique<IdleController>();
+       }},
+      {"expert", [](const std::string& config) {
+         RequireNoConfig("expert", config);
+         return std::make_unique<expert::ExpertController>();
+       }},
   };
   return factories;
 }

@@ -54,7 +54,7 @@ std::unique_ptr<controllers::Controller> Controller(const std::string& name, con
   try {
     return controllers::MakeController(name, config);
   } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--controller: ") + e.what());
+    throw UsageError(e.what());
   }
 }
 

@@ -80,7 +80,12 @@ TEST(TtsCli, BadInputIsOneLineAndExitCode2) {
   for (const std::string& args : {std::string("robot fk --joints 1,2,x,4,5,6,7"), std::string("robot fk --joints 1,2"),
                                   std::string("robot fk --joints 0,0,0,0,0,0,0 --bogus"),
                                   std::string("robot ik --pose 0.5,0,0.3,2,0,0,0"),
-                                  std::string("render --scene /nonexistent.yaml --out /tmp/x"), std::string("nosuchcommand")}) {
+                                  std::string("render --scene /nonexistent.yaml --out /tmp/x"), std::string("nosuchcommand"),
+                                  std::string("run --scenario nosuch --controller idle"),
+                                  std::string("run --scenario ss_seen --controller nosuch"),
+                                  std::string("eval --scenario ss_seen --controller idle --config /etc/hostname --out /tmp/x"),
+                                  std::string("eval --scenario ss_seen --controller idle --episodes 0 --out /tmp/x"),
+                                  std::string("report /nonexistent_dir")}) {
     const CliRun r = Tts(args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
@@ -88,7 +93,7 @@ TEST(TtsCli, BadInputIsOneLineAndExitCode2) {
 }
 
 TEST(TtsCli, EverySubcommandHasHelp) {
-  for (const std::string& sub : {"render", "robot", "robot fk", "robot ik", "demo"}) {
+  for (const std::string& sub : {"render", "robot", "robot fk", "robot ik", "demo", "eval", "report", "run"}) {
     const CliRun r = Tts(sub + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub << ": " << r.out;
