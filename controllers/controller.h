@@ -50,8 +50,9 @@ struct ControllerSpecs {
   std::string name;
   bool privileged = false;         // reads GroundTruth; results are marked
   bool needs_segmentation = false; // camera frames carry instance masks (perception stand-in)
-  int camera_width = 128;          // both views, px
-  int camera_height = 128;
+  // Both views, px; 0 takes the scenario's `cameras` size (a learned model asks for its own).
+  int camera_width = 0;
+  int camera_height = 0;
   double control_rate_hz = 15.0;
   int check_every_steps = 5;       // cadence of the controller's own relation checks
 };

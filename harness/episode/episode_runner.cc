@@ -64,6 +64,9 @@ class Episode {
   void ProgressCheck();
   void Finish(const std::string& outcome, const std::string& reason, const std::string& error = "");
   double t() const { return rig_->world().time_s(); }
+  // The scenario's camera size, unless the controller asks for its own.
+  int CameraWidth() const { return specs_.camera_width > 0 ? specs_.camera_width : spec_.camera_width; }
+  int CameraHeight() const { return specs_.camera_height > 0 ? specs_.camera_height : spec_.camera_height; }
   int64_t Steps(double seconds) const {
     return std::max<int64_t>(1, std::llround(seconds / rig_->world().config().physics.time_step_s));
   }
@@ -92,7 +95,7 @@ class Episode {
 };
 
 void Episode::Setup() {
-  rig_ = std::make_unique<rig::SimRig>(task_.scene(), specs_.camera_width, specs_.camera_height);
+  rig_ = std::make_unique<rig::SimRig>(task_.scene(), CameraWidth(), CameraHeight());
   task_.Build(&rig_->world());
   rig_->cameras().SetSegmentation(specs_.needs_segmentation);
   applier_ = std::make_unique<ActionApplier>(&rig_->backend());
@@ -233,7 +236,7 @@ metrics::ResultRecord Episode::Run() {
   ordered_json config;
   config["scenario"] = {{"name", spec_.name}, {"file", spec_.source}, {"yaml", FileText(spec_.source)}};
   config["controller"] = {{"name", specs_.name}, {"config_file", options_.controller_config_path},
-                          {"camera", {specs_.camera_width, specs_.camera_height}},
+                          {"camera", {CameraWidth(), CameraHeight()}},
                           {"control_rate_hz", specs_.control_rate_hz}};
   record_.resolved_config = config;
   record_.config_hash = Hash(config.dump());
