@@ -28,3 +28,6 @@ endif()
 
 # OpenCV: videos (videoio, with Debian's FFmpeg backend) and drawing (imgproc).
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)
+
+# HDF5 through its C API (datasets in harness/dataset/; ids stay inside that library's .cc files).
+find_package(HDF5 REQUIRED COMPONENTS C)

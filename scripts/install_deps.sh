@@ -7,7 +7,7 @@ PACKAGES=(
   build-essential cmake pkg-config
   libeigen3-dev libbullet-dev liburdfdom-dev liburdfdom-tools libtinyxml-dev libconsole-bridge-dev
   libosmesa6-dev libpng-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  libopencv-dev libompl-dev
+  libopencv-dev libompl-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

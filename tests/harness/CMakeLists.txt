@@ -1,6 +1,7 @@
 add_subdirectory(render)
 add_subdirectory(world)
 add_subdirectory(sensors)
+add_subdirectory(dataset)
 add_subdirectory(episode)
 add_subdirectory(eval)
 add_subdirectory(cli)

@@ -1,0 +1,409 @@
+#include "harness/dataset/dataset_writer.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+#include "harness/dataset/h5_util.h"
+
+namespace tts::dataset {
+
+using h5::Check;
+using h5::CheckStatus;
+using h5::Handle;
+using h5::Loc;
+
+namespace {
+
+constexpr int kImageGzipLevel = 4;
+constexpr hsize_t kLowDimChunkRows = 256;
+
+// One extendible dataset of shape (T, frame_dims...) growing by one frame per Append.
+class Column {
+ public:
+  Column() = default;
+  Column(hid_t parent, const std::string& name, hid_t file_type, hid_t mem_type,
+         std::vector<hsize_t> frame_dims, bool image, const Loc& loc)
+      : mem_type_(mem_type), frame_dims_(std::move(frame_dims)) {
+    loc_ = {loc.file, loc.path + "/" + name};
+    std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{image ? 1 : kLowDimChunkRows};
+    for (hsize_t d : frame_dims_) {
+      dims.push_back(d);
+      maxdims.push_back(d);
+      chunk.push_back(d);
+    }
+    const int rank = static_cast<int>(dims.size());
+    Handle space = Check(H5Screate_simple(rank, dims.data(), maxdims.data()), H5Sclose, loc_,
+                         "cannot create dataspace");
+    Handle dcpl = Check(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, loc_, "cannot create dcpl");
+    CheckStatus(H5Pset_chunk(dcpl.get(), rank, chunk.data()), loc_, "cannot set chunking");
+    if (image) {
+      CheckStatus(H5Pset_shuffle(dcpl.get()), loc_, "cannot set shuffle");
+      CheckStatus(H5Pset_deflate(dcpl.get(), kImageGzipLevel), loc_, "cannot set gzip");
+    }
+    ds_ = Check(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(),
+                           H5P_DEFAULT),
+                H5Dclose, loc_, "cannot create dataset");
+  }
+
+  hid_t id() const { return ds_.get(); }
+
+  void Append(const void* data) {
+    std::vector<hsize_t> dims{rows_ + 1}, start{rows_}, count{1};
+    for (hsize_t d : frame_dims_) {
+      dims.push_back(d);
+      start.push_back(0);
+      count.push_back(d);
+    }
+    CheckStatus(H5Dset_extent(ds_.get(), dims.data()), loc_, "cannot extend dataset");
+    Handle fspace = Check(H5Dget_space(ds_.get()), H5Sclose, loc_, "cannot get dataspace");
+    CheckStatus(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr,
+                                    count.data(), nullptr),
+                loc_, "cannot select frame");
+    Handle mspace = Check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr),
+                          H5Sclose, loc_, "cannot create memory space");
+    CheckStatus(H5Dwrite(ds_.get(), mem_type_, mspace.get(), fspace.get(), H5P_DEFAULT, data), loc_,
+                "cannot write frame");
+    ++rows_;
+  }
+
+ private:
+  Handle ds_;
+  hid_t mem_type_ = H5I_INVALID_HID;
+  std::vector<hsize_t> frame_dims_;
+  Loc loc_;
+  hsize_t rows_ = 0;
+};
+
+// Parses "demo_K" or "demo_K.partial"; -1 otherwise.
+int DemoIndex(const std::string& name, bool* partial) {
+  if (name.rfind("demo_", 0) != 0) return -1;
+  std::string rest = name.substr(5);
+  *partial = false;
+  const std::string suffix = ".partial";
+  if (rest.size() > suffix.size() && rest.compare(rest.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    *partial = true;
+    rest.resize(rest.size() - suffix.size());
+  }
+  if (rest.empty() || !std::all_of(rest.begin(), rest.end(), ::isdigit)) return -1;
+  return std::stoi(rest);
+}
+
+herr_t CollectName(hid_t, const char* name, const H5L_info_t*, void* data) {
+  static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+  return 0;
+}
+
+template <typename T>
+void CheckImage(const T& img, const DemoSpec& spec, const char* what) {
+  if (img.width != spec.width || img.height != spec.height) {
+    throw std::invalid_argument(std::string("DatasetWriter::AppendFrame: ") + what + ": expected " +
+                                std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                                ", got " + std::to_string(img.width) + "x" +
+                                std::to_string(img.height));
+  }
+}
+
+}  // namespace
+
+struct DatasetWriter::Impl {
+  std::string path;
+  std::string env_args;
+  Handle file;
+  Handle data;
+  int next_index = 0;
+  int num_demos = 0;
+  int64_t total_samples = 0;
+
+  struct OpenDemo {
+    int index = 0;
+    std::string partial_name;
+    DemoSpec spec;
+    Handle group;
+    Handle obs;
+    Handle states;
+    int frames = 0;
+    Column tp_rgb, eih_rgb, tp_depth, eih_depth, tp_seg, eih_seg;
+    Column joint_pos, joint_vel, tcp_pose, gripper_width, actions, object_poses, relations;
+  };
+  std::unique_ptr<OpenDemo> demo;
+
+  Loc DataLoc() const { return {path, "/data"}; }
+
+  void WriteDataAttrs() {
+    const Loc loc = DataLoc();
+    h5::WriteStringAttr(data.get(), "env_args", env_args, loc);
+    h5::WriteInt64Attr(data.get(), "format_version", kFormatVersion, loc);
+    h5::WriteInt64Attr(data.get(), "num_demos", num_demos, loc);
+    h5::WriteInt64Attr(data.get(), "total", total_samples, loc);
+  }
+
+  void DeleteOpenDemo() {
+    if (!demo) return;
+    const std::string name = demo->partial_name;
+    demo.reset();  // close every id in the group first
+    if (h5::LinkExists(data.get(), name)) {
+      CheckStatus(H5Ldelete(data.get(), name.c_str(), H5P_DEFAULT), {path, "/data/" + name},
+                  "cannot delete partial demo");
+    }
+  }
+};
+
+DatasetWriter::DatasetWriter(const std::string& path, const std::string& env_args_json, Mode mode)
+    : impl_(std::make_unique<Impl>()) {
+  h5::SilenceHdf5Errors();
+  impl_->path = path;
+  impl_->env_args = env_args_json;
+  const Loc root{path, "/"};
+  const bool append = mode == Mode::kAppend && std::filesystem::exists(path);
+  if (append) {
+    if (H5Fis_hdf5(path.c_str()) <= 0) h5::Fail(path, "/", "not an HDF5 file");
+    impl_->file = Check(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, root,
+                        "cannot open for appending");
+  } else {
+    impl_->file = Check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+                        root, "cannot create file");
+  }
+  const hid_t f = impl_->file.get();
+  if (h5::LinkExists(f, "data")) {
+    impl_->data = h5::OpenGroup(f, "data", {path, ""});
+  } else {
+    impl_->data = Check(H5Gcreate2(f, "data", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                        impl_->DataLoc(), "cannot create group");
+  }
+  // Find existing demos; drop partial ones left by a killed run.
+  std::vector<std::string> names;
+  CheckStatus(H5Literate(impl_->data.get(), H5_INDEX_NAME, H5_ITER_NATIVE, nullptr, CollectName,
+                         &names),
+              impl_->DataLoc(), "cannot list demos");
+  for (const auto& n : names) {
+    bool partial = false;
+    const int k = DemoIndex(n, &partial);
+    if (k < 0) continue;
+    if (partial) {
+      CheckStatus(H5Ldelete(impl_->data.get(), n.c_str(), H5P_DEFAULT), {path, "/data/" + n},
+                  "cannot delete partial demo");
+      continue;
+    }
+    impl_->next_index = std::max(impl_->next_index, k + 1);
+    ++impl_->num_demos;
+    Handle g = h5::OpenGroup(impl_->data.get(), n, impl_->DataLoc());
+    impl_->total_samples += h5::ReadInt64Attr(g.get(), "num_samples", {path, "/data/" + n});
+  }
+  impl_->WriteDataAttrs();
+  H5Fflush(f, H5F_SCOPE_GLOBAL);
+}
+
+DatasetWriter::~DatasetWriter() {
+  try {
+    Close();
+  } catch (...) {
+    // A destructor must not throw; the demo in progress is lost either way.
+  }
+}
+
+int DatasetWriter::BeginDemo(const DemoSpec& spec) {
+  if (!impl_->file.valid()) throw std::logic_error("DatasetWriter::BeginDemo: writer is closed");
+  if (impl_->demo) throw std::logic_error("DatasetWriter::BeginDemo: a demo is already open");
+  if (spec.width <= 0 || spec.height <= 0)
+    throw std::invalid_argument("DatasetWriter::BeginDemo: image size must be positive");
+  if (spec.object_names.empty() || spec.relation_pairs.empty() || spec.relation_vocabulary.empty())
+    throw std::invalid_argument(
+        "DatasetWriter::BeginDemo: object_names, relation_pairs and relation_vocabulary must not "
+        "be empty");
+
+  auto d = std::make_unique<Impl::OpenDemo>();
+  d->index = impl_->next_index;
+  d->partial_name = "demo_" + std::to_string(d->index) + ".partial";
+  d->spec = spec;
+  const Loc loc{impl_->path, "/data/" + d->partial_name};
+  d->group = Check(H5Gcreate2(impl_->data.get(), d->partial_name.c_str(), H5P_DEFAULT, H5P_DEFAULT,
+                              H5P_DEFAULT),
+                   H5Gclose, loc, "cannot create group");
+  const hid_t g = d->group.get();
+  h5::WriteStringAttr(g, "scenario", spec.scenario, loc);
+  h5::WriteUint64Attr(g, "seed", spec.seed, loc);
+  h5::WriteStringAttr(g, "embodiment", ToString(spec.embodiment), loc);
+  h5::WriteBoolAttr(g, "annotated", spec.annotated, loc);
+  h5::WriteInt64Attr(g, "num_samples", 0, loc);
+
+  const Loc obs_loc{loc.file, loc.path + "/obs"};
+  d->obs = Check(H5Gcreate2(g, "obs", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, obs_loc,
+                 "cannot create group");
+  const Loc states_loc{loc.file, loc.path + "/states"};
+  d->states = Check(H5Gcreate2(g, "states", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                    states_loc, "cannot create group");
+  const hsize_t H = spec.height, W = spec.width;
+  const hid_t o = d->obs.get();
+  d->tp_rgb = Column(o, "third_person_rgb", H5T_STD_U8LE, H5T_NATIVE_UINT8, {H, W, 3}, true, obs_loc);
+  d->eih_rgb = Column(o, "eye_in_hand_rgb", H5T_STD_U8LE, H5T_NATIVE_UINT8, {H, W, 3}, true, obs_loc);
+  d->tp_depth = Column(o, "third_person_depth", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {H, W}, true, obs_loc);
+  d->eih_depth = Column(o, "eye_in_hand_depth", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {H, W}, true, obs_loc);
+  d->tp_seg = Column(o, "third_person_seg", H5T_STD_U16LE, H5T_NATIVE_UINT16, {H, W}, true, obs_loc);
+  d->eih_seg = Column(o, "eye_in_hand_seg", H5T_STD_U16LE, H5T_NATIVE_UINT16, {H, W}, true, obs_loc);
+  d->joint_pos = Column(o, "joint_pos", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {7}, false, obs_loc);
+  d->joint_vel = Column(o, "joint_vel", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {7}, false, obs_loc);
+  d->tcp_pose = Column(o, "tcp_pose", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {7}, false, obs_loc);
+  d->gripper_width = Column(o, "gripper_width", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {}, false, obs_loc);
+  if (spec.embodiment == Embodiment::kRobot) {
+    d->actions = Column(g, "actions", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {8}, false, loc);
+  }
+  d->object_poses = Column(d->states.get(), "object_poses", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                           {spec.object_names.size(), 7}, false, states_loc);
+  h5::WriteStringArrayAttr(d->object_poses.id(), "object_names", spec.object_names,
+                           {spec.object_names.size()}, {loc.file, states_loc.path + "/object_poses"});
+  d->relations = Column(g, "relations", H5T_STD_I32LE, H5T_NATIVE_INT32,
+                        {spec.relation_pairs.size()}, false, loc);
+  std::vector<std::string> pairs;
+  for (const auto& p : spec.relation_pairs) {
+    pairs.push_back(p.subject);
+    pairs.push_back(p.object);
+  }
+  const Loc rel_loc{loc.file, loc.path + "/relations"};
+  h5::WriteStringArrayAttr(d->relations.id(), "pairs", pairs, {spec.relation_pairs.size(), 2}, rel_loc);
+  h5::WriteStringArrayAttr(d->relations.id(), "vocabulary", spec.relation_vocabulary,
+                           {spec.relation_vocabulary.size()}, rel_loc);
+  impl_->demo = std::move(d);
+  return impl_->demo->index;
+}
+
+void DatasetWriter::AppendFrame(const Sample& s) {
+  if (!impl_->demo) throw std::logic_error("DatasetWriter::AppendFrame: no demo is open");
+  Impl::OpenDemo& d = *impl_->demo;
+  const DemoSpec& spec = d.spec;
+  // Validate everything before writing anything, so the columns never go ragged.
+  auto check_size = [&](size_t got, size_t want, const char* what) {
+    if (got != want)
+      throw std::invalid_argument(std::string("DatasetWriter::AppendFrame: ") + what + ": expected " +
+                                  std::to_string(want) + " values, got " + std::to_string(got));
+  };
+  const size_t px = static_cast<size_t>(spec.width) * spec.height;
+  for (const ViewImages* v : {&s.third_person, &s.eye_in_hand}) {
+    CheckImage(v->rgb, spec, "rgb");
+    CheckImage(v->depth_m, spec, "depth");
+    CheckImage(v->segmentation, spec, "segmentation");
+    check_size(v->rgb.data.size(), px * 3, "rgb");
+    check_size(v->depth_m.data.size(), px, "depth");
+    check_size(v->segmentation.data.size(), px, "segmentation");
+  }
+  check_size(s.world_T_objects.size(), spec.object_names.size(), "world_T_objects");
+  check_size(s.relations.size(), spec.relation_pairs.size(), "relations");
+  for (int code : s.relations) {
+    if (code < 0 || code >= static_cast<int>(spec.relation_vocabulary.size()))
+      throw std::invalid_argument("DatasetWriter::AppendFrame: relation code " + std::to_string(code) +
+                                  " outside the vocabulary of " +
+                                  std::to_string(spec.relation_vocabulary.size()));
+  }
+  const bool robot = spec.embodiment == Embodiment::kRobot;
+  if (s.action.has_value() != robot)
+    throw std::invalid_argument(robot ? "DatasetWriter::AppendFrame: a robot demo needs an action"
+                                      : "DatasetWriter::AppendFrame: a human demo has no action");
+
+  d.tp_rgb.Append(s.third_person.rgb.data.data());
+  d.eih_rgb.Append(s.eye_in_hand.rgb.data.data());
+  d.tp_depth.Append(s.third_person.depth_m.data.data());
+  d.eih_depth.Append(s.eye_in_hand.depth_m.data.data());
+  d.tp_seg.Append(s.third_person.segmentation.data.data());
+  d.eih_seg.Append(s.eye_in_hand.segmentation.data.data());
+  d.joint_pos.Append(s.joint_pos_rad.data());
+  d.joint_vel.Append(s.joint_vel_radps.data());
+  const Eigen::Matrix<double, 7, 1> tcp = PoseToVector(s.base_T_tcp);
+  d.tcp_pose.Append(tcp.data());
+  d.gripper_width.Append(&s.gripper_width_m);
+  if (robot) {
+    Eigen::Matrix<double, 8, 1> a;
+    a << PoseToVector(s.action->base_T_tcp_target), s.action->gripper_width_m;
+    d.actions.Append(a.data());
+  }
+  std::vector<double> poses;
+  poses.reserve(s.world_T_objects.size() * 7);
+  for (const auto& T : s.world_T_objects) {
+    const auto v = PoseToVector(T);
+    poses.insert(poses.end(), v.data(), v.data() + 7);
+  }
+  d.object_poses.Append(poses.data());
+  std::vector<int32_t> rel(s.relations.begin(), s.relations.end());
+  d.relations.Append(rel.data());
+  ++d.frames;
+}
+
+void DatasetWriter::EndDemo(const std::vector<Transition>& transitions) {
+  if (!impl_->demo) throw std::logic_error("DatasetWriter::EndDemo: no demo is open");
+  Impl::OpenDemo& d = *impl_->demo;
+  if (d.frames == 0) throw std::logic_error("DatasetWriter::EndDemo: the demo has no frames");
+  const Loc loc{impl_->path, "/data/" + d.partial_name};
+  for (const auto& t : transitions) {
+    if (t.frame_start < 0 || t.frame_end < t.frame_start || t.frame_end >= d.frames)
+      throw std::invalid_argument("DatasetWriter::EndDemo: transition frames [" +
+                                  std::to_string(t.frame_start) + ", " + std::to_string(t.frame_end) +
+                                  "] outside the demo's " + std::to_string(d.frames) + " frames");
+  }
+
+  // Transitions: a compound table; strings are variable-length UTF-8 (h5py reads them as str).
+  struct Row {
+    int32_t frame_start, frame_end;
+    const char *subject, *relation_from, *relation_to, *object;
+  };
+  Handle str = h5::VlenStringType();
+  Handle row_type(H5Tcreate(H5T_COMPOUND, sizeof(Row)), H5Tclose);
+  H5Tinsert(row_type.get(), "frame_start", HOFFSET(Row, frame_start), H5T_NATIVE_INT32);
+  H5Tinsert(row_type.get(), "frame_end", HOFFSET(Row, frame_end), H5T_NATIVE_INT32);
+  H5Tinsert(row_type.get(), "subject", HOFFSET(Row, subject), str.get());
+  H5Tinsert(row_type.get(), "relation_from", HOFFSET(Row, relation_from), str.get());
+  H5Tinsert(row_type.get(), "relation_to", HOFFSET(Row, relation_to), str.get());
+  H5Tinsert(row_type.get(), "object", HOFFSET(Row, object), str.get());
+  std::vector<Row> rows;
+  for (const auto& t : transitions) {
+    rows.push_back({t.frame_start, t.frame_end, t.subject.c_str(), t.relation_from.c_str(),
+                    t.relation_to.c_str(), t.object.c_str()});
+  }
+  const hsize_t n = rows.size();
+  const Loc tloc{loc.file, loc.path + "/transitions"};
+  Handle space = Check(H5Screate_simple(1, &n, nullptr), H5Sclose, tloc, "cannot create dataspace");
+  Handle ds = Check(H5Dcreate2(d.group.get(), "transitions", row_type.get(), space.get(), H5P_DEFAULT,
+                               H5P_DEFAULT, H5P_DEFAULT),
+                    H5Dclose, tloc, "cannot create dataset");
+  if (n > 0) {
+    CheckStatus(H5Dwrite(ds.get(), row_type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()), tloc,
+                "cannot write dataset");
+  }
+  ds.Reset();
+  h5::WriteInt64Attr(d.group.get(), "num_samples", d.frames, loc);
+
+  // Publish: close the group's ids, then rename.
+  const std::string partial = d.partial_name;
+  const std::string final_name = "demo_" + std::to_string(d.index);
+  const int frames = d.frames;
+  const int index = d.index;
+  impl_->demo.reset();
+  CheckStatus(H5Lmove(impl_->data.get(), partial.c_str(), impl_->data.get(), final_name.c_str(),
+                      H5P_DEFAULT, H5P_DEFAULT),
+              loc, "cannot rename to demo_K");
+  impl_->next_index = index + 1;
+  ++impl_->num_demos;
+  impl_->total_samples += frames;
+  impl_->WriteDataAttrs();
+  CheckStatus(H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL), {impl_->path, "/"}, "cannot flush");
+}
+
+void DatasetWriter::AbortDemo() {
+  if (!impl_->demo) return;
+  impl_->DeleteOpenDemo();
+}
+
+void DatasetWriter::Close() {
+  if (!impl_->file.valid()) return;
+  impl_->DeleteOpenDemo();
+  impl_->WriteDataAttrs();
+  impl_->data.Reset();
+  // The id is gone whether or not the close succeeds; don't close it twice.
+  const herr_t s = H5Fclose(impl_->file.release());
+  CheckStatus(s, {impl_->path, "/"}, "cannot close file");
+}
+
+int DatasetWriter::num_demos() const { return impl_->num_demos; }
+bool DatasetWriter::demo_open() const { return impl_->demo != nullptr; }
+int DatasetWriter::frames_in_open_demo() const { return impl_->demo ? impl_->demo->frames : 0; }
+const std::string& DatasetWriter::path() const { return impl_->path; }
+
+}  // namespace tts::dataset

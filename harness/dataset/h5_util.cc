@@ -1,0 +1,236 @@
+#include "harness/dataset/h5_util.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+#include <stdexcept>
+
+namespace tts::dataset::h5 {
+
+void SilenceHdf5Errors() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    H5open();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  });
+}
+
+namespace {
+herr_t KeepInnermost(unsigned n, const H5E_error2_t* err, void* data) {
+  // Walked H5E_WALK_UPWARD: n == 0 is the innermost frame, the root cause.
+  if (n == 0 && err->desc != nullptr) {
+    auto* out = static_cast<std::string*>(data);
+    *out = std::string(err->func_name ? err->func_name : "") + ": " + err->desc;
+  }
+  return 0;
+}
+}  // namespace
+
+std::string LastHdf5Error() {
+  std::string msg;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, KeepInnermost, &msg);
+  return msg;
+}
+
+void Fail(const std::string& file, const std::string& path, const std::string& what) {
+  std::string msg = file + ": " + (path.empty() ? "/" : path) + ": " + what;
+  const std::string detail = LastHdf5Error();
+  if (!detail.empty()) msg += " (hdf5: " + detail + ")";
+  H5Eclear2(H5E_DEFAULT);
+  throw std::runtime_error(msg);
+}
+
+Handle Check(hid_t id, Handle::Closer close, const Loc& loc, const char* what) {
+  if (id < 0) Fail(loc.file, loc.path, what);
+  return Handle(id, close);
+}
+
+void CheckStatus(herr_t status, const Loc& loc, const char* what) {
+  if (status < 0) Fail(loc.file, loc.path, what);
+}
+
+bool LinkExists(hid_t parent, const std::string& name) {
+  const htri_t e = H5Lexists(parent, name.c_str(), H5P_DEFAULT);
+  H5Eclear2(H5E_DEFAULT);
+  return e > 0;
+}
+
+bool AttrExists(hid_t obj, const std::string& name) {
+  const htri_t e = H5Aexists(obj, name.c_str());
+  H5Eclear2(H5E_DEFAULT);
+  return e > 0;
+}
+
+Handle OpenGroup(hid_t parent, const std::string& name, const Loc& loc) {
+  const Loc here{loc.file, loc.path + "/" + name};
+  if (!LinkExists(parent, name)) Fail(here.file, here.path, "missing group");
+  return Check(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), H5Gclose, here, "cannot open group");
+}
+
+Handle OpenDataset(hid_t parent, const std::string& name, const Loc& loc) {
+  const Loc here{loc.file, loc.path + "/" + name};
+  if (!LinkExists(parent, name)) Fail(here.file, here.path, "missing dataset");
+  return Check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, here,
+               "cannot open dataset");
+}
+
+Handle BoolType() {
+  hid_t t = H5Tenum_create(H5T_NATIVE_INT8);
+  int8_t v = 0;
+  H5Tenum_insert(t, "FALSE", &v);
+  v = 1;
+  H5Tenum_insert(t, "TRUE", &v);
+  return Handle(t, H5Tclose);
+}
+
+Handle VlenStringType() {
+  hid_t t = H5Tcopy(H5T_C_S1);
+  H5Tset_size(t, H5T_VARIABLE);
+  H5Tset_cset(t, H5T_CSET_UTF8);
+  return Handle(t, H5Tclose);
+}
+
+namespace {
+Loc AttrLoc(const Loc& loc, const std::string& name) { return {loc.file, loc.path + "@" + name}; }
+
+void DeleteIfExists(hid_t obj, const std::string& name, const Loc& loc) {
+  if (AttrExists(obj, name)) CheckStatus(H5Adelete(obj, name.c_str()), loc, "cannot replace attribute");
+}
+
+void WriteAttr(hid_t obj, const std::string& name, hid_t type, hid_t space, const void* data,
+               const Loc& loc) {
+  const Loc here = AttrLoc(loc, name);
+  DeleteIfExists(obj, name, here);
+  Handle a = Check(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                   here, "cannot create attribute");
+  CheckStatus(H5Awrite(a.get(), type, data), here, "cannot write attribute");
+}
+
+void WriteScalarAttr(hid_t obj, const std::string& name, hid_t type, const void* data,
+                     const Loc& loc) {
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  WriteAttr(obj, name, type, space.get(), data, loc);
+}
+
+// Opens an attribute and checks it holds exactly one element of the given class.
+Handle OpenAttr(hid_t obj, const std::string& name, const Loc& loc) {
+  const Loc here = AttrLoc(loc, name);
+  if (!AttrExists(obj, name)) Fail(here.file, here.path, "missing attribute");
+  return Check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, here, "cannot open attribute");
+}
+
+void ReadScalarAttr(hid_t obj, const std::string& name, H5T_class_t cls, hid_t mem_type, void* out,
+                    const Loc& loc) {
+  const Loc here = AttrLoc(loc, name);
+  Handle a = OpenAttr(obj, name, loc);
+  Handle type = Check(H5Aget_type(a.get()), H5Tclose, here, "cannot get attribute type");
+  if (H5Tget_class(type.get()) != cls) Fail(here.file, here.path, "attribute has the wrong type");
+  Handle space = Check(H5Aget_space(a.get()), H5Sclose, here, "cannot get attribute space");
+  if (H5Sget_simple_extent_npoints(space.get()) != 1)
+    Fail(here.file, here.path, "expected a scalar attribute");
+  CheckStatus(H5Aread(a.get(), mem_type, out), here, "cannot read attribute");
+}
+}  // namespace
+
+void WriteStringAttr(hid_t obj, const std::string& name, const std::string& value, const Loc& loc) {
+  Handle type = VlenStringType();
+  const char* p = value.c_str();
+  WriteScalarAttr(obj, name, type.get(), &p, loc);
+}
+
+void WriteStringArrayAttr(hid_t obj, const std::string& name, const std::vector<std::string>& values,
+                          const std::vector<hsize_t>& dims, const Loc& loc) {
+  Handle type = VlenStringType();
+  std::vector<const char*> ptrs;
+  ptrs.reserve(values.size());
+  for (const auto& v : values) ptrs.push_back(v.c_str());
+  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+  WriteAttr(obj, name, type.get(), space.get(), ptrs.empty() ? nullptr : ptrs.data(), loc);
+}
+
+void WriteInt64Attr(hid_t obj, const std::string& name, int64_t value, const Loc& loc) {
+  WriteScalarAttr(obj, name, H5T_NATIVE_INT64, &value, loc);
+}
+
+void WriteUint64Attr(hid_t obj, const std::string& name, uint64_t value, const Loc& loc) {
+  WriteScalarAttr(obj, name, H5T_NATIVE_UINT64, &value, loc);
+}
+
+void WriteBoolAttr(hid_t obj, const std::string& name, bool value, const Loc& loc) {
+  Handle type = BoolType();
+  const int8_t v = value ? 1 : 0;
+  WriteScalarAttr(obj, name, type.get(), &v, loc);
+}
+
+std::vector<std::string> ReadStringArrayAttr(hid_t obj, const std::string& name, const Loc& loc,
+                                             std::vector<hsize_t>* dims) {
+  const Loc here = AttrLoc(loc, name);
+  Handle a = OpenAttr(obj, name, loc);
+  Handle type = Check(H5Aget_type(a.get()), H5Tclose, here, "cannot get attribute type");
+  if (H5Tget_class(type.get()) != H5T_STRING) Fail(here.file, here.path, "expected a string attribute");
+  Handle space = Check(H5Aget_space(a.get()), H5Sclose, here, "cannot get attribute space");
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 0) Fail(here.file, here.path, "cannot get attribute rank");
+  std::vector<hsize_t> d(static_cast<size_t>(rank));
+  if (rank > 0) H5Sget_simple_extent_dims(space.get(), d.data(), nullptr);
+  if (dims != nullptr) *dims = d;
+  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  if (n < 0) Fail(here.file, here.path, "cannot get attribute size");
+  std::vector<std::string> out;
+  if (n == 0) return out;
+  out.reserve(static_cast<size_t>(n));
+  if (H5Tis_variable_str(type.get()) > 0) {
+    Handle mem = VlenStringType();
+    std::vector<char*> buf(static_cast<size_t>(n), nullptr);
+    CheckStatus(H5Aread(a.get(), mem.get(), buf.data()), here, "cannot read attribute");
+    for (char* s : buf) out.emplace_back(s ? s : "");
+    H5Dvlen_reclaim(mem.get(), space.get(), H5P_DEFAULT, buf.data());
+  } else {
+    const size_t len = H5Tget_size(type.get());
+    Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(mem.get(), len);
+    std::vector<char> buf(len * static_cast<size_t>(n));
+    CheckStatus(H5Aread(a.get(), mem.get(), buf.data()), here, "cannot read attribute");
+    for (hssize_t i = 0; i < n; ++i) {
+      const char* s = buf.data() + i * len;
+      out.emplace_back(s, strnlen(s, len));
+    }
+  }
+  return out;
+}
+
+std::string ReadStringAttr(hid_t obj, const std::string& name, const Loc& loc) {
+  auto v = ReadStringArrayAttr(obj, name, loc);
+  if (v.size() != 1) Fail(loc.file, loc.path + "@" + name, "expected a scalar string attribute");
+  return v[0];
+}
+
+int64_t ReadInt64Attr(hid_t obj, const std::string& name, const Loc& loc) {
+  int64_t v = 0;
+  ReadScalarAttr(obj, name, H5T_INTEGER, H5T_NATIVE_INT64, &v, loc);
+  return v;
+}
+
+uint64_t ReadUint64Attr(hid_t obj, const std::string& name, const Loc& loc) {
+  uint64_t v = 0;
+  ReadScalarAttr(obj, name, H5T_INTEGER, H5T_NATIVE_UINT64, &v, loc);
+  return v;
+}
+
+bool ReadBoolAttr(hid_t obj, const std::string& name, const Loc& loc) {
+  const Loc here = AttrLoc(loc, name);
+  Handle a = OpenAttr(obj, name, loc);
+  Handle type = Check(H5Aget_type(a.get()), H5Tclose, here, "cannot get attribute type");
+  int8_t v = 0;
+  if (H5Tget_class(type.get()) == H5T_ENUM) {
+    Handle mem = BoolType();
+    CheckStatus(H5Aread(a.get(), mem.get(), &v), here, "cannot read attribute");
+  } else if (H5Tget_class(type.get()) == H5T_INTEGER) {
+    CheckStatus(H5Aread(a.get(), H5T_NATIVE_INT8, &v), here, "cannot read attribute");
+  } else {
+    Fail(here.file, here.path, "expected a bool attribute");
+  }
+  return v != 0;
+}
+
+}  // namespace tts::dataset::h5

@@ -1,0 +1,89 @@
+#pragma once
+// Internal to tts_dataset: RAII around HDF5 C ids and checked calls. Include only from the
+// library's .cc files; no HDF5 type appears in a public header.
+
+#include <hdf5.h>
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace tts::dataset::h5 {
+
+// Silences HDF5's own printing of its error stack, once per process; we report errors ourselves.
+void SilenceHdf5Errors();
+
+// The innermost message of HDF5's current error stack, "" if none.
+std::string LastHdf5Error();
+
+// runtime_error "FILE: PATH: WHAT (hdf5: DETAIL)".
+[[noreturn]] void Fail(const std::string& file, const std::string& path, const std::string& what);
+
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle() = default;
+  Handle(hid_t id, Closer close) : id_(id), close_(close) {}
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  Handle(Handle&& o) noexcept : id_(std::exchange(o.id_, H5I_INVALID_HID)), close_(o.close_) {}
+  Handle& operator=(Handle&& o) noexcept {
+    if (this != &o) {
+      Reset();
+      id_ = std::exchange(o.id_, H5I_INVALID_HID);
+      close_ = o.close_;
+    }
+    return *this;
+  }
+  ~Handle() { Reset(); }
+  void Reset() {
+    if (id_ >= 0 && close_ != nullptr) close_(id_);
+    id_ = H5I_INVALID_HID;
+  }
+  hid_t get() const { return id_; }
+  hid_t release() { return std::exchange(id_, H5I_INVALID_HID); }
+  bool valid() const { return id_ >= 0; }
+
+ private:
+  hid_t id_ = H5I_INVALID_HID;
+  Closer close_ = nullptr;
+};
+
+// Where an error happened, for messages.
+struct Loc {
+  std::string file;
+  std::string path;
+};
+
+// Checked wrappers: throw via Fail on a negative id/status.
+Handle Check(hid_t id, Handle::Closer close, const Loc& loc, const char* what);
+void CheckStatus(herr_t status, const Loc& loc, const char* what);
+
+Handle OpenGroup(hid_t parent, const std::string& name, const Loc& loc);
+Handle OpenDataset(hid_t parent, const std::string& name, const Loc& loc);
+bool LinkExists(hid_t parent, const std::string& name);
+bool AttrExists(hid_t obj, const std::string& name);
+
+// Attributes. Writers replace an existing attribute of the same name.
+void WriteStringAttr(hid_t obj, const std::string& name, const std::string& value, const Loc& loc);
+// A string array attribute of shape dims (row-major; product(dims) == values.size()).
+void WriteStringArrayAttr(hid_t obj, const std::string& name, const std::vector<std::string>& values,
+                          const std::vector<hsize_t>& dims, const Loc& loc);
+void WriteInt64Attr(hid_t obj, const std::string& name, int64_t value, const Loc& loc);
+void WriteUint64Attr(hid_t obj, const std::string& name, uint64_t value, const Loc& loc);
+void WriteBoolAttr(hid_t obj, const std::string& name, bool value, const Loc& loc);
+
+// Readers accept variable- and fixed-length strings (h5py writes either).
+std::vector<std::string> ReadStringArrayAttr(hid_t obj, const std::string& name, const Loc& loc,
+                                             std::vector<hsize_t>* dims = nullptr);
+std::string ReadStringAttr(hid_t obj, const std::string& name, const Loc& loc);
+int64_t ReadInt64Attr(hid_t obj, const std::string& name, const Loc& loc);
+uint64_t ReadUint64Attr(hid_t obj, const std::string& name, const Loc& loc);
+bool ReadBoolAttr(hid_t obj, const std::string& name, const Loc& loc);
+
+// h5py's bool: an int8 enum {FALSE = 0, TRUE = 1}.
+Handle BoolType();
+Handle VlenStringType();
+
+}  // namespace tts::dataset::h5

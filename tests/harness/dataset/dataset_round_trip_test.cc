@@ -1,0 +1,279 @@
+// The dataset writer and reader: exact round trip, all-or-nothing demos, clear errors on
+// damaged files.
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <unistd.h>
+
+#include "harness/dataset/dataset_reader.h"
+#include "harness/dataset/dataset_writer.h"
+
+namespace tts::dataset {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kW = 16;
+constexpr int kH = 12;
+constexpr int kFrames = 5;
+
+fs::path TempDir() { return fs::temp_directory_path() / ("tts_dataset_test_" + std::to_string(::getpid())); }
+
+fs::path TempPath(const std::string& name) {
+  fs::create_directories(TempDir());
+  return TempDir() / name;
+}
+
+class RemoveTempDir : public ::testing::Environment {
+ public:
+  void TearDown() override { fs::remove_all(TempDir()); }
+};
+const auto* const kRemoveTempDir = ::testing::AddGlobalTestEnvironment(new RemoveTempDir);
+
+DemoSpec MakeSpec(Embodiment e, uint64_t seed) {
+  DemoSpec s;
+  s.scenario = e == Embodiment::kRobot ? "ss_seen" : "ss_unseen";
+  s.seed = seed;
+  s.embodiment = e;
+  s.annotated = e == Embodiment::kRobot;
+  s.width = kW;
+  s.height = kH;
+  s.object_names = {"red_block", "yellow_block", "green_block"};
+  s.relation_pairs = {{"red_block", "yellow_block"}, {"gripper", "red_block"}};
+  s.relation_vocabulary = {"none", "on", "grasped"};
+  return s;
+}
+
+Eigen::Isometry3d Pose(double a, double x) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(a, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(x, -x, 0.5 * x);
+  return T;
+}
+
+// Known, distinct values per demo (k) and frame (t).
+Sample MakeSample(const DemoSpec& spec, int k, int t) {
+  Sample s;
+  int view = 0;
+  for (ViewImages* v : {&s.third_person, &s.eye_in_hand}) {
+    v->rgb = robots::RgbImage(kW, kH);
+    v->depth_m = robots::DepthImage(kW, kH);
+    v->segmentation = robots::SegmentationImage(kW, kH);
+    for (int y = 0; y < kH; ++y) {
+      for (int x = 0; x < kW; ++x) {
+        for (int c = 0; c < 3; ++c) v->rgb.at(x, y, c) = static_cast<uint8_t>(x * 7 + y * 3 + c + t * 11 + k * 50 + view);
+        v->depth_m.at(x, y) = 0.25f + 0.01f * x + 0.001f * y + 0.1f * t + k + view;
+        v->segmentation.at(x, y) = static_cast<uint16_t>((x + y + t + view) % 4 + 1000 * k);
+      }
+    }
+    ++view;
+  }
+  for (int j = 0; j < 7; ++j) {
+    s.joint_pos_rad[j] = 0.1 * j + 0.01 * t + k;
+    s.joint_vel_radps[j] = -0.2 * j + 0.03 * t;
+  }
+  s.base_T_tcp = Pose(0.1 * t + k, 0.3 + 0.01 * t);
+  s.gripper_width_m = 0.08 - 0.01 * t;
+  if (spec.embodiment == Embodiment::kRobot) s.action = Action{Pose(0.2 * t + 1, 0.4), 0.04 + 0.001 * t};
+  for (size_t i = 0; i < spec.object_names.size(); ++i)
+    s.world_T_objects.push_back(Pose(0.3 * i + 0.05 * t, 0.1 * i + t));
+  s.relations = {t % 3, (t + k) % 3};
+  return s;
+}
+
+std::vector<Transition> MakeTransitions(int k) {
+  if (k == 1) return {};
+  return {{1, 2, "gripper", "none", "grasped", "red_block"},
+          {3, 4, "red_block", "none", "on", "yellow_block"}};
+}
+
+void WriteDemo(DatasetWriter& w, const DemoSpec& spec, int k) {
+  EXPECT_EQ(w.BeginDemo(spec), k);
+  for (int t = 0; t < kFrames; ++t) w.AppendFrame(MakeSample(spec, k, t));
+  w.EndDemo(MakeTransitions(k));
+}
+
+fs::path WriteTwoDemos(const std::string& name) {
+  const fs::path p = TempPath(name);
+  DatasetWriter w(p.string(), R"({"scenario":"ss_seen"})");
+  WriteDemo(w, MakeSpec(Embodiment::kRobot, 7), 0);
+  WriteDemo(w, MakeSpec(Embodiment::kHuman, 8), 1);
+  w.Close();
+  return p;
+}
+
+void ExpectPoseEq(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  EXPECT_TRUE(a.isApprox(b, 1e-12)) << a.matrix() << "\nvs\n" << b.matrix();
+}
+
+TEST(DatasetRoundTrip, ReadsBackEverythingWritten) {
+  const fs::path p = WriteTwoDemos("round_trip.h5");
+  DatasetReader r(p.string());
+  EXPECT_EQ(r.format_version(), kFormatVersion);
+  EXPECT_EQ(r.env_args_json(), R"({"scenario":"ss_seen"})");
+  ASSERT_EQ(r.demos().size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    const DemoInfo& d = r.demos()[k];
+    const DemoSpec want = MakeSpec(k == 0 ? Embodiment::kRobot : Embodiment::kHuman, 7 + k);
+    EXPECT_EQ(d.name, "demo_" + std::to_string(k));
+    EXPECT_EQ(d.index, k);
+    EXPECT_EQ(d.num_samples, kFrames);
+    EXPECT_EQ(d.spec.scenario, want.scenario);
+    EXPECT_EQ(d.spec.seed, want.seed);
+    EXPECT_EQ(d.spec.embodiment, want.embodiment);
+    EXPECT_EQ(d.spec.annotated, want.annotated);
+    EXPECT_EQ(d.spec.width, kW);
+    EXPECT_EQ(d.spec.height, kH);
+    EXPECT_EQ(d.spec.object_names, want.object_names);
+    EXPECT_EQ(d.spec.relation_pairs, want.relation_pairs);
+    EXPECT_EQ(d.spec.relation_vocabulary, want.relation_vocabulary);
+    EXPECT_EQ(d.transitions, MakeTransitions(k));
+    for (int t = 0; t < kFrames; ++t) {
+      const Sample got = r.ReadSample(d, t);
+      const Sample exp = MakeSample(want, k, t);
+      EXPECT_EQ(got.third_person.rgb.data, exp.third_person.rgb.data);
+      EXPECT_EQ(got.eye_in_hand.rgb.data, exp.eye_in_hand.rgb.data);
+      EXPECT_EQ(got.third_person.depth_m.data, exp.third_person.depth_m.data);
+      EXPECT_EQ(got.eye_in_hand.depth_m.data, exp.eye_in_hand.depth_m.data);
+      EXPECT_EQ(got.third_person.segmentation.data, exp.third_person.segmentation.data);
+      EXPECT_EQ(got.eye_in_hand.segmentation.data, exp.eye_in_hand.segmentation.data);
+      EXPECT_EQ(got.third_person.rgb.width, kW);
+      EXPECT_EQ(got.third_person.rgb.height, kH);
+      EXPECT_EQ(got.joint_pos_rad, exp.joint_pos_rad);
+      EXPECT_EQ(got.joint_vel_radps, exp.joint_vel_radps);
+      ExpectPoseEq(got.base_T_tcp, exp.base_T_tcp);
+      EXPECT_EQ(got.gripper_width_m, exp.gripper_width_m);
+      ASSERT_EQ(got.action.has_value(), exp.action.has_value());
+      if (exp.action) {
+        ExpectPoseEq(got.action->base_T_tcp_target, exp.action->base_T_tcp_target);
+        EXPECT_EQ(got.action->gripper_width_m, exp.action->gripper_width_m);
+      }
+      ASSERT_EQ(got.world_T_objects.size(), exp.world_T_objects.size());
+      for (size_t i = 0; i < exp.world_T_objects.size(); ++i)
+        ExpectPoseEq(got.world_T_objects[i], exp.world_T_objects[i]);
+      EXPECT_EQ(got.relations, exp.relations);
+    }
+    EXPECT_THROW(r.ReadSample(d, kFrames), std::out_of_range);
+  }
+}
+
+TEST(DatasetRoundTrip, PartialDemoIsNotListedAndAppendDropsIt) {
+  // What a kill mid-demo leaves: a data/demo_K.partial group (made here with the HDF5 C API,
+  // as the writer itself never leaves one behind when it closes).
+  const fs::path p = WriteTwoDemos("partial.h5");
+  {
+    hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    hid_t g = H5Gcreate2(f, "data/demo_2.partial", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    ASSERT_GE(g, 0);
+    H5Gclose(g);
+    H5Fclose(f);
+  }
+  {
+    DatasetReader r(p.string());
+    ASSERT_EQ(r.demos().size(), 2u);
+    EXPECT_EQ(r.demos()[1].name, "demo_1");
+  }
+  {
+    DatasetWriter w(p.string(), "{}", DatasetWriter::Mode::kAppend);
+    EXPECT_EQ(w.num_demos(), 2);
+    WriteDemo(w, MakeSpec(Embodiment::kHuman, 3), 2);
+  }
+  DatasetReader r(p.string());
+  ASSERT_EQ(r.demos().size(), 3u);
+  EXPECT_EQ(r.demos()[2].spec.seed, 3u);
+  EXPECT_EQ(r.demos()[2].num_samples, kFrames);
+}
+
+TEST(DatasetRoundTrip, AbortedDemoLeavesNothing) {
+  const fs::path p = TempPath("aborted.h5");
+  {
+    DatasetWriter w(p.string(), "{}");
+    WriteDemo(w, MakeSpec(Embodiment::kRobot, 1), 0);
+    const DemoSpec spec = MakeSpec(Embodiment::kRobot, 2);
+    w.BeginDemo(spec);
+    w.AppendFrame(MakeSample(spec, 1, 0));
+    w.AbortDemo();
+    w.BeginDemo(spec);  // reuses K = 1
+    w.AppendFrame(MakeSample(spec, 1, 0));
+    // Destroyed with the demo open: dropped, not published.
+  }
+  DatasetReader r(p.string());
+  ASSERT_EQ(r.demos().size(), 1u);
+  EXPECT_EQ(r.demos()[0].name, "demo_0");
+}
+
+TEST(DatasetRoundTrip, AppendFrameRejectsMismatchedSample) {
+  const fs::path p = TempPath("bad_sample.h5");
+  DatasetWriter w(p.string(), "{}");
+  const DemoSpec spec = MakeSpec(Embodiment::kHuman, 1);
+  w.BeginDemo(spec);
+  Sample s = MakeSample(spec, 0, 0);
+  s.action = Action{};
+  EXPECT_THROW(w.AppendFrame(s), std::invalid_argument);
+  s = MakeSample(spec, 0, 0);
+  s.eye_in_hand.rgb = robots::RgbImage(kW + 1, kH);
+  EXPECT_THROW(w.AppendFrame(s), std::invalid_argument);
+  s = MakeSample(spec, 0, 0);
+  s.relations[0] = 3;
+  EXPECT_THROW(w.AppendFrame(s), std::invalid_argument);
+  EXPECT_EQ(w.frames_in_open_demo(), 0);
+}
+
+// EXPECT a runtime_error whose message names the file.
+void ExpectClearError(const fs::path& p, bool read_all) {
+  try {
+    DatasetReader r(p.string());
+    if (read_all) {
+      for (const auto& d : r.demos())
+        for (int t = 0; t < d.num_samples; ++t) r.ReadSample(d, t);
+    }
+    ADD_FAILURE() << "no error reading " << p;
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
+  }
+}
+
+TEST(DatasetErrors, MissingFile) { ExpectClearError(TempPath("does_not_exist.h5"), false); }
+
+TEST(DatasetErrors, NotHdf5) {
+  const fs::path p = TempPath("not_hdf5.h5");
+  std::ofstream(p) << "this is not an HDF5 file\n";
+  ExpectClearError(p, false);
+}
+
+TEST(DatasetErrors, TruncatedFile) {
+  const fs::path p = WriteTwoDemos("to_truncate.h5");
+  const fs::path cut = TempPath("truncated.h5");
+  fs::copy_file(p, cut, fs::copy_options::overwrite_existing);
+  fs::resize_file(cut, fs::file_size(p) / 2);
+  ExpectClearError(cut, true);
+}
+
+TEST(DatasetErrors, CorruptedBytes) {
+  // Overwrite the middle of the file with garbage: either open or a read must fail cleanly
+  // (or, if the bytes hit unused space, read something without crashing).
+  const fs::path p = WriteTwoDemos("to_corrupt.h5");
+  const auto size = fs::file_size(p);
+  {
+    std::fstream f(p, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(size / 3));
+    const std::string junk(size / 3, '\xAB');
+    f.write(junk.data(), static_cast<std::streamsize>(junk.size()));
+  }
+  try {
+    DatasetReader r(p.string());
+    for (const auto& d : r.demos())
+      for (int t = 0; t < d.num_samples; ++t) r.ReadSample(d, t);
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace tts::dataset
