@@ -16,19 +16,6 @@ using h5::Loc;
 
 namespace {
 
-herr_t CollectName(hid_t, const char* name, const H5L_info_t*, void* data) {
-  static_cast<std::vector<std::string>*>(data)->emplace_back(name);
-  return 0;
-}
-
-// K of "demo_K", -1 for anything else (including "demo_K.partial").
-int DemoIndex(const std::string& name) {
-  if (name.rfind("demo_", 0) != 0 || name.size() == 5) return -1;
-  const std::string rest = name.substr(5);
-  if (!std::all_of(rest.begin(), rest.end(), ::isdigit) || rest.size() > 9) return -1;
-  return std::stoi(rest);
-}
-
 // Expected element type of a dataset, checked by class, sign and size.
 struct Elem {
   H5T_class_t cls;
@@ -252,13 +239,12 @@ DatasetReader::DatasetReader(const std::string& path) : impl_(std::make_unique<I
              "unsupported format version " + std::to_string(impl_->format_version) + " (reader: " +
                  std::to_string(kFormatVersion) + ")");
   impl_->env_args = h5::ReadStringAttr(data.get(), "env_args", dloc);
-  std::vector<std::string> names;
-  CheckStatus(H5Literate(data.get(), H5_INDEX_NAME, H5_ITER_NATIVE, nullptr, CollectName, &names),
-              dloc, "cannot list demos");
+  // demo_K only: a demo_K.partial is a demo whose writing never finished.
   std::vector<std::pair<int, std::string>> listed;
-  for (const auto& n : names) {
-    const int k = DemoIndex(n);
-    if (k >= 0) listed.emplace_back(k, n);
+  for (const auto& n : h5::ListLinks(data.get(), dloc)) {
+    bool partial = false;
+    const int k = h5::ParseDemoName(n, &partial);
+    if (k >= 0 && !partial) listed.emplace_back(k, n);
   }
   std::sort(listed.begin(), listed.end());
   for (const auto& [k, n] : listed) impl_->demos.push_back(impl_->LoadDemo(data.get(), n, k));

@@ -75,25 +75,6 @@ class Column {
   hsize_t rows_ = 0;
 };
 
-// Parses "demo_K" or "demo_K.partial"; -1 otherwise.
-int DemoIndex(const std::string& name, bool* partial) {
-  if (name.rfind("demo_", 0) != 0) return -1;
-  std::string rest = name.substr(5);
-  *partial = false;
-  const std::string suffix = ".partial";
-  if (rest.size() > suffix.size() && rest.compare(rest.size() - suffix.size(), suffix.size(), suffix) == 0) {
-    *partial = true;
-    rest.resize(rest.size() - suffix.size());
-  }
-  if (rest.empty() || !std::all_of(rest.begin(), rest.end(), ::isdigit)) return -1;
-  return std::stoi(rest);
-}
-
-herr_t CollectName(hid_t, const char* name, const H5L_info_t*, void* data) {
-  static_cast<std::vector<std::string>*>(data)->emplace_back(name);
-  return 0;
-}
-
 template <typename T>
 void CheckImage(const T& img, const DemoSpec& spec, const char* what) {
   if (img.width != spec.width || img.height != spec.height) {
@@ -172,13 +153,9 @@ DatasetWriter::DatasetWriter(const std::string& path, const std::string& env_arg
                         impl_->DataLoc(), "cannot create group");
   }
   // Find existing demos; drop partial ones left by a killed run.
-  std::vector<std::string> names;
-  CheckStatus(H5Literate(impl_->data.get(), H5_INDEX_NAME, H5_ITER_NATIVE, nullptr, CollectName,
-                         &names),
-              impl_->DataLoc(), "cannot list demos");
-  for (const auto& n : names) {
+  for (const auto& n : h5::ListLinks(impl_->data.get(), impl_->DataLoc())) {
     bool partial = false;
-    const int k = DemoIndex(n, &partial);
+    const int k = h5::ParseDemoName(n, &partial);
     if (k < 0) continue;
     if (partial) {
       CheckStatus(H5Ldelete(impl_->data.get(), n.c_str(), H5P_DEFAULT), {path, "/data/" + n},

@@ -1,5 +1,7 @@
 #include "harness/dataset/h5_util.h"
 
+#include <algorithm>
+
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
@@ -59,6 +61,34 @@ bool AttrExists(hid_t obj, const std::string& name) {
   const htri_t e = H5Aexists(obj, name.c_str());
   H5Eclear2(H5E_DEFAULT);
   return e > 0;
+}
+
+namespace {
+herr_t CollectName(hid_t, const char* name, const H5L_info_t*, void* data) {
+  static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+  return 0;
+}
+}  // namespace
+
+std::vector<std::string> ListLinks(hid_t group, const Loc& loc) {
+  std::vector<std::string> names;
+  CheckStatus(H5Literate(group, H5_INDEX_NAME, H5_ITER_NATIVE, nullptr, CollectName, &names), loc,
+              "cannot list the group");
+  return names;
+}
+
+int ParseDemoName(const std::string& name, bool* partial) {
+  *partial = false;
+  if (name.rfind("demo_", 0) != 0) return -1;
+  std::string rest = name.substr(5);
+  const std::string suffix = ".partial";
+  if (rest.size() > suffix.size() && rest.compare(rest.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    *partial = true;
+    rest.resize(rest.size() - suffix.size());
+  }
+  // At most 9 digits: std::stoi cannot overflow.
+  if (rest.empty() || rest.size() > 9 || !std::all_of(rest.begin(), rest.end(), ::isdigit)) return -1;
+  return std::stoi(rest);
 }
 
 Handle OpenGroup(hid_t parent, const std::string& name, const Loc& loc) {

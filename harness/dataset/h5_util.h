@@ -64,6 +64,10 @@ Handle OpenGroup(hid_t parent, const std::string& name, const Loc& loc);
 Handle OpenDataset(hid_t parent, const std::string& name, const Loc& loc);
 bool LinkExists(hid_t parent, const std::string& name);
 bool AttrExists(hid_t obj, const std::string& name);
+// Names of the links in a group, in name order.
+std::vector<std::string> ListLinks(hid_t group, const Loc& loc);
+// K of "demo_K" (partial = false) or "demo_K.partial" (partial = true); -1 for other names.
+int ParseDemoName(const std::string& name, bool* partial);
 
 // Attributes. Writers replace an existing attribute of the same name.
 void WriteStringAttr(hid_t obj, const std::string& name, const std::string& value, const Loc& loc);
