@@ -4,11 +4,9 @@
 
 #include <string>
 
-#include "harness/config/data_path.h"
-#include "harness/world/world.h"
-#include "robots/sim/sim_robot_backend.h"
 #include "scenarios/scenario_spec.h"
 #include "scenarios/task.h"
+#include "tests/support/servoed_world.h"
 
 namespace tts::scenarios::testing {
 
@@ -16,19 +14,11 @@ inline ScenarioSpec Setting(const std::string& name) {
   return LoadScenario("scenarios/settings/" + name + ".yaml");
 }
 
-struct EpisodeWorld {
-  world::World world;
-  robots::SimRobotBackend backend;
+struct EpisodeWorld : tts::testing::ServoedWorld {
   // With build = false the task's objects are not added (hand-built states).
-  explicit EpisodeWorld(Task* task, bool build = true)
-      : world(task->scene().world), backend(&world.robot()) {
+  explicit EpisodeWorld(Task* task, bool build = true) : ServoedWorld(task->scene().world) {
     backend.Reset(task->scene().initial_joints, task->scene().initial_gripper_width_m);
-    world.AddPreStepHook([this](double dt) { backend.Servo(dt); });
     if (build) task->Build(&world);
-  }
-  void Simulate(double seconds) {
-    const double end = world.time_s() + seconds;
-    while (world.time_s() < end - 1e-9) world.Step();
   }
 };
 

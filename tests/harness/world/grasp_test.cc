@@ -4,29 +4,13 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/config/data_path.h"
 #include "harness/demo/pick_demo.h"
 #include "harness/world/world.h"
 #include "robots/bullet/bullet_robot.h"
+#include "tests/support/servoed_world.h"
 
 namespace tts {
 namespace {
-
-struct Rig {
-  world::World world;
-  robots::SimRobotBackend backend;
-  explicit Rig(const world::WorldConfig& config)
-      : world(config), backend(&world.robot()) {
-    world.AddPreStepHook([this](double dt) { backend.Servo(dt); });
-  }
-};
-
-world::WorldConfig Config() {
-  world::WorldConfig c;
-  c.physics = world::LoadPhysicsConfig(config::ResolveDataPath("harness/config/physics.yaml"));
-  c.robot_urdf = config::ResolveDataPath("robots/franka_panda/panda.urdf");
-  return c;
-}
 
 world::ObjectSpec Object(robots::Geometry::Type type, double size, double mass) {
   world::ObjectSpec o;
@@ -48,14 +32,14 @@ void ExpectHeld(const demo::PickReport& r) {
 }
 
 TEST(Grasp, CubeOf4cmAnd100gIsLiftedAndHeld5s) {
-  Rig rig(Config());
+  testing::ServoedWorld rig;
   const int cube = rig.world.AddObject(Object(robots::Geometry::Type::kBox, 0.04, 0.1));
   ExpectHeld(demo::RunPick(&rig.world, &rig.backend, cube));
   EXPECT_EQ(rig.world.HealthProblem(), "");
 }
 
 TEST(Grasp, CylinderLyingOnItsSideIsLiftedAndHeld) {
-  Rig rig(Config());
+  testing::ServoedWorld rig;
   world::ObjectSpec cyl = Object(robots::Geometry::Type::kCylinder, 0.04, 0.2);
   cyl.pose.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // axis along x
   const int id = rig.world.AddObject(cyl);
@@ -63,13 +47,13 @@ TEST(Grasp, CylinderLyingOnItsSideIsLiftedAndHeld) {
 }
 
 TEST(Grasp, SphereOf5cmIsLiftedAndHeld) {
-  Rig rig(Config());
+  testing::ServoedWorld rig;
   const int id = rig.world.AddObject(Object(robots::Geometry::Type::kSphere, 0.05, 0.1));
   ExpectHeld(demo::RunPick(&rig.world, &rig.backend, id));
 }
 
 TEST(Grasp, ClosingOnAirReportsNothingGrasped) {
-  Rig rig(Config());
+  testing::ServoedWorld rig;
   rig.backend.GripperGrasp(0.04, 0.05, 40, 0.01, 0.01);
   for (int i = 0; i < 960 && (i < 10 || rig.backend.ReadState().gripper_busy); ++i) rig.world.Step();
   const robots::RobotState s = rig.backend.ReadState();

@@ -4,18 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/config/data_path.h"
-#include "robots/sim/sim_robot_backend.h"
+#include "tests/support/servoed_world.h"
 
 namespace tts::world {
 namespace {
-
-WorldConfig Config() {
-  WorldConfig c;
-  c.physics = LoadPhysicsConfig(config::ResolveDataPath("harness/config/physics.yaml"));
-  c.robot_urdf = config::ResolveDataPath("robots/franka_panda/panda.urdf");
-  return c;
-}
 
 robots::Shape Box(const Eigen::Vector3d& size, const Eigen::Vector3d& at) {
   robots::Shape s;
@@ -35,22 +27,8 @@ ObjectSpec Ball(const std::string& name, const Eigen::Vector3d& at, double mass)
   return o;
 }
 
-// A world whose arm holds its ready pose (an unpowered arm would fold onto the table).
-struct HeldWorld {
-  World world;
-  robots::SimRobotBackend backend;
-  HeldWorld() : world(Config()), backend(&world.robot()) {
-    world.AddPreStepHook([this](double dt) { backend.Servo(dt); });
-  }
-};
-
-void Simulate(World* w, double seconds) {
-  const double end = w->time_s() + seconds;
-  while (w->time_s() < end) w->Step();
-}
-
 TEST(World, ARimmedTrayCarriesABallAndRendersAllItsParts) {
-  HeldWorld held;
+  testing::ServoedWorld held;
   World& w = held.world;
   ObjectSpec tray;
   tray.name = "tray";
@@ -61,7 +39,7 @@ TEST(World, ARimmedTrayCarriesABallAndRendersAllItsParts) {
   tray.pose.translation() << 0.5, 0.0, 0.0;
   const int t = w.AddObject(tray);
   const int b = w.AddObject(Ball("ball", {0.5, 0.0, 0.05}, 0.05));
-  Simulate(&w, 1.0);
+  held.Simulate(1.0);
   EXPECT_NEAR(w.ObjectPose(t).translation().z(), 0.0, 0.002) << "the object frame, not the COM, is reported";
   EXPECT_NEAR(w.ObjectPose(b).translation().z(), 0.01 + 0.015, 0.003) << "the ball rests on the tray floor";
   int tray_shapes = 0;
@@ -71,7 +49,7 @@ TEST(World, ARimmedTrayCarriesABallAndRendersAllItsParts) {
 
 TEST(World, AHingedBeamWithItsMassBelowThePivotTiltsMoreUnderMoreWeight) {
   auto tilt_with = [](double load_kg) {
-    HeldWorld held;
+    testing::ServoedWorld held;
   World& w = held.world;
     ObjectSpec beam;
     beam.name = "beam";
@@ -89,7 +67,7 @@ TEST(World, AHingedBeamWithItsMassBelowThePivotTiltsMoreUnderMoreWeight) {
       weight.geometry.box_size_m.setConstant(0.03);
       w.AddObject(weight);
     }
-    Simulate(&w, 4.0);
+    held.Simulate(4.0);
     EXPECT_NEAR(w.ObjectPose(id).translation().z(), 0.3, 0.002) << "held at its pivot";
     return w.HingeAngle(id);
   };
@@ -101,14 +79,14 @@ TEST(World, AHingedBeamWithItsMassBelowThePivotTiltsMoreUnderMoreWeight) {
 }
 
 TEST(World, ARemovedObjectNoLongerCollidesOrRenders) {
-  HeldWorld held;
+  testing::ServoedWorld held;
   World& w = held.world;
   const int low = w.AddObject(Ball("low", {0.5, 0.0, 0.015}, 0.1));
   const int high = w.AddObject(Ball("high", {0.5, 0.0, 0.05}, 0.1));
-  Simulate(&w, 0.5);
+  held.Simulate(0.5);
   EXPECT_GT(w.ObjectPose(high).translation().z(), 0.04) << "resting on the other ball";
   w.RemoveObject(low);
-  Simulate(&w, 0.5);
+  held.Simulate(0.5);
   EXPECT_NEAR(w.ObjectPose(high).translation().z(), 0.015, 0.002) << "fell to the table";
   EXPECT_TRUE(w.ObjectRemoved(low));
   for (const VisualShape& s : w.VisualShapes()) EXPECT_NE(s.id, w.ObjectEntityId(low));
@@ -116,7 +94,7 @@ TEST(World, ARemovedObjectNoLongerCollidesOrRenders) {
 }
 
 TEST(World, AnObjectThroughTheTableIsAHealthProblem) {
-  HeldWorld held;
+  testing::ServoedWorld held;
   World& w = held.world;
   const int b = w.AddObject(Ball("b", {0.5, 0.0, 0.3}, 0.1));
   Eigen::Isometry3d below = Eigen::Isometry3d::Identity();

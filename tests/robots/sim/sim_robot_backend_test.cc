@@ -5,38 +5,24 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/config/data_path.h"
-#include "harness/world/world.h"
+#include "tests/support/servoed_world.h"
 
 namespace tts::robots {
 namespace {
 
-world::WorldConfig Config(double time_step_s) {
-  world::WorldConfig c;
-  c.physics = world::LoadPhysicsConfig(config::ResolveDataPath("harness/config/physics.yaml"));
+// The default world with another physics rate.
+world::WorldConfig ConfigAt(double time_step_s) {
+  world::WorldConfig c = testing::DefaultWorldConfig();
   c.physics.time_step_s = time_step_s;
-  c.robot_urdf = config::ResolveDataPath("robots/franka_panda/panda.urdf");
   return c;
 }
-
-struct Rig {
-  world::World world;
-  SimRobotBackend backend;
-  explicit Rig(double time_step_s) : world(Config(time_step_s)), backend(&world.robot()) {
-    world.AddPreStepHook([this](double dt) { backend.Servo(dt); });
-  }
-  void Run(double seconds) {
-    const double end = world.time_s() + seconds;
-    while (world.time_s() < end) world.Step();
-  }
-};
 
 const Vector7d kVelocityLimits = (Vector7d() << 2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61).finished();
 
 class SimRobotBackendRates : public ::testing::TestWithParam<double> {};
 
 TEST_P(SimRobotBackendRates, ReachesAFarJointTargetWithinTheLimits) {
-  Rig rig(1.0 / GetParam());
+  testing::ServoedWorld rig(ConfigAt(1.0 / GetParam()));
   const Vector7d start = rig.backend.ReadState().q;
   Vector7d goal = start;
   goal << 1.2, 0.3, -0.8, -1.2, 0.9, 2.4, -0.5;
@@ -62,32 +48,32 @@ TEST_P(SimRobotBackendRates, ReachesAFarJointTargetWithinTheLimits) {
 INSTANTIATE_TEST_SUITE_P(PhysicsRates, SimRobotBackendRates, ::testing::Values(240.0, 500.0));
 
 TEST(SimRobotBackend, TcpCommandIsReachedWithinAMillimetre) {
-  Rig rig(1.0 / 240);
+  testing::ServoedWorld rig;
   Eigen::Isometry3d target = rig.backend.ReadState().base_T_tcp;
   target.translation() += Eigen::Vector3d(0.15, -0.1, -0.2);
   target.rotate(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
   ASSERT_TRUE(rig.backend.CommandTcp(target));
-  rig.Run(3.0);
+  rig.Simulate(3.0);
   const Eigen::Isometry3d reached = rig.backend.ReadState().base_T_tcp;
   EXPECT_LT((reached.translation() - target.translation()).norm(), 0.001);
   EXPECT_LT(Eigen::AngleAxisd(reached.linear() * target.linear().transpose()).angle(), 0.01);
 }
 
 TEST(SimRobotBackend, UnreachableTcpCommandIsRefusedAndTheArmHolds) {
-  Rig rig(1.0 / 240);
+  testing::ServoedWorld rig;
   const Vector7d before = rig.backend.ReadState().q;
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
   far.translation() << 2.0, 0, 0.3;
   EXPECT_FALSE(rig.backend.CommandTcp(far));
-  rig.Run(1.0);
+  rig.Simulate(1.0);
   EXPECT_LT((rig.backend.ReadState().q - before).cwiseAbs().maxCoeff(), 1e-3);
 }
 
 TEST(SimRobotBackend, GripperMovesToTheCommandedWidth) {
-  Rig rig(1.0 / 240);
+  testing::ServoedWorld rig;
   rig.backend.GripperMove(0.03, 0.1);
   EXPECT_TRUE(rig.backend.ReadState().gripper_busy);
-  rig.Run(1.5);
+  rig.Simulate(1.5);
   const RobotState s = rig.backend.ReadState();
   EXPECT_FALSE(s.gripper_busy);
   EXPECT_NEAR(s.gripper_width_m, 0.03, 0.001);
