@@ -169,7 +169,9 @@ int World::AddObject(const ObjectSpec& spec) {
   object_T_com_.push_back(object_T_com);
   removed_.push_back(false);
   const int index = static_cast<int>(objects_.size()) - 1;
-  entities_.push_back({static_cast<uint16_t>(entities_.size() + 1), spec.name, EntityKind::kObject, index});
+  const auto id = static_cast<uint16_t>(entities_.size() + 1);
+  entities_.push_back({id, spec.name, EntityKind::kObject, index});
+  object_entity_id_.push_back(id);
   return index;
 }
 
@@ -229,9 +231,8 @@ int World::ObjectIndex(const std::string& name) const {
 }
 
 uint16_t World::ObjectEntityId(int object) const {
-  for (const Entity& e : entities_)
-    if (e.kind == EntityKind::kObject && e.index == object) return e.id;
-  throw std::out_of_range("no object " + std::to_string(object));
+  if (object < 0 || object >= num_objects()) throw std::out_of_range("no object " + std::to_string(object));
+  return object_entity_id_[object];
 }
 
 uint16_t World::RobotLinkEntityId(int link) const {
