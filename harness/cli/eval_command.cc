@@ -7,7 +7,6 @@
 
 #include "controllers/registry.h"
 #include "harness/cli/cli_support.h"
-#include "harness/config/data_path.h"
 #include "harness/episode/episode_runner.h"
 #include "harness/episode/video_recorder.h"
 #include "harness/eval/sweep.h"
@@ -43,12 +42,6 @@ struct RunArgs {
   std::string trace;
 };
 
-std::string ScenarioFile(const std::string& name_or_path) {
-  if (name_or_path.find('/') != std::string::npos || name_or_path.find(".yaml") != std::string::npos)
-    return name_or_path;
-  return config::ResolveDataPath("scenarios/settings/" + name_or_path + ".yaml");
-}
-
 std::unique_ptr<controllers::Controller> Controller(const std::string& name, const std::string& config) {
   if (!config.empty()) RequireFile(config, "--config");
   try {
@@ -70,7 +63,7 @@ void AddEval(CLI::App& app) {
   cmd->add_flag("--no-traces", a->no_traces, "do not write per-episode traces");
   cmd->callback([a] {
     Controller(a->controller, a->config);  // fail fast on a bad name or config
-    for (const std::string& s : a->scenarios) RequireFile(ScenarioFile(s), "--scenario");
+    for (const std::string& s : a->scenarios) RequireFile(eval::ScenarioPath(s), "--scenario");
     eval::SweepOptions o;
     o.scenarios = a->scenarios;
     o.controller = a->controller;
@@ -119,7 +112,7 @@ void AddRun(CLI::App& app) {
   cmd->add_option("--video", a->video, "output video (.mp4)");
   cmd->add_option("--trace", a->trace, "output trace (.jsonl)");
   cmd->callback([a] {
-    const std::string path = ScenarioFile(a->scenario);
+    const std::string path = eval::ScenarioPath(a->scenario);
     RequireFile(path, "--scenario");
     const scenarios::ScenarioSpec spec = scenarios::LoadScenario(path);
     std::unique_ptr<controllers::Controller> controller = Controller(a->controller, a->config);

@@ -27,12 +27,6 @@ struct Job {
   std::string result_path;
 };
 
-std::string ScenarioPath(const std::string& name_or_path) {
-  if (name_or_path.find('/') != std::string::npos || name_or_path.find(".yaml") != std::string::npos)
-    return name_or_path;
-  return config::ResolveDataPath("scenarios/settings/" + name_or_path + ".yaml");
-}
-
 // Runs one episode in this (child) process and saves its result. Returns the exit code.
 int RunJob(const Job& job, const SweepOptions& options) {
   try {
@@ -96,6 +90,12 @@ class Progress {
 };
 
 }  // namespace
+
+std::string ScenarioPath(const std::string& name_or_path) {
+  if (name_or_path.find('/') != std::string::npos || name_or_path.find(".yaml") != std::string::npos)
+    return name_or_path;
+  return config::ResolveDataPath("scenarios/settings/" + name_or_path + ".yaml");
+}
 
 std::string ResultPath(const std::string& out_dir, const std::string& controller, const std::string& scenario,
                        int episode, uint64_t seed) {

@@ -28,6 +28,9 @@ struct SweepSummary {
   int crashed = 0;       // workers that died without a result (recorded as errors)
 };
 
+// A setting name (scenarios/settings/<name>.yaml under the data root) or a path, as a path.
+std::string ScenarioPath(const std::string& name_or_path);
+
 // Paths of one episode's files under out_dir.
 std::string ResultPath(const std::string& out_dir, const std::string& controller, const std::string& scenario,
                        int episode, uint64_t seed);
