@@ -12,5 +12,5 @@ tts_library(tts_bullet_robot
   DEPS tts_robot_description tts::bullet)
 
 tts_library(tts_sim_backend
-  SRCS sim/sim_robot_backend.cc
+  SRCS sim/sim_gripper.cc sim/sim_robot_backend.cc sim/human_hand_backend.cc
   DEPS tts_bullet_robot tts_kinematics)

@@ -7,8 +7,8 @@
 namespace tts::scenarios {
 namespace {
 
-// Franka Hand pads, in a finger link's frame (panda.urdf): the inner face is the plane y = 0,
-// the pad spans x in [-0.01, 0.01] and z in [0.034, 0.056].
+// Finger pads, in a finger link's frame (panda.urdf; hand.urdf follows it): the inner face is
+// the plane y = 0, the pad spans x in [-0.01, 0.01] and z in [0.034, 0.056].
 constexpr double kPadHalfWidth = 0.01;
 constexpr double kPadCentreZ = 0.045;
 constexpr double kPadHalfHeight = 0.011;
@@ -21,12 +21,13 @@ struct Hand {
 Hand ReadHand(const world::World& world) {
   const robots::BulletRobot& robot = world.robot();
   const robots::RobotDescription& d = robot.description();
+  const world::HandLinks& links = world.config().hand_links;
   Hand h;
-  h.world_T_hand = robot.LinkPose(d.LinkIndex("panda_hand"));
+  h.world_T_hand = robot.LinkPose(d.LinkIndex(links.hand));
   const Eigen::Isometry3d hand_T_world = h.world_T_hand.inverse();
   const Eigen::Vector3d pad(0, 0, kPadCentreZ);
-  h.left_face = hand_T_world * (robot.LinkPose(d.LinkIndex("panda_leftfinger")) * pad);
-  h.right_face = hand_T_world * (robot.LinkPose(d.LinkIndex("panda_rightfinger")) * pad);
+  h.left_face = hand_T_world * (robot.LinkPose(d.LinkIndex(links.left_finger)) * pad);
+  h.right_face = hand_T_world * (robot.LinkPose(d.LinkIndex(links.right_finger)) * pad);
   return h;
 }
 

@@ -17,8 +17,9 @@
 // The current relation of a pair (CurrentRelation) is the first that holds of in, on, over,
 // apart. Holds() tests exactly the named relation.
 //
-// Gripper–object (gripper, r, x), from the poses of panda_hand, panda_leftfinger and
-// panda_rightfinger (a finger link's origin lies on its pad's inner face):
+// Gripper–object (gripper, r, x), from the poses of the hand and its two finger links
+// (WorldConfig::hand_links: panda_hand, panda_leftfinger and panda_rightfinger on the Panda; a
+// finger link's origin lies on its pad's inner face):
 //   grasped      x is between the pads and both pads touch it: in the hand frame, A(x)
 //                overlaps the pads' x–z rectangle, and spans the gap between the pad faces
 //                to within grasp_gap_m on each side.

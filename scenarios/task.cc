@@ -56,9 +56,10 @@ std::string Replace(std::string text, const std::string& key, const std::string&
 Aabb HandKeepOut(const world::World& world) {
   const robots::BulletRobot& robot = world.robot();
   const robots::RobotDescription& d = robot.description();
+  const world::HandLinks& links = world.config().hand_links;
   Aabb box;
-  for (const char* link : {"panda_hand", "panda_leftfinger", "panda_rightfinger"}) {
-    const int l = d.LinkIndex(link);
+  for (const std::string* link : {&links.hand, &links.left_finger, &links.right_finger}) {
+    const int l = d.LinkIndex(*link);
     for (const robots::Shape& s : d.links[l].collisions) box.Extend(ShapeAabb(s.geometry, robot.LinkPose(l) * s.link_T_shape));
   }
   box.min.head<2>() -= Eigen::Vector2d::Constant(kHandClearance);

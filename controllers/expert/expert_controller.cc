@@ -29,7 +29,7 @@ double ExpertController::Bearing(const Eigen::Vector3d& world_point) const {
 }
 
 ExpertController::ExpertController(ExpertOptions options)
-    : options_(options), executor_(ExecutorOptions{1.0 / options.control_rate_hz}) {}
+    : base_options_(options), options_(options), executor_(ExecutorOptions{1.0 / options.control_rate_hz}) {}
 
 ControllerSpecs ExpertController::specs() const {
   ControllerSpecs s;
@@ -56,6 +56,24 @@ void ExpertController::Reset(const EpisodeInfo& episode, const GroundTruth* grou
   subgoal_.reset();
   failures_ = 0;
   retry_at_s_ = 0.0;
+  options_ = base_options_;
+  style_.reset();
+  pause_pending_ = false;
+  style_events_.clear();
+  if (base_options_.human_style) {
+    style_.emplace(seed_, base_options_.human_style_options);
+    const double k = style_->speed_scale();
+    options_.descend_speed_mps *= k;
+    options_.lower_speed_mps *= k;
+    options_.transit_velocity_scale *= k;
+    options_.transit_accel_scale *= k;
+    options_.transit_tcp_speed_mps *= k;
+    options_.linear_velocity_scale *= k;
+    options_.hover_m = style_->hover_m();
+    std::ostringstream s;
+    s << "human style: speed x" << std::round(k * 100) / 100 << ", hover " << Mm(options_.hover_m);
+    style_events_ = {s.str()};
+  }
 }
 
 Action ExpertController::Step(const Observation& obs, StepReport* report) {
@@ -69,8 +87,25 @@ Action ExpertController::Step(const Observation& obs, StepReport* report) {
       !HeldInHand(obs)) {
     Replan(held_ + " is no longer in the gripper", report);
   }
-  if (executor_.idle()) Advance(obs, report);
+  if (executor_.idle()) {
+    // A person may stop for a moment once a motion is done, before deciding the next.
+    bool paused = false;
+    if (style_ && pause_pending_) {
+      pause_pending_ = false;
+      if (const double pause = style_->Pause(); pause > 0) {
+        executor_.Push(Primitive::Wait("pause", pause));
+        style_events_.push_back("pause " + std::to_string(std::lround(pause * 1000)) + " ms");
+        paused = true;
+      }
+    }
+    if (!paused) {
+      Advance(obs, report);
+      if (style_ && !executor_.idle()) pause_pending_ = true;
+    }
+  }
   for (std::string& e : logic_->TakeEvents()) report->events.push_back(std::move(e));
+  for (std::string& e : style_events_) report->events.push_back(std::move(e));
+  style_events_.clear();
   if (subgoal_) report->subgoal = subgoal_;
   return executor_.Step(obs.robot);
 }
@@ -120,6 +155,7 @@ void ExpertController::StartPick(const Observation& obs, StepReport* report) {
     executor_.Push(Primitive::Gripper("open", opening, options_.grasp_force_n));
   Eigen::Isometry3d hover = grasp_.Pose();
   hover.translation().z() += options_.hover_m;
+  if (style_) hover = SlantedHover(obs, grasp_.Pose(), hover);
   std::string why;
   if (!Transit(obs, hover, {}, &why)) return Fail("no path over " + d->object + ": " + why, report);
   subgoal_ = Triplet{"gripper", "over", d->object};
@@ -203,6 +239,7 @@ void ExpertController::Advance(const Observation& obs, StepReport* report) {
       Eigen::Isometry3d release_pose = TopDownPose(release, yaw + turn);
       Eigen::Isometry3d hover = release_pose;
       hover.translation().z() += std::max(0.10, options_.hover_m - 0.02);
+      if (style_) hover = SlantedHover(obs, release_pose, hover);
       std::string why;
       if (!Transit(obs, hover, {}, &why)) {
         // Keep the grasp's yaw as the fallback.
@@ -210,6 +247,7 @@ void ExpertController::Advance(const Observation& obs, StepReport* report) {
         release_pose = TopDownPose(release, yaw);
         hover = release_pose;
         hover.translation().z() += std::max(0.10, options_.hover_m - 0.02);
+        if (style_) hover = SlantedHover(obs, release_pose, hover);
         if (!Transit(obs, hover, {}, &why)) return Fail("no path over " + place->destination + ": " + why, report);
       }
       grasp_.tcp_world = release_pose.translation();  // remembered for the lowering
@@ -262,6 +300,7 @@ bool ExpertController::Transit(const Observation& obs, const Eigen::Isometry3d& 
   Vector7d q = obs.robot.q;
   // The arm's commanded configuration: IK of the present target, from the measured joints.
   if (std::optional<Vector7d> qc = arm_.Solve(executor_.arm_target(), q, seed_ + queries_++)) q = *qc;
+  const Vector7d q_commanded = q;
   const double high = std::max(start_world.translation().z(), goal_world.translation().z());
   if (start_world.translation().z() < high - 0.02) {
     Eigen::Isometry3d up = start_world;
@@ -314,6 +353,7 @@ bool ExpertController::Transit(const Observation& obs, const Eigen::Isometry3d& 
     *why = "no straight descent to the hover pose";
     return false;
   }
+  if (style_) AddPathNoise(q_commanded, &targets);
   executor_.Push(Primitive::Move("transit", std::move(targets)));
   return true;
 }
@@ -355,6 +395,73 @@ bool ExpertController::LinearPath(const Eigen::Isometry3d& from, const Eigen::Is
     targets->push_back(arm_.FK(q));
   *q_to = path.back();
   return true;
+}
+
+Eigen::Isometry3d ExpertController::SlantedHover(const Observation& obs, const Eigen::Isometry3d& end_world,
+                                                 const Eigen::Isometry3d& hover_world) {
+  const Eigen::Vector2d offset = style_->ApproachOffset();
+  for (const double scale : {1.0, 0.5}) {
+    Eigen::Isometry3d candidate = hover_world;
+    candidate.translation().head<2>() += scale * offset;
+    if (SegmentFree(obs, candidate, end_world, 0.02)) {
+      style_events_.push_back("slanted approach, " + Mm(scale * offset.norm()) + " aside");
+      return candidate;
+    }
+  }
+  style_events_.push_back("straight approach (a slanted one would not clear)");
+  return hover_world;  // straight down, as the robot expert comes
+}
+
+bool ExpertController::SegmentFree(const Observation& obs, const Eigen::Isometry3d& from_world,
+                                   const Eigen::Isometry3d& to_world, double short_m) {
+  const Eigen::Isometry3d base_T_world = world_T_base_.inverse();
+  const double length = (to_world.translation() - from_world.translation()).norm();
+  if (length <= short_m) return true;
+  const int n = std::max(1, static_cast<int>(std::ceil((length - short_m) / 0.01)));
+  const Eigen::Quaterniond r0(from_world.linear()), r1(to_world.linear());
+  Vector7d q = obs.robot.q;
+  for (int k = 0; k <= n; ++k) {
+    const double s = (length - short_m) / length * k / n;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = (1 - s) * from_world.translation() + s * to_world.translation();
+    pose.linear() = r0.slerp(s, r1).toRotationMatrix();
+    const std::optional<Vector7d> qk = arm_.Solve(base_T_world * pose, q, seed_ + queries_++);
+    if (!qk || (k > 0 && (*qk - q).cwiseAbs().maxCoeff() > 0.3) || !truth_->ArmCollisionFree(*qk, {})) return false;
+    q = *qk;
+  }
+  return true;
+}
+
+void ExpertController::AddPathNoise(const Vector7d& q_start, std::vector<Eigen::Isometry3d>* targets) {
+  if (targets->size() < 3) return;
+  const PathNoise noise = style_->TransitNoise();
+  const Eigen::Matrix3d base_R_world = world_T_base_.linear().transpose();
+  const double dt = 1.0 / options_.control_rate_hz;
+  const double n = static_cast<double>(targets->size());
+  // Each target must stay reachable from the one before (the backend solves the same IK
+  // from the previous solution) and the arm clear, checked every third target where the path
+  // moved by more than a millimetre (elsewhere it is the planned path, which may start against
+  // a just-released object); otherwise the waviness is halved, then dropped.
+  for (const double scale : {1.0, 0.5}) {
+    std::vector<Eigen::Isometry3d> wavy = *targets;
+    Vector7d q = q_start;
+    bool ok = true;
+    for (std::size_t i = 0; ok && i < wavy.size(); ++i) {
+      const double t = dt * static_cast<double>(i + 1);
+      const Eigen::Vector3d offset = scale * (base_R_world * noise.Offset(t, (i + 1) / n));
+      wavy[i].translation() += offset;
+      const std::optional<Vector7d> qi = arm_.Solve(wavy[i], q, seed_ + queries_++);
+      const bool check = i % 3 == 0 && offset.norm() > 1e-3;
+      ok = qi && (*qi - q).cwiseAbs().maxCoeff() < 0.3 && (!check || truth_->ArmCollisionFree(*qi, {}));
+      if (ok) q = *qi;
+    }
+    if (ok) {
+      *targets = std::move(wavy);
+      if (scale < 1) style_events_.push_back("transit waviness halved to clear");
+      return;
+    }
+  }
+  style_events_.push_back("transit without waviness (a wavy one would not clear)");
 }
 
 }  // namespace tts::controllers::expert

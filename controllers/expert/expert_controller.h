@@ -10,14 +10,24 @@
 // noticed at once ("replan") and picked again. Subgoals are reported as triplets:
 // (gripper, over, x) -> (gripper, grasped, x) -> (x, over, B) -> (x, in|on, B) ->
 // (gripper, not_grasped, x).
+//
+// With ExpertOptions::human_style the same planner demonstrates like a person (for the human
+// hand, harness/rig/embodiment.h): from the episode seed it draws a speed scale on every
+// speed and velocity limit and a hover height (human_style.h), comes down onto grasps and
+// placements from a hover point off to one side (a slanted approach, kept only where the
+// ghost arm's collision check clears it), may pause at phase boundaries, and lets its
+// transits wander slightly (fading to nothing at their ends, so grasps and placements stay
+// exact; dropped if the wavy path would not clear). Without it the expert is unchanged.
 
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "controllers/controller.h"
 #include "controllers/expert/arm_model.h"
+#include "controllers/expert/human_style.h"
 #include "controllers/expert/ompl_planner.h"
 #include "controllers/expert/primitive_executor.h"
 #include "controllers/expert/scene_geometry.h"
@@ -39,6 +49,8 @@ struct ExpertOptions {
   double lost_distance_m = 0.06;     // object centre this far from the TCP: not in the hand
   int max_consecutive_failures = 12; // planning/grasp failures in a row before giving up
   PlannerOptions planner;
+  bool human_style = false;          // demonstrate like a person (above); for the human hand
+  HumanStyleOptions human_style_options;
 };
 
 class ExpertController final : public Controller {
@@ -68,10 +80,24 @@ class ExpertController final : public Controller {
                   double speed_mps, std::vector<Eigen::Isometry3d>* targets, Vector7d* q_to);
   // World yaw of the line from the robot base to a point (where the wrist rests facing it).
   double Bearing(const Eigen::Vector3d& world_point) const;
+  // Human style: a hover point off to the side of `hover` (above `end`), if the straight
+  // descent from it clears; else `hover`.
+  Eigen::Isometry3d SlantedHover(const Observation& obs, const Eigen::Isometry3d& end_world,
+                                 const Eigen::Isometry3d& hover_world);
+  // Whether the arm clears everything along a straight TCP line (world poses), except its last
+  // `short_m` (where the fingers meet the object or the object its support).
+  bool SegmentFree(const Observation& obs, const Eigen::Isometry3d& from_world, const Eigen::Isometry3d& to_world,
+                   double short_m);
+  // Human style: the transit's targets (base frame) made slightly wavy, if reachable and clear.
+  void AddPathNoise(const Vector7d& q_start, std::vector<Eigen::Isometry3d>* targets);
   Eigen::Isometry3d WorldTcp(const Observation& obs) const { return world_T_base_ * obs.robot.base_T_tcp; }
   Eigen::Isometry3d CommandedWorldTcp() const { return world_T_base_ * executor_.arm_target(); }
 
-  ExpertOptions options_;
+  ExpertOptions base_options_;  // as configured
+  ExpertOptions options_;       // this episode's: the configured ones, scaled by the human style
+  std::optional<HumanStyle> style_;
+  bool pause_pending_ = false;  // a phase's motion ran since the last pause draw
+  std::vector<std::string> style_events_;  // for the trace, reported at the next step
   ArmModel arm_;
   PrimitiveExecutor executor_;
   const GroundTruth* truth_ = nullptr;

@@ -10,7 +10,7 @@ namespace {
 
 class Script {
  public:
-  Script(world::World* w, robots::SimRobotBackend* b, const PickOptions& o)
+  Script(world::World* w, robots::RobotBackend* b, const PickOptions& o)
       : world_(w), backend_(b), options_(o),
         steps_per_tick_(std::max(1, static_cast<int>(std::lround(1.0 / (o.control_rate_hz * w->config().physics.time_step_s))))) {}
 
@@ -48,7 +48,7 @@ class Script {
 
  private:
   world::World* world_;
-  robots::SimRobotBackend* backend_;
+  robots::RobotBackend* backend_;
   PickOptions options_;
   int steps_per_tick_;
 };
@@ -62,7 +62,7 @@ std::string Format(const Eigen::Vector3d& p) {
 
 }  // namespace
 
-PickReport RunPick(world::World* world, robots::SimRobotBackend* backend, int object,
+PickReport RunPick(world::World* world, robots::RobotBackend* backend, int object,
                    const PickOptions& options) {
   Script script(world, backend, options);
   PickReport report;
@@ -102,7 +102,7 @@ PickReport RunPick(world::World* world, robots::SimRobotBackend* backend, int ob
   phase("grasp", std::string(report.grasp_detected ? "holding" : "nothing grasped") +
                      ", width " + std::to_string(closed.gripper_width_m * 1000).substr(0, 5) + " mm");
 
-  const int hand_link = world->robot().description().LinkIndex("panda_hand");
+  const int hand_link = world->robot().description().LinkIndex(world->config().hand_links.hand);
   const Eigen::Vector3d in_hand_start =
       world->robot().LinkPose(hand_link).inverse() * world->ObjectPose(object).translation();
   Eigen::Isometry3d lifted = grasp;

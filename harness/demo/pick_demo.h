@@ -10,7 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "harness/world/world.h"
-#include "robots/sim/sim_robot_backend.h"
+#include "robots/robot_backend.h"
 
 namespace tts::demo {
 
@@ -47,7 +47,7 @@ struct PickReport {
 };
 
 // Runs the pick of `object` in `world` (whose pre-step hook must servo `backend`).
-PickReport RunPick(world::World* world, robots::SimRobotBackend* backend, int object,
+PickReport RunPick(world::World* world, robots::RobotBackend* backend, int object,
                    const PickOptions& options = {});
 
 }  // namespace tts::demo

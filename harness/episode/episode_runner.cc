@@ -64,9 +64,15 @@ class Episode {
   void ProgressCheck();
   void Finish(const std::string& outcome, const std::string& reason, const std::string& error = "");
   double t() const { return rig_->world().time_s(); }
-  // The scenario's camera size, unless the controller asks for its own.
-  int CameraWidth() const { return specs_.camera_width > 0 ? specs_.camera_width : spec_.camera_width; }
-  int CameraHeight() const { return specs_.camera_height > 0 ? specs_.camera_height : spec_.camera_height; }
+  // The run's camera size if given, else the controller's, else the scenario's.
+  int CameraWidth() const {
+    if (options_.camera_width > 0) return options_.camera_width;
+    return specs_.camera_width > 0 ? specs_.camera_width : spec_.camera_width;
+  }
+  int CameraHeight() const {
+    if (options_.camera_height > 0) return options_.camera_height;
+    return specs_.camera_height > 0 ? specs_.camera_height : spec_.camera_height;
+  }
   int64_t Steps(double seconds) const {
     return std::max<int64_t>(1, std::llround(seconds / rig_->world().config().physics.time_step_s));
   }
@@ -95,9 +101,9 @@ class Episode {
 };
 
 void Episode::Setup() {
-  rig_ = std::make_unique<rig::SimRig>(task_.scene(), CameraWidth(), CameraHeight());
+  rig_ = std::make_unique<rig::SimRig>(task_.scene(), CameraWidth(), CameraHeight(), options_.embodiment);
   task_.Build(&rig_->world());
-  rig_->cameras().SetSegmentation(specs_.needs_segmentation);
+  rig_->cameras().SetSegmentation(specs_.needs_segmentation || options_.force_segmentation);
   applier_ = std::make_unique<ActionApplier>(&rig_->backend());
   control_period_ = Steps(1.0 / specs_.control_rate_hz);
   if (specs_.privileged) ground_truth_ = std::make_unique<SimGroundTruth>(&rig_->world(), &task_);
@@ -114,6 +120,7 @@ void Episode::Setup() {
   start["scenario"] = spec_.name;
   start["seed"] = seed_;
   start["controller"] = specs_.name;
+  start["embodiment"] = rig::ToString(options_.embodiment);
   start["privileged"] = specs_.privileged;
   start["instruction"] = task_.instruction();
   start["goal"] = TripletsJson(task_.goal());
@@ -145,7 +152,8 @@ void Episode::ControlStep() {
     trace_.Write(t(), "subgoal", {{"triplet", {report.subgoal->subject, report.subgoal->relation, report.subgoal->object}}});
   }
   for (const std::string& e : report.events) trace_.Write(t(), "controller_event", {{"event", e}});
-  if (options_.on_frames) options_.on_frames(obs.views, {t(), current_subgoal_, step_perturbations_});
+  if (options_.on_step)
+    options_.on_step({obs, pending_action_, {t(), current_subgoal_, step_perturbations_}, rig_->world(), task_});
   step_perturbations_.clear();
   if (report.declare_failure) {
     Finish(metrics::kOutcomeDeclaredFailure, "the controller gave up: " + report.failure_reason);
@@ -235,6 +243,7 @@ metrics::ResultRecord Episode::Run() {
   record_.provenance = CurrentProvenance();
   ordered_json config;
   config["scenario"] = {{"name", spec_.name}, {"file", spec_.source}, {"yaml", FileText(spec_.source)}};
+  config["embodiment"] = rig::ToString(options_.embodiment);
   config["controller"] = {{"name", specs_.name}, {"config_file", options_.controller_config_path},
                           {"camera", {CameraWidth(), CameraHeight()}},
                           {"control_rate_hz", specs_.control_rate_hz}};

@@ -9,8 +9,16 @@
 #include <vector>
 
 #include "controllers/controller.h"
+#include "harness/rig/embodiment.h"
 #include "metrics/result_record.h"
 #include "scenarios/scenario_spec.h"
+
+namespace tts::world {
+class World;
+}
+namespace tts::scenarios {
+class Task;
+}
 
 namespace tts::episode {
 
@@ -20,12 +28,29 @@ struct FrameOverlay {
   std::vector<std::string> perturbations;  // those of this control step
 };
 
+// What a control step saw and did, with the true state: for videos and for datasets (the
+// true state is there for recording ground truth, never for a controller).
+struct StepView {
+  const controllers::Observation& observation;  // the frames and proprioception it saw
+  const controllers::Action& action;            // its answer
+  FrameOverlay overlay;
+  const world::World& world;
+  const scenarios::Task& task;
+};
+
 struct RunOptions {
   std::string trace_path;  // empty: no trace
-  // Called after every control step with the frames the controller saw (for videos).
-  std::function<void(const std::vector<robots::CameraFrame>&, const FrameOverlay&)> on_frames;
+  // Called after every control step (videos, datasets).
+  std::function<void(const StepView&)> on_step;
+  // Frames carry segmentation even if the controller does not ask for it (datasets).
+  bool force_segmentation = false;
+  // Both views' size in px, over the controller's and the scenario's (datasets); 0: theirs.
+  int camera_width = 0;
+  int camera_height = 0;
   int episode_index = 0;
   std::string controller_config_path;  // recorded in the resolved config
+  // Who acts: the Panda, or the human hand (harness/rig/embodiment.h).
+  rig::Embodiment embodiment = rig::Embodiment::kRobot;
 };
 
 metrics::ResultRecord RunEpisode(const scenarios::ScenarioSpec& scenario, uint64_t seed,

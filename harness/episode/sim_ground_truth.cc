@@ -14,6 +14,7 @@
 #include "robots/bullet/bullet_robot.h"
 #include "robots/bullet/collision_shapes.h"
 #include "robots/bullet/eigen_bullet.h"
+#include "robots/urdf_parser.h"
 #include "scenarios/task.h"
 
 // Choices made here (the header leaves them open):
@@ -30,6 +31,11 @@
 //   closer than a clearance count as collisions; hand and fingers are also checked against the
 //   three links nearest the base. Other self-collisions are not checked.
 //   (kClearanceM / kHeldClearanceM below.)
+// - When the world's robot is not the arm the expert plans for (the human hand:
+//   WorldConfig::ghost_arm_urdf is set), the checks pose that arm (the Panda of panda.urdf) at
+//   q instead, its fingers at the hand's opening, and the hand's own multibody takes no part:
+//   the hand moves where the ghost arm's TCP goes, so a motion free for the ghost's hand is
+//   free for the human hand, whose shapes stay close to the Franka Hand's envelope.
 
 namespace tts::episode {
 namespace {
@@ -124,14 +130,21 @@ struct SimGroundTruth::Impl {
   std::vector<bool> in_world;
   std::vector<Eigen::Vector3d> object_box_centre, object_box_size;  // object frame
 
-  // Robot: one collision object per link with collision geometry (link frame = object frame).
+  // The arm checked: the world's robot, or the ghost arm (then loaded here). One collision
+  // object per link with collision geometry (link frame = object frame).
+  bool ghost = false;
+  robots::RobotDescription ghost_arm;
   const robots::RobotDescription* robot = nullptr;
   std::vector<std::unique_ptr<btCollisionObject>> links;  // per link, may be null
   std::vector<int> arm_joint;   // description joint index of arm joint i
+  std::vector<int> world_joint;  // per joint of *robot: the world robot's joint it reads now, or -1
   int hand_link = -1;
   std::vector<int> hand_side;   // hand + finger links
   std::vector<int> base_side;   // links 0..2
-  int tcp_link = -1;
+  // The world robot's hand, TCP and finger joints; for the ghost, its tcp_T_hand.
+  int world_hand_link = -1, world_tcp_link = -1;
+  int world_left_joint = -1, world_right_joint = -1;
+  Eigen::Isometry3d tcp_T_hand = Eigen::Isometry3d::Identity();
 
   ~Impl() {
     for (size_t i = 0; i < objects.size(); ++i)
@@ -143,7 +156,7 @@ struct SimGroundTruth::Impl {
   std::vector<Eigen::Isometry3d> LinkPoses(const world::World& w, const Eigen::Matrix<double, 7, 1>& q) const {
     std::vector<double> value(robot->joints.size(), 0.0);
     for (size_t j = 0; j < robot->joints.size(); ++j)
-      if (robot->joints[j].movable()) value[j] = w.robot().JointPosition(static_cast<int>(j));
+      if (robot->joints[j].movable() && world_joint[j] >= 0) value[j] = w.robot().JointPosition(world_joint[j]);
     for (int i = 0; i < 7; ++i) value[arm_joint[i]] = q[i];
     std::vector<Eigen::Isometry3d> pose(robot->links.size(), w.config().world_T_robot_base);
     for (size_t l = 1; l < robot->links.size(); ++l) {
@@ -184,11 +197,9 @@ struct SimGroundTruth::Impl {
   std::vector<int> HeldObjects(const world::World& w) const {
     std::vector<int> held;
     const robots::BulletRobot& r = w.robot();
-    double width = 0;
-    for (const robots::Joint& j : robot->joints)
-      if (j.type == robots::JointType::kPrismatic) width += r.JointPosition(robot->JointIndex(j.name));
+    const double width = r.JointPosition(world_left_joint) + r.JointPosition(world_right_joint);
     if (width > 0.075) return held;
-    const Eigen::Isometry3d tcp_T_world = r.LinkPose(tcp_link).inverse();
+    const Eigen::Isometry3d tcp_T_world = r.LinkPose(world_tcp_link).inverse();
     for (int i = 0; i < w.num_objects(); ++i) {
       if (w.ObjectRemoved(i) || w.object_spec(i).mass_kg <= 0) continue;
       const Eigen::Vector3d p = tcp_T_world * (w.ObjectPose(i) * object_box_centre[i]);
@@ -197,17 +208,39 @@ struct SimGroundTruth::Impl {
     }
     return held;
   }
+
+  // The world robot's hand now, as the checked arm's hand link would be.
+  Eigen::Isometry3d HandNow(const world::World& w) const {
+    return ghost ? w.robot().LinkPose(world_tcp_link) * tcp_T_hand : w.robot().LinkPose(world_hand_link);
+  }
 };
 
 SimGroundTruth::SimGroundTruth(const world::World* world, const scenarios::Task* task)
     : world_(world), task_(task), impl_(std::make_unique<Impl>()) {
   if (!world_) throw std::invalid_argument("SimGroundTruth: world is null");
   Impl& m = *impl_;
-  m.robot = &world_->robot().description();
+  const world::WorldConfig& c = world_->config();
+  const robots::RobotDescription& world_robot = world_->robot().description();
+  m.ghost = !c.ghost_arm_urdf.empty();
+  if (m.ghost) m.ghost_arm = robots::LoadUrdfFile(c.ghost_arm_urdf);
+  m.robot = m.ghost ? &m.ghost_arm : &world_robot;
   const robots::RobotDescription& d = *m.robot;
+  const world::HandLinks& arm_links = m.ghost ? c.ghost_arm_hand_links : c.hand_links;
   for (int i = 1; i <= 7; ++i) m.arm_joint.push_back(d.JointIndex("panda_joint" + std::to_string(i)));
-  m.hand_link = d.LinkIndex("panda_hand");
-  m.tcp_link = d.LinkIndex("panda_tcp");
+  m.hand_link = d.LinkIndex(arm_links.hand);
+  m.world_hand_link = world_robot.LinkIndex(c.hand_links.hand);
+  m.world_tcp_link = world_robot.LinkIndex(c.hand_links.tcp);
+  m.world_left_joint = world_robot.links[world_robot.LinkIndex(c.hand_links.left_finger)].parent_joint;
+  m.world_right_joint = world_robot.links[world_robot.LinkIndex(c.hand_links.right_finger)].parent_joint;
+  // Joint values not set from q: the world robot's own (the fingers), or for the ghost the
+  // hand's finger joints on the ghost's fingers.
+  m.world_joint.assign(d.joints.size(), -1);
+  if (m.ghost) {
+    m.world_joint[d.links[d.LinkIndex(arm_links.left_finger)].parent_joint] = m.world_left_joint;
+    m.world_joint[d.links[d.LinkIndex(arm_links.right_finger)].parent_joint] = m.world_right_joint;
+  } else {
+    for (size_t j = 0; j < d.joints.size(); ++j) m.world_joint[j] = static_cast<int>(j);
+  }
   m.links.resize(d.links.size());
   for (size_t l = 0; l < d.links.size(); ++l) {
     if (d.links[l].collisions.empty()) continue;
@@ -216,12 +249,15 @@ SimGroundTruth::SimGroundTruth(const world::World* world, const scenarios::Task*
     object->setUserIndex(-100 - static_cast<int>(l));
     m.links[l] = std::move(object);
   }
-  for (const char* name : {"panda_hand", "panda_leftfinger", "panda_rightfinger"})
-    m.hand_side.push_back(d.LinkIndex(name));
+  for (const std::string* name : {&arm_links.hand, &arm_links.left_finger, &arm_links.right_finger})
+    m.hand_side.push_back(d.LinkIndex(*name));
   for (const char* name : {"panda_link0", "panda_link1", "panda_link2"})
     m.base_side.push_back(d.LinkIndex(name));
+  if (m.ghost) {
+    const std::vector<Eigen::Isometry3d> pose = m.LinkPoses(*world_, Eigen::Matrix<double, 7, 1>::Zero());
+    m.tcp_T_hand = pose[d.LinkIndex(arm_links.tcp)].inverse() * pose[m.hand_link];
+  }
 
-  const world::WorldConfig& c = world_->config();
   robots::Geometry table;
   table.box_size_m << c.table_size_m, c.table_thickness_m;
   m.table = std::make_unique<btCollisionObject>();
@@ -304,7 +340,7 @@ bool SimGroundTruth::ArmCollisionFree(const Eigen::Matrix<double, 7, 1>& q,
 
   // Held objects move with the hand; they are left out as obstacles and checked as movers.
   const std::vector<int> held = m.HeldObjects(*world_);
-  const Eigen::Isometry3d hand_now = world_->robot().LinkPose(m.hand_link);
+  const Eigen::Isometry3d hand_now = m.HandNow(*world_);
   std::vector<std::pair<int, Eigen::Isometry3d>> movers;
   std::unordered_set<int> skip = ignored;
   for (int i : held) {

@@ -12,7 +12,7 @@ robots::Intrinsics ScaleIntrinsics(const robots::Intrinsics& native, int width, 
   return {width, height, native.fx * sx, native.fy * sy, native.cx * sx, native.cy * sy};
 }
 
-std::vector<CameraSpec> DefaultCameras(int width, int height) {
+std::vector<CameraSpec> DefaultCameras(int width, int height, const std::string& wrist_mount_link) {
   const robots::Intrinsics K = ScaleIntrinsics(D435iNativeIntrinsics(), width, height);
   CameraSpec third;
   third.name = "third_person";
@@ -21,7 +21,7 @@ std::vector<CameraSpec> DefaultCameras(int width, int height) {
   CameraSpec wrist;
   wrist.name = "eye_in_hand";
   wrist.K = K;
-  wrist.mount_link = "panda_hand";
+  wrist.mount_link = wrist_mount_link;
   // In the hand frame: on the hand body's -x side (toward the robot at the ready pose),
   // looking down the hand's z toward a point below the fingertips; image up is the hand's
   // -x, so the fingertips sit at the bottom of the image with what is under them.

@@ -32,7 +32,9 @@ struct CameraSpec {
 
 // The two cameras of the harness at width × height: a fixed third-person view of the table
 // from the front right, and an eye-in-hand camera beside the Franka Hand looking past the
-// fingers (it sees the fingertips at the bottom of its image and what lies under them).
-std::vector<CameraSpec> DefaultCameras(int width, int height);
+// fingers (it sees the fingertips at the bottom of its image and what lies under them),
+// mounted on `wrist_mount_link` (a link placed as panda_hand is relative to the TCP: the
+// human hand's hand_wrist_camera).
+std::vector<CameraSpec> DefaultCameras(int width, int height, const std::string& wrist_mount_link = "panda_hand");
 
 }  // namespace tts::sensors

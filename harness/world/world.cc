@@ -39,6 +39,16 @@ void ApplyMaterial(btCollisionObject* object, const ContactMaterial& m) {
 
 }  // namespace
 
+HandLinks HumanHandLinks() {
+  HandLinks h;
+  h.hand = "hand_palm";
+  h.left_finger = "hand_finger";
+  h.right_finger = "hand_thumb";
+  h.tcp = "hand_tcp";
+  h.camera_mount = "hand_wrist_camera";
+  return h;
+}
+
 // Bullet's world and the bodies it does not own. Declaration order is destruction order in
 // reverse: bodies go before the world, the world before its dispatcher and solver.
 struct World::Impl {
@@ -117,8 +127,8 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
                          EntityKind::kRobotLink, static_cast<int>(l)});
     btMultiBodyLinkCollider* collider = robot_->Collider(static_cast<int>(l));
     if (!collider) continue;
-    bool finger = false;
-    for (const std::string& name : config_.finger_links) finger |= name == robot.links[l].name;
+    const bool finger = robot.links[l].name == config_.hand_links.left_finger ||
+                        robot.links[l].name == config_.hand_links.right_finger;
     ApplyMaterial(collider, finger ? p.finger_pads : p.robot_links);
   }
 }

@@ -39,9 +39,31 @@ struct ObjectSpec {
   std::optional<ContactMaterial> material;                 // default: physics.object_default
 };
 
+// The gripper's links in the robot's URDF, by name: the relations (grasped, over), the
+// finger-pad contact material, the eye-in-hand camera and the expert's ground truth find the
+// hand through these. Both robots follow panda.urdf's conventions: the hand frame's y is the
+// closing axis and z points to the fingertips; a finger link's origin lies on its pad's inner
+// face, the pad centred 0.045 m down its z; the TCP is midway between the pads.
+struct HandLinks {
+  std::string hand = "panda_hand";
+  std::string left_finger = "panda_leftfinger";  // on the hand's +y side
+  std::string right_finger = "panda_rightfinger";
+  std::string tcp = "panda_tcp";
+  std::string camera_mount = "panda_hand";  // the eye-in-hand camera's link
+};
+
+// The human hand's (robots/human_hand/hand.urdf); the defaults above are the Panda's.
+HandLinks HumanHandLinks();
+
 struct WorldConfig {
   PhysicsConfig physics;
   std::string robot_urdf;  // path
+  HandLinks hand_links;    // of robot_urdf
+  // A robot that is not an arm (the human hand) and is driven by a demonstrator planning for
+  // a Panda: the arm (a URDF path) that the ground truth's collision checks pose at the
+  // backend's ghost joints, and its hand links. Empty: the robot is that arm itself.
+  std::string ghost_arm_urdf;
+  HandLinks ghost_arm_hand_links;
   Eigen::Isometry3d world_T_robot_base = Eigen::Isometry3d::Identity();
   // The table top is the plane z = 0 over this extent (centre, size in x and y).
   Eigen::Vector2d table_centre_m{0.35, 0.0};
@@ -49,8 +71,7 @@ struct WorldConfig {
   double table_thickness_m = 0.05;
   Eigen::Vector4d table_rgba{0.62, 0.50, 0.38, 1.0};
   double floor_z_m = -0.75;  // a floor under the table catches what falls off
-  // Links whose collision shapes get the finger-pad contact material.
-  std::vector<std::string> finger_links{"panda_leftfinger", "panda_rightfinger"};
+  // hand_links.left_finger and right_finger get the finger-pad contact material.
 };
 
 enum class EntityKind { kTable, kRobotLink, kObject };

@@ -113,11 +113,16 @@ BulletRobot::BulletRobot(const RobotDescription& robot, btMultiBodyDynamicsWorld
   m.body->setHasSelfCollision(false);
   world->addMultiBody(m.body.get(), options.collision_group, options.collision_mask);
 
-  // Colliders: the compound sits in the Bullet (inertial) frame of the link.
+  // Colliders: the compound sits in the Bullet (inertial) frame of the link. A link on a
+  // movable joint without collision geometry (a virtual joint's frame, as in the human hand)
+  // gets an empty compound, as pybullet gives it: Bullet solves a joint motor in the
+  // simulation island of its link's collider, and a motor on a link without one is never
+  // solved (the link falls freely).
   m.colliders.resize(n_links);
   for (int l = 0; l < n_links; ++l) {
     const Link& link = robot_.links[l];
-    if (link.collisions.empty()) continue;
+    const bool moves = l > 0 && robot_.joints[link.parent_joint].movable();
+    if (link.collisions.empty() && !moves) continue;
     btCompoundShape* compound;
     try {
       compound = m.shapes.MakeCompound(link.collisions, m.frames[l].link_T_inertial.inverse());

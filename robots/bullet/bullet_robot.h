@@ -60,7 +60,8 @@ class BulletRobot {
   Eigen::Isometry3d LinkPose(int link) const;
   void RefreshPoses();
 
-  // The collision object of a link (nullptr if the link has no collision geometry).
+  // The collision object of a link (nullptr if the link has no collision geometry and does not
+  // move: a moving link without geometry has an empty one, so that its motor is solved).
   btMultiBodyLinkCollider* Collider(int link) const;
   btMultiBody* multibody() const;
 

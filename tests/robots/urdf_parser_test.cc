@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -20,6 +22,60 @@ std::string Robot(const std::string& body) {
 TEST(UrdfParser, CheckUrdfAcceptsThePanda) {
   const std::string cmd = "check_urdf " + DataPath("robots/franka_panda/panda.urdf") + " > /dev/null";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
+TEST(UrdfParser, CheckUrdfAcceptsTheHumanHand) {
+  const std::string cmd = "check_urdf " + DataPath("robots/human_hand/hand.urdf") + " 2>&1 | grep -qi error";
+  EXPECT_NE(std::system(cmd.c_str()), 0) << "check_urdf reports an error: " << cmd;
+  const std::string ok = "check_urdf " + DataPath("robots/human_hand/hand.urdf") + " > /dev/null 2>&1";
+  EXPECT_EQ(std::system(ok.c_str()), 0) << ok;
+}
+
+// The hand keeps the Franka Hand's conventions (hand.urdf's header), which the relations, the
+// gripper and the expert rely on.
+TEST(UrdfParser, LoadsTheHumanHandWithThePandasGripperConventions) {
+  const RobotDescription hand = LoadUrdfFile(DataPath("robots/human_hand/hand.urdf"));
+  const RobotDescription panda = LoadUrdfFile(DataPath("robots/franka_panda/panda.urdf"));
+  EXPECT_EQ(hand.links[0].name, "hand_base");
+  for (const auto& [h, p] : std::vector<std::pair<std::string, std::string>>{
+           {"hand_finger_joint", "panda_finger_joint1"}, {"hand_thumb_joint", "panda_finger_joint2"}}) {
+    const Joint& a = hand.joints[hand.JointIndex(h)];
+    const Joint& b = panda.joints[panda.JointIndex(p)];
+    EXPECT_EQ(a.type, JointType::kPrismatic) << h;
+    EXPECT_DOUBLE_EQ(a.lower, b.lower) << h;
+    EXPECT_DOUBLE_EQ(a.upper, b.upper) << h;
+    EXPECT_TRUE(a.axis.isApprox(b.axis)) << h;
+    EXPECT_TRUE(a.parent_T_joint.isApprox(b.parent_T_joint)) << h;
+    EXPECT_EQ(a.mimic.has_value(), b.mimic.has_value()) << h;
+  }
+  EXPECT_EQ(hand.joints[hand.joints[hand.JointIndex("hand_thumb_joint")].mimic->joint].name, "hand_finger_joint");
+  // The pads: the same boxes at the same place in the digit frames.
+  for (const auto& [h, p] : std::vector<std::pair<std::string, std::string>>{{"hand_finger", "panda_leftfinger"},
+                                                                           {"hand_thumb", "panda_rightfinger"}}) {
+    const Shape& pad_h = hand.links[hand.LinkIndex(h)].collisions.back();
+    const Shape& pad_p = panda.links[panda.LinkIndex(p)].collisions.back();
+    EXPECT_TRUE(pad_h.geometry.box_size_m.isApprox(pad_p.geometry.box_size_m)) << h;
+    EXPECT_TRUE(pad_h.link_T_shape.isApprox(pad_p.link_T_shape)) << h;
+  }
+  // The TCP is 0.1034 m down the palm's z, as panda_tcp is from panda_hand.
+  const Joint& tcp = hand.joints[hand.links[hand.LinkIndex("hand_tcp")].parent_joint];
+  EXPECT_EQ(hand.links[tcp.parent_link].name, "hand_palm");
+  EXPECT_TRUE(tcp.parent_T_joint.translation().isApprox(Eigen::Vector3d(0, 0, 0.1034)));
+  // Skin-coloured, not the Franka's white and grey: every shape of the palm and the digits is
+  // skin-toned (red over green over blue) but for the sleeve at the forearm's end.
+  EXPECT_TRUE(hand.links[hand.LinkIndex("hand_palm")].visuals.front().rgba.isApprox(Eigen::Vector4d(0.87, 0.67, 0.53, 1), 1e-6));
+  int sleeve = 0;
+  for (const char* link : {"hand_palm", "hand_finger", "hand_thumb"})
+    for (const Shape& s : hand.links[hand.LinkIndex(link)].visuals) {
+      const Eigen::Vector4d& c = s.rgba;
+      if (c.z() > c.x()) {
+        ++sleeve;
+        continue;
+      }
+      EXPECT_GT(c.x() - c.y(), 0.1) << link;
+      EXPECT_GT(c.y() - c.z(), 0.05) << link;
+    }
+  EXPECT_EQ(sleeve, 1);
 }
 
 TEST(UrdfParser, LoadsThePandaWithLimitsAndMassesFromFacts) {

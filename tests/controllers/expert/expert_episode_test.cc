@@ -1,6 +1,7 @@
 // The expert end to end in the simulator: one seed each of ss_seen and dpp_perturbed (which
 // includes dpp_seen's task plus the snatch perturbation) and dsb_perturbed must succeed, and
-// the same seed must give the same trace.
+// the same seed must give the same trace. The same with the human hand and the human style
+// on ss_seen and dpp_seen.
 
 #include <filesystem>
 #include <fstream>
@@ -33,6 +34,19 @@ metrics::ResultRecord RunExpert(const std::string& setting, int episode, const s
   episode::RunOptions options;
   options.trace_path = trace;
   options.episode_index = episode;
+  return episode::RunEpisode(spec, spec.EpisodeSeed(episode), &expert, options);
+}
+
+// The demonstrator of human videos: the human style driving the human hand.
+metrics::ResultRecord RunHuman(const std::string& setting, int episode, const std::string& trace = "") {
+  const scenarios::ScenarioSpec spec = Load(setting);
+  ExpertOptions o;
+  o.human_style = true;
+  ExpertController expert(o);
+  episode::RunOptions options;
+  options.trace_path = trace;
+  options.episode_index = episode;
+  options.embodiment = rig::Embodiment::kHuman;
   return episode::RunEpisode(spec, spec.EpisodeSeed(episode), &expert, options);
 }
 
@@ -80,6 +94,28 @@ TEST(ExpertEpisodeTest, SameSeedSameTrace) {
   EXPECT_EQ(Slurp(a), Slurp(b));
   std::filesystem::remove(a);
   std::filesystem::remove(b);
+}
+
+TEST(ExpertEpisodeTest, HumanHandStacksTheBlocks) {
+  const metrics::ResultRecord r = RunHuman("ss_seen", 0);
+  EXPECT_TRUE(r.success) << r.failure_reason;
+}
+
+TEST(ExpertEpisodeTest, HumanHandPutsObjectsIntoBoxes) {
+  const metrics::ResultRecord r = RunHuman("dpp_seen", 0);
+  EXPECT_TRUE(r.success) << r.failure_reason;
+}
+
+TEST(ExpertEpisodeTest, HumanStyleSameSeedSameTraceOtherSeedOtherMotion) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string a = (dir / "human_same_a.jsonl").string(), b = (dir / "human_same_b.jsonl").string(),
+                    robot = (dir / "human_same_robot.jsonl").string();
+  RunHuman("ss_seen", 1, a);
+  RunHuman("ss_seen", 1, b);
+  RunExpert("ss_seen", 1, robot);
+  EXPECT_EQ(Slurp(a), Slurp(b));
+  EXPECT_NE(Slurp(a), Slurp(robot)) << "the human style changes the timing of the same task";
+  for (const std::string& f : {a, b, robot}) std::filesystem::remove(f);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // SimGroundTruth: object truths from the world (compound boxes, removed objects) and the arm
-// collision check against the table and the objects, with `ignore` and held objects.
+// collision check against the table and the objects, with `ignore` and held objects; for the
+// Panda, and for the human hand (the ghost Panda is checked, the hand's own bodies are not).
 
 #include "harness/episode/sim_ground_truth.h"
 
@@ -15,12 +16,12 @@ namespace {
 
 using robots::Vector7d;
 
-class SimGroundTruthTest : public ::testing::Test {
+class SimGroundTruthTest : public ::testing::TestWithParam<rig::Embodiment> {
  protected:
   SimGroundTruthTest() {
     world::SceneConfig scene = world::LoadSceneConfig(config::ResolveDataPath("scenarios/scenes/default.yaml"));
     scene.objects.clear();
-    rig = std::make_unique<rig::SimRig>(scene, 64, 64);
+    rig = std::make_unique<rig::SimRig>(scene, 64, 64, GetParam());
     truth = std::make_unique<SimGroundTruth>(&rig->world(), nullptr);
     ready = Vector7d(robots::PandaReadyPose());
   }
@@ -51,13 +52,13 @@ class SimGroundTruthTest : public ::testing::Test {
   Vector7d ready;
 };
 
-TEST_F(SimGroundTruthTest, ReadyPoseIsFreeAndAHandInTheTableIsNot) {
+TEST_P(SimGroundTruthTest, ReadyPoseIsFreeAndAHandInTheTableIsNot) {
   EXPECT_TRUE(truth->ArmCollisionFree(ready, {}));
   EXPECT_FALSE(truth->ArmCollisionFree(Solve({0.5, 0.0, -0.02}), {}));
   EXPECT_TRUE(truth->ArmCollisionFree(Solve({0.5, 0.0, 0.10}), {}));
 }
 
-TEST_F(SimGroundTruthTest, ObjectsCollideUnlessIgnoredOrRemoved) {
+TEST_P(SimGroundTruthTest, ObjectsCollideUnlessIgnoredOrRemoved) {
   const int box = BoxAt("obstacle", TcpAt(ready));
   EXPECT_FALSE(truth->ArmCollisionFree(ready, {}));
   EXPECT_TRUE(truth->ArmCollisionFree(ready, {"obstacle"}));
@@ -73,7 +74,7 @@ TEST_F(SimGroundTruthTest, ObjectsCollideUnlessIgnoredOrRemoved) {
   EXPECT_FALSE(truth->ArmCollisionFree(ready, {}));
 }
 
-TEST_F(SimGroundTruthTest, CompoundObjectsReportTheirPartsBoundingBoxCentredOnThePose) {
+TEST_P(SimGroundTruthTest, CompoundObjectsReportTheirPartsBoundingBoxCentredOnThePose) {
   world::ObjectSpec bin;
   bin.name = "bin";
   bin.mass_kg = 0.0;
@@ -93,7 +94,7 @@ TEST_F(SimGroundTruthTest, CompoundObjectsReportTheirPartsBoundingBoxCentredOnTh
   EXPECT_TRUE(truth->Goal().empty());  // no task
 }
 
-TEST_F(SimGroundTruthTest, AHeldObjectMovesWithTheHand) {
+TEST_P(SimGroundTruthTest, AHeldObjectMovesWithTheHand) {
   // A cube between the closed pads, held (mass > 0), then a wall where the cube (not the
   // hand) would pass.
   const Vector7d q = Solve({0.5, 0.0, 0.2});
@@ -113,6 +114,10 @@ TEST_F(SimGroundTruthTest, AHeldObjectMovesWithTheHand) {
   EXPECT_FALSE(truth->ArmCollisionFree(q, {}));
   EXPECT_TRUE(truth->ArmCollisionFree(q, {"slab"}));
 }
+
+INSTANTIATE_TEST_SUITE_P(Embodiments, SimGroundTruthTest,
+                         ::testing::Values(rig::Embodiment::kRobot, rig::Embodiment::kHuman),
+                         [](const ::testing::TestParamInfo<rig::Embodiment>& p) { return rig::ToString(p.param); });
 
 }  // namespace
 }  // namespace tts::episode

@@ -1,1 +1,2 @@
 tts_test(sim_robot_backend_test SRCS sim_robot_backend_test.cc DEPS tts_sim_backend tts_world)
+tts_test(human_hand_backend_test SRCS human_hand_backend_test.cc DEPS tts_sim_backend tts_world)
