@@ -23,7 +23,7 @@ inline constexpr int kResultSchemaVersion = 1;
 
 // Valid values of the string-typed enumerations.
 inline constexpr const char* kFamilies[] = {"dsb", "ss", "dpp"};
-inline constexpr const char* kSettings[] = {"seen", "unseen", "perturbed"};
+inline constexpr const char* kSettings[] = {"seen", "unseen", "perturbed", "human"};
 inline constexpr const char* kOutcomeSuccess = "success";
 inline constexpr const char* kOutcomeTimeLimit = "time_limit";
 inline constexpr const char* kOutcomeDeclaredFailure = "declared_failure";
@@ -42,7 +42,7 @@ struct ResultRecord {
   int schema_version = kResultSchemaVersion;
   std::string scenario;    // e.g. "dsb_perturbed"
   std::string family;      // "dsb" | "ss" | "dpp"
-  std::string setting;     // "seen" | "unseen" | "perturbed"
+  std::string setting;     // "seen" | "unseen" | "perturbed" | "human"
   std::string controller;  // registry name, e.g. "tts", "expert"
   bool privileged = false;  // the controller read ground truth (ControllerSpecs)
   std::uint64_t seed = 0;

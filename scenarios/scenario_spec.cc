@@ -289,6 +289,7 @@ std::string ToString(Setting setting) {
     case Setting::kSeen: return "seen";
     case Setting::kUnseen: return "unseen";
     case Setting::kPerturbed: return "perturbed";
+    case Setting::kHuman: return "human";
   }
   return "?";
 }
@@ -352,7 +353,8 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
   if (setting == "seen") spec.setting = Setting::kSeen;
   else if (setting == "unseen") spec.setting = Setting::kUnseen;
   else if (setting == "perturbed") spec.setting = Setting::kPerturbed;
-  else set.Fail("one of seen, unseen, perturbed");
+  else if (setting == "human") spec.setting = Setting::kHuman;
+  else set.Fail("one of seen, unseen, perturbed, human");
 
   // The scene: read now so that a bad scene file is refused before anything runs.
   world::SceneConfig scene;

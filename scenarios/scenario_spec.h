@@ -18,7 +18,8 @@
 namespace tts::scenarios {
 
 enum class Family { kDsb, kSs, kDpp };        // "dsb", "ss", "dpp"
-enum class Setting { kSeen, kUnseen, kPerturbed };  // "seen", "unseen", "perturbed"
+// kHuman: every variation of the family, for human videos (data collection; not a Table I column).
+enum class Setting { kSeen, kUnseen, kPerturbed, kHuman };  // "seen", "unseen", "perturbed", "human"
 std::string ToString(Family family);
 std::string ToString(Setting setting);
 

@@ -122,9 +122,7 @@ void AddRun(CLI::App& app) {
     std::unique_ptr<episode::VideoRecorder> video;
     if (!a->video.empty()) {
       video = std::make_unique<episode::VideoRecorder>(a->video, controller->specs().control_rate_hz);
-      run.on_frames = [&video](const std::vector<robots::CameraFrame>& views, const episode::FrameOverlay& o) {
-        video->Add(views, o);
-      };
+      run.on_step = [&video](const episode::StepView& step) { video->Add(step.observation.views, step.overlay); };
     }
     const metrics::ResultRecord r = episode::RunEpisode(spec, a->seed, controller.get(), run);
     std::printf("%s seed %llu, %s: %s after %.1f s simulated (%.1f s wall), %d/%d goal relations%s%s\n",

@@ -141,7 +141,7 @@ struct DatasetReader::Impl {
   // Opened, checked datasets of one demo.
   struct Sources {
     Handle group;
-    FrameSource tp_rgb, eih_rgb, tp_depth, eih_depth, tp_seg, eih_seg;
+    FrameSource tp_rgb, eih_rgb, tp_depth, eih_depth, tp_seg, eih_seg, tp_cam, eih_cam;
     FrameSource joint_pos, joint_vel, tcp_pose, gripper_width, actions, object_poses, relations;
     bool has_actions = false;
   };
@@ -190,6 +190,14 @@ struct DatasetReader::Impl {
     src.eih_depth.Open(o, "eye_in_hand_depth", obs_loc, kF32, T, {H, W});
     src.tp_seg.Open(o, "third_person_seg", obs_loc, kU16, T, {H, W});
     src.eih_seg.Open(o, "eye_in_hand_seg", obs_loc, kU16, T, {H, W});
+    src.tp_cam.Open(o, "third_person_camera_pose", obs_loc, kF64, T, {7});
+    src.eih_cam.Open(o, "eye_in_hand_camera_pose", obs_loc, kF64, T, {7});
+    auto intrinsics = [&](const FrameSource& rgb) {
+      const std::vector<double> k = h5::ReadDoubleArrayAttr(rgb.ds.get(), "intrinsics", 4, rgb.loc);
+      return robots::Intrinsics{spec.width, spec.height, k[0], k[1], k[2], k[3]};
+    };
+    spec.third_person_K = intrinsics(src.tp_rgb);
+    spec.eye_in_hand_K = intrinsics(src.eih_rgb);
     src.joint_pos.Open(o, "joint_pos", obs_loc, kF64, T, {7});
     src.joint_vel.Open(o, "joint_vel", obs_loc, kF64, T, {7});
     src.tcp_pose.Open(o, "tcp_pose", obs_loc, kF64, T, {7});
@@ -215,6 +223,12 @@ struct DatasetReader::Impl {
         h5::Fail(path, rel_loc.path + "@pairs", "wrong shape: expected (P, 2)");
       for (size_t i = 0; i + 1 < flat.size(); i += 2) spec.relation_pairs.push_back({flat[i], flat[i + 1]});
       spec.relation_vocabulary = h5::ReadStringArrayAttr(rel.get(), "vocabulary", rel_loc);
+      const auto names = h5::ReadStringArrayAttr(rel.get(), "instances", rel_loc);
+      const auto ids = h5::ReadInt64ArrayAttr(rel.get(), "instance_seg_ids", names.size(), rel_loc);
+      for (size_t i = 0; i < names.size(); ++i) {
+        if (ids[i] < 0 || ids[i] > 0xffff) h5::Fail(path, rel_loc.path + "@instance_seg_ids", "id outside uint16");
+        spec.instances.push_back({names[i], static_cast<uint16_t>(ids[i])});
+      }
     }
     src.relations.Open(g, "relations", loc, kI32, T, {spec.relation_pairs.size()});
     info.transitions = ReadTransitions(g, loc, info.num_samples);
@@ -292,6 +306,11 @@ void DatasetReader::ReadSample(const DemoInfo& demo, int t, Sample* out) const {
   src.eih_depth.Read(ht, s.eye_in_hand.depth_m.data.data());
   src.tp_seg.Read(ht, s.third_person.segmentation.data.data());
   src.eih_seg.Read(ht, s.eye_in_hand.segmentation.data.data());
+  double cam[7];
+  src.tp_cam.Read(ht, cam);
+  s.third_person.world_T_cam = PoseFromVector(cam);
+  src.eih_cam.Read(ht, cam);
+  s.eye_in_hand.world_T_cam = PoseFromVector(cam);
   src.joint_pos.Read(ht, s.joint_pos_rad.data());
   src.joint_vel.Read(ht, s.joint_vel_radps.data());
   double v7[7];
@@ -313,6 +332,66 @@ void DatasetReader::ReadSample(const DemoInfo& demo, int t, Sample* out) const {
   std::vector<int32_t> rel(demo.spec.relation_pairs.size());
   src.relations.Read(ht, rel.data());
   s.relations.assign(rel.begin(), rel.end());
+}
+
+std::optional<int64_t> DatasetReader::DataAttr(const std::string& name) const {
+  Handle data = h5::OpenGroup(impl_->file.get(), "data", {impl_->path, ""});
+  if (!h5::AttrExists(data.get(), name)) return std::nullopt;
+  return h5::ReadInt64Attr(data.get(), name, {impl_->path, "/data"});
+}
+
+namespace {
+
+ViewTracks ReadViewTracks(hid_t segment, const std::string& view, int frames, const Loc& seg_loc) {
+  const Loc loc{seg_loc.file, seg_loc.path + "/" + view};
+  Handle g = h5::OpenGroup(segment, view, seg_loc);
+  ViewTracks v;
+  v.frames = frames;
+  {
+    Handle ds = h5::OpenDataset(g.get(), "instance", loc);
+    Handle space = Check(H5Dget_space(ds.get()), H5Sclose, {loc.file, loc.path + "/instance"}, "cannot get dataspace");
+    if (H5Sget_simple_extent_ndims(space.get()) != 1)
+      h5::Fail(loc.file, loc.path + "/instance", "wrong rank: expected 1 (Q)");
+    v.points = static_cast<int>(H5Sget_simple_extent_npoints(space.get()));
+  }
+  const hsize_t L = frames, Q = v.points;
+  v.instance.resize(Q);
+  v.gt_uv.resize(L * Q * 2);
+  v.lk_uv.resize(L * Q * 2);
+  v.gt_visible.resize(L * Q);
+  v.lk_tracked.resize(L * Q);
+  Handle b = h5::BoolType();
+  h5::ReadArray(g.get(), "instance", H5T_STD_I8LE, H5T_NATIVE_INT8, {Q}, v.instance.data(), loc);
+  h5::ReadArray(g.get(), "gt_uv", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {L, Q, 2}, v.gt_uv.data(), loc);
+  h5::ReadArray(g.get(), "gt_visible", b.get(), b.get(), {L, Q}, v.gt_visible.data(), loc);
+  h5::ReadArray(g.get(), "lk_uv", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {L, Q, 2}, v.lk_uv.data(), loc);
+  h5::ReadArray(g.get(), "lk_tracked", b.get(), b.get(), {L, Q}, v.lk_tracked.data(), loc);
+  return v;
+}
+
+}  // namespace
+
+std::vector<SegmentTracks> DatasetReader::ReadTracks(const DemoInfo& demo) const {
+  auto it = impl_->sources.find(demo.name);
+  if (it == impl_->sources.end()) h5::Fail(impl_->path, "/data/" + demo.name, "no such demo");
+  const Loc demo_loc{impl_->path, "/data/" + demo.name};
+  Handle tracks = h5::OpenGroup(it->second.group.get(), "tracks", demo_loc);
+  const Loc loc{impl_->path, demo_loc.path + "/tracks"};
+  std::vector<SegmentTracks> out;
+  for (size_t m = 0; m < demo.transitions.size(); ++m) {
+    const std::string name = "segment_" + std::to_string(m);
+    if (!h5::LinkExists(tracks.get(), name)) continue;
+    const Loc seg_loc{loc.file, loc.path + "/" + name};
+    Handle seg = h5::OpenGroup(tracks.get(), name, loc);
+    const Transition& t = demo.transitions[m];
+    const int L = t.frame_end - t.frame_start + 1;
+    SegmentTracks st;
+    st.transition = static_cast<int>(m);
+    st.third_person = ReadViewTracks(seg.get(), "third_person", L, seg_loc);
+    st.eye_in_hand = ReadViewTracks(seg.get(), "eye_in_hand", L, seg_loc);
+    out.push_back(std::move(st));
+  }
+  return out;
 }
 
 }  // namespace tts::dataset

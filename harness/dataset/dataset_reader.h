@@ -5,7 +5,9 @@
 // missing dataset, wrong shape or type) is a std::runtime_error naming the file and the
 // dataset path. Not thread-safe (nor is serial HDF5): one reader per thread.
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,9 +30,14 @@ class DatasetReader {
   // By name ("demo_3"); throws std::runtime_error if absent.
   const DemoInfo& demo(const std::string& name) const;
 
+  // An int64 attribute of /data (a collection's bookkeeping), if present.
+  std::optional<int64_t> DataAttr(const std::string& name) const;
+
   // Frame t (0 <= t < num_samples) of a listed demo; throws std::out_of_range on a bad t.
   Sample ReadSample(const DemoInfo& demo, int t) const;
   void ReadSample(const DemoInfo& demo, int t, Sample* out) const;  // reuses out's buffers
+  // The point tracks of a demo's transitions (those that have them), in transition order.
+  std::vector<SegmentTracks> ReadTracks(const DemoInfo& demo) const;
 
  private:
   struct Impl;

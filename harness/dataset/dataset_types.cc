@@ -4,14 +4,6 @@
 
 namespace tts::dataset {
 
-const char* ToString(Embodiment e) { return e == Embodiment::kRobot ? "robot" : "human"; }
-
-Embodiment EmbodimentFromString(const std::string& s) {
-  if (s == "robot") return Embodiment::kRobot;
-  if (s == "human") return Embodiment::kHuman;
-  throw std::invalid_argument("embodiment: expected \"robot\" or \"human\", got \"" + s + "\"");
-}
-
 Eigen::Matrix<double, 7, 1> PoseToVector(const Eigen::Isometry3d& T) {
   Eigen::Quaterniond q(T.rotation());
   q.normalize();

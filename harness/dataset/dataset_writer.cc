@@ -16,14 +16,20 @@ using h5::Loc;
 namespace {
 
 constexpr int kImageGzipLevel = 4;
+// Depth is stored to 0.1 mm (HDF5's scale-offset filter, decimal scale 4, before gzip): float32
+// mantissa noise makes exact depth compress to no better than ~1/4; 0.1 mm is far below what
+// any consumer of the depth needs (the track visibility test allows 5 mm) and halves the file.
+constexpr int kDepthDecimals = 4;
 constexpr hsize_t kLowDimChunkRows = 256;
 
 // One extendible dataset of shape (T, frame_dims...) growing by one frame per Append.
 class Column {
  public:
   Column() = default;
+  // image: one chunk per frame, shuffle + gzip; decimals >= 0 adds lossy scale-offset
+  // (floats kept to that many decimal places).
   Column(hid_t parent, const std::string& name, hid_t file_type, hid_t mem_type,
-         std::vector<hsize_t> frame_dims, bool image, const Loc& loc)
+         std::vector<hsize_t> frame_dims, bool image, const Loc& loc, int decimals = -1)
       : mem_type_(mem_type), frame_dims_(std::move(frame_dims)) {
     loc_ = {loc.file, loc.path + "/" + name};
     std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{image ? 1 : kLowDimChunkRows};
@@ -37,6 +43,8 @@ class Column {
                          "cannot create dataspace");
     Handle dcpl = Check(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, loc_, "cannot create dcpl");
     CheckStatus(H5Pset_chunk(dcpl.get(), rank, chunk.data()), loc_, "cannot set chunking");
+    if (decimals >= 0)
+      CheckStatus(H5Pset_scaleoffset(dcpl.get(), H5Z_SO_FLOAT_DSCALE, decimals), loc_, "cannot set scale-offset");
     if (image) {
       CheckStatus(H5Pset_shuffle(dcpl.get()), loc_, "cannot set shuffle");
       CheckStatus(H5Pset_deflate(dcpl.get(), kImageGzipLevel), loc_, "cannot set gzip");
@@ -104,7 +112,7 @@ struct DatasetWriter::Impl {
     Handle obs;
     Handle states;
     int frames = 0;
-    Column tp_rgb, eih_rgb, tp_depth, eih_depth, tp_seg, eih_seg;
+    Column tp_rgb, eih_rgb, tp_depth, eih_depth, tp_seg, eih_seg, tp_cam, eih_cam;
     Column joint_pos, joint_vel, tcp_pose, gripper_width, actions, object_poses, relations;
   };
   std::unique_ptr<OpenDemo> demo;
@@ -188,6 +196,12 @@ int DatasetWriter::BeginDemo(const DemoSpec& spec) {
     throw std::invalid_argument(
         "DatasetWriter::BeginDemo: object_names, relation_pairs and relation_vocabulary must not "
         "be empty");
+  for (const RelationPair& p : spec.relation_pairs) {
+    for (const std::string& n : {p.subject, p.object}) {
+      if (std::none_of(spec.instances.begin(), spec.instances.end(), [&](const Instance& i) { return i.name == n; }))
+        throw std::invalid_argument("DatasetWriter::BeginDemo: pair instance \"" + n + "\" is not in instances");
+    }
+  }
 
   auto d = std::make_unique<Impl::OpenDemo>();
   d->index = impl_->next_index;
@@ -214,8 +228,15 @@ int DatasetWriter::BeginDemo(const DemoSpec& spec) {
   const hid_t o = d->obs.get();
   d->tp_rgb = Column(o, "third_person_rgb", H5T_STD_U8LE, H5T_NATIVE_UINT8, {H, W, 3}, true, obs_loc);
   d->eih_rgb = Column(o, "eye_in_hand_rgb", H5T_STD_U8LE, H5T_NATIVE_UINT8, {H, W, 3}, true, obs_loc);
-  d->tp_depth = Column(o, "third_person_depth", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {H, W}, true, obs_loc);
-  d->eih_depth = Column(o, "eye_in_hand_depth", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {H, W}, true, obs_loc);
+  auto intrinsics = [](const robots::Intrinsics& K) { return std::vector<double>{K.fx, K.fy, K.cx, K.cy}; };
+  h5::WriteDoubleArrayAttr(d->tp_rgb.id(), "intrinsics", intrinsics(spec.third_person_K),
+                           {loc.file, obs_loc.path + "/third_person_rgb"});
+  h5::WriteDoubleArrayAttr(d->eih_rgb.id(), "intrinsics", intrinsics(spec.eye_in_hand_K),
+                           {loc.file, obs_loc.path + "/eye_in_hand_rgb"});
+  d->tp_cam = Column(o, "third_person_camera_pose", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {7}, false, obs_loc);
+  d->eih_cam = Column(o, "eye_in_hand_camera_pose", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {7}, false, obs_loc);
+  d->tp_depth = Column(o, "third_person_depth", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {H, W}, true, obs_loc, kDepthDecimals);
+  d->eih_depth = Column(o, "eye_in_hand_depth", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {H, W}, true, obs_loc, kDepthDecimals);
   d->tp_seg = Column(o, "third_person_seg", H5T_STD_U16LE, H5T_NATIVE_UINT16, {H, W}, true, obs_loc);
   d->eih_seg = Column(o, "eye_in_hand_seg", H5T_STD_U16LE, H5T_NATIVE_UINT16, {H, W}, true, obs_loc);
   d->joint_pos = Column(o, "joint_pos", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {7}, false, obs_loc);
@@ -240,6 +261,14 @@ int DatasetWriter::BeginDemo(const DemoSpec& spec) {
   h5::WriteStringArrayAttr(d->relations.id(), "pairs", pairs, {spec.relation_pairs.size(), 2}, rel_loc);
   h5::WriteStringArrayAttr(d->relations.id(), "vocabulary", spec.relation_vocabulary,
                            {spec.relation_vocabulary.size()}, rel_loc);
+  std::vector<std::string> instance_names;
+  std::vector<int64_t> instance_ids;
+  for (const Instance& i : spec.instances) {
+    instance_names.push_back(i.name);
+    instance_ids.push_back(i.seg_id);
+  }
+  h5::WriteStringArrayAttr(d->relations.id(), "instances", instance_names, {instance_names.size()}, rel_loc);
+  h5::WriteInt64ArrayAttr(d->relations.id(), "instance_seg_ids", instance_ids, rel_loc);
   impl_->demo = std::move(d);
   return impl_->demo->index;
 }
@@ -282,6 +311,10 @@ void DatasetWriter::AppendFrame(const Sample& s) {
   d.eih_depth.Append(s.eye_in_hand.depth_m.data.data());
   d.tp_seg.Append(s.third_person.segmentation.data.data());
   d.eih_seg.Append(s.eye_in_hand.segmentation.data.data());
+  const Eigen::Matrix<double, 7, 1> tp_cam = PoseToVector(s.third_person.world_T_cam);
+  const Eigen::Matrix<double, 7, 1> eih_cam = PoseToVector(s.eye_in_hand.world_T_cam);
+  d.tp_cam.Append(tp_cam.data());
+  d.eih_cam.Append(eih_cam.data());
   d.joint_pos.Append(s.joint_pos_rad.data());
   d.joint_vel.Append(s.joint_vel_radps.data());
   const Eigen::Matrix<double, 7, 1> tcp = PoseToVector(s.base_T_tcp);
@@ -304,7 +337,33 @@ void DatasetWriter::AppendFrame(const Sample& s) {
   ++d.frames;
 }
 
-void DatasetWriter::EndDemo(const std::vector<Transition>& transitions) {
+namespace {
+
+void CheckTracks(const ViewTracks& v, int frames, const std::string& what) {
+  const size_t L = static_cast<size_t>(v.frames), Q = static_cast<size_t>(v.points);
+  const bool ok = v.frames == frames && v.points >= 0 && v.instance.size() == Q && v.gt_uv.size() == L * Q * 2 &&
+                  v.lk_uv.size() == L * Q * 2 && v.gt_visible.size() == L * Q && v.lk_tracked.size() == L * Q;
+  if (!ok)
+    throw std::invalid_argument("DatasetWriter::EndDemo: " + what + ": tracks must have " + std::to_string(frames) +
+                                " frames and consistent (L, Q) arrays");
+}
+
+void WriteViewTracks(hid_t segment, const std::string& view, const ViewTracks& v, const Loc& loc) {
+  const Loc here{loc.file, loc.path + "/" + view};
+  Handle g = Check(H5Gcreate2(segment, view.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, here,
+                   "cannot create group");
+  const hsize_t L = v.frames, Q = v.points;
+  Handle b = h5::BoolType();
+  h5::WriteArray(g.get(), "instance", H5T_STD_I8LE, H5T_NATIVE_INT8, {Q}, v.instance.data(), here);
+  h5::WriteArray(g.get(), "gt_uv", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {L, Q, 2}, v.gt_uv.data(), here);
+  h5::WriteArray(g.get(), "gt_visible", b.get(), b.get(), {L, Q}, v.gt_visible.data(), here);
+  h5::WriteArray(g.get(), "lk_uv", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {L, Q, 2}, v.lk_uv.data(), here);
+  h5::WriteArray(g.get(), "lk_tracked", b.get(), b.get(), {L, Q}, v.lk_tracked.data(), here);
+}
+
+}  // namespace
+
+void DatasetWriter::EndDemo(const std::vector<Transition>& transitions, const std::vector<SegmentTracks>& tracks) {
   if (!impl_->demo) throw std::logic_error("DatasetWriter::EndDemo: no demo is open");
   Impl::OpenDemo& d = *impl_->demo;
   if (d.frames == 0) throw std::logic_error("DatasetWriter::EndDemo: the demo has no frames");
@@ -314,6 +373,15 @@ void DatasetWriter::EndDemo(const std::vector<Transition>& transitions) {
       throw std::invalid_argument("DatasetWriter::EndDemo: transition frames [" +
                                   std::to_string(t.frame_start) + ", " + std::to_string(t.frame_end) +
                                   "] outside the demo's " + std::to_string(d.frames) + " frames");
+  }
+  for (const SegmentTracks& st : tracks) {
+    if (st.transition < 0 || st.transition >= static_cast<int>(transitions.size()))
+      throw std::invalid_argument("DatasetWriter::EndDemo: tracks of transition " + std::to_string(st.transition) +
+                                  ", which does not exist");
+    const Transition& t = transitions[static_cast<size_t>(st.transition)];
+    const int L = t.frame_end - t.frame_start + 1;
+    CheckTracks(st.third_person, L, "segment " + std::to_string(st.transition) + " third_person");
+    CheckTracks(st.eye_in_hand, L, "segment " + std::to_string(st.transition) + " eye_in_hand");
   }
 
   // Transitions: a compound table; strings are variable-length UTF-8 (h5py reads them as str).
@@ -345,6 +413,18 @@ void DatasetWriter::EndDemo(const std::vector<Transition>& transitions) {
                 "cannot write dataset");
   }
   ds.Reset();
+  const Loc tracks_loc{loc.file, loc.path + "/tracks"};
+  Handle tracks_group = Check(H5Gcreate2(d.group.get(), "tracks", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                              tracks_loc, "cannot create group");
+  for (const SegmentTracks& st : tracks) {
+    const std::string name = "segment_" + std::to_string(st.transition);
+    const Loc seg_loc{loc.file, tracks_loc.path + "/" + name};
+    Handle seg = Check(H5Gcreate2(tracks_group.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                       H5Gclose, seg_loc, "cannot create group");
+    WriteViewTracks(seg.get(), "third_person", st.third_person, seg_loc);
+    WriteViewTracks(seg.get(), "eye_in_hand", st.eye_in_hand, seg_loc);
+  }
+  tracks_group.Reset();
   h5::WriteInt64Attr(d.group.get(), "num_samples", d.frames, loc);
 
   // Publish: close the group's ids, then rename.
@@ -360,6 +440,50 @@ void DatasetWriter::EndDemo(const std::vector<Transition>& transitions) {
   ++impl_->num_demos;
   impl_->total_samples += frames;
   impl_->WriteDataAttrs();
+  CheckStatus(H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL), {impl_->path, "/"}, "cannot flush");
+}
+
+int DatasetWriter::AppendDemoFrom(const std::string& source_path, const std::string& demo_name, bool annotated) {
+  if (!impl_->file.valid()) throw std::logic_error("DatasetWriter::AppendDemoFrom: writer is closed");
+  if (impl_->demo) throw std::logic_error("DatasetWriter::AppendDemoFrom: a demo is open");
+  const Loc src_loc{source_path, "/data/" + demo_name};
+  if (H5Fis_hdf5(source_path.c_str()) <= 0) h5::Fail(source_path, "/", "not an HDF5 file");
+  Handle src = Check(H5Fopen(source_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, {source_path, "/"},
+                     "cannot open (truncated or corrupt?)");
+  Handle src_data = h5::OpenGroup(src.get(), "data", {source_path, ""});
+  if (!h5::LinkExists(src_data.get(), demo_name)) h5::Fail(source_path, src_loc.path, "missing group");
+  const int64_t frames = [&] {
+    Handle g = h5::OpenGroup(src_data.get(), demo_name, {source_path, "/data"});
+    return h5::ReadInt64Attr(g.get(), "num_samples", src_loc);
+  }();
+  const int index = impl_->next_index;
+  const std::string partial = "demo_" + std::to_string(index) + ".partial";
+  const std::string final_name = "demo_" + std::to_string(index);
+  const Loc loc{impl_->path, "/data/" + partial};
+  CheckStatus(H5Ocopy(src_data.get(), demo_name.c_str(), impl_->data.get(), partial.c_str(), H5P_DEFAULT,
+                      H5P_DEFAULT),
+              loc, ("cannot copy " + source_path + ":" + src_loc.path).c_str());
+  try {
+    Handle g = h5::OpenGroup(impl_->data.get(), partial, impl_->DataLoc());
+    h5::WriteBoolAttr(g.get(), "annotated", annotated, loc);
+  } catch (...) {
+    H5Ldelete(impl_->data.get(), partial.c_str(), H5P_DEFAULT);
+    throw;
+  }
+  CheckStatus(H5Lmove(impl_->data.get(), partial.c_str(), impl_->data.get(), final_name.c_str(), H5P_DEFAULT,
+                      H5P_DEFAULT),
+              loc, "cannot rename to demo_K");
+  impl_->next_index = index + 1;
+  ++impl_->num_demos;
+  impl_->total_samples += frames;
+  impl_->WriteDataAttrs();
+  CheckStatus(H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL), {impl_->path, "/"}, "cannot flush");
+  return index;
+}
+
+void DatasetWriter::SetDataAttr(const std::string& name, int64_t value) {
+  if (!impl_->file.valid()) throw std::logic_error("DatasetWriter::SetDataAttr: writer is closed");
+  h5::WriteInt64Attr(impl_->data.get(), name, value, impl_->DataLoc());
   CheckStatus(H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL), {impl_->path, "/"}, "cannot flush");
 }
 

@@ -36,11 +36,23 @@ class DatasetWriter {
   // and pair counts, codes in the vocabulary, action present iff robot), else
   // std::invalid_argument and nothing is written.
   void AppendFrame(const Sample& sample);
-  // Writes the transitions, renames demo_K.partial -> demo_K, updates /data's counts and
-  // flushes. Throws std::logic_error if the demo has no frames.
-  void EndDemo(const std::vector<Transition>& transitions);
+  // Writes the transitions and their point tracks (SegmentTracks::transition indexes
+  // `transitions`; a transition may have none), renames demo_K.partial -> demo_K, updates
+  // /data's counts and flushes. Throws std::logic_error if the demo has no frames,
+  // std::invalid_argument (writing nothing) on frames outside the demo or tracks whose shape
+  // does not match their segment.
+  void EndDemo(const std::vector<Transition>& transitions, const std::vector<SegmentTracks>& tracks = {});
   // Deletes the open demo (e.g. a failed expert run).
   void AbortDemo();
+
+  // Copies demo `demo_name` of another dataset file (e.g. one written by a collection worker)
+  // into this one as the next demo_K, setting its @annotated; all-or-nothing like EndDemo.
+  // Returns K. Throws std::runtime_error naming the source on a missing or unreadable demo.
+  int AppendDemoFrom(const std::string& source_path, const std::string& demo_name, bool annotated);
+
+  // An int64 attribute on /data for the caller's bookkeeping (e.g. a collection's attempts);
+  // written and flushed at once.
+  void SetDataAttr(const std::string& name, int64_t value);
 
   // Aborts any open demo, writes /data's attributes and closes the file. Idempotent.
   void Close();

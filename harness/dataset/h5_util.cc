@@ -263,4 +263,85 @@ bool ReadBoolAttr(hid_t obj, const std::string& name, const Loc& loc) {
   return v != 0;
 }
 
+void WriteDoubleArrayAttr(hid_t obj, const std::string& name, const std::vector<double>& values, const Loc& loc) {
+  const hsize_t n = values.size();
+  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  WriteAttr(obj, name, H5T_IEEE_F64LE, space.get(), values.data(), loc);
+}
+
+void WriteInt64ArrayAttr(hid_t obj, const std::string& name, const std::vector<int64_t>& values, const Loc& loc) {
+  const hsize_t n = values.size();
+  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  WriteAttr(obj, name, H5T_STD_I64LE, space.get(), values.data(), loc);
+}
+
+namespace {
+// Opens a one-dimensional numeric attribute of exactly `size` elements.
+Handle OpenNumericArrayAttr(hid_t obj, const std::string& name, size_t size, const Loc& loc) {
+  const Loc here = AttrLoc(loc, name);
+  Handle a = OpenAttr(obj, name, loc);
+  Handle type = Check(H5Aget_type(a.get()), H5Tclose, here, "cannot get attribute type");
+  const H5T_class_t cls = H5Tget_class(type.get());
+  if (cls != H5T_INTEGER && cls != H5T_FLOAT) Fail(here.file, here.path, "expected a numeric attribute");
+  Handle space = Check(H5Aget_space(a.get()), H5Sclose, here, "cannot get attribute space");
+  if (H5Sget_simple_extent_npoints(space.get()) != static_cast<hssize_t>(size))
+    Fail(here.file, here.path, "expected " + std::to_string(size) + " values");
+  return a;
+}
+}  // namespace
+
+std::vector<double> ReadDoubleArrayAttr(hid_t obj, const std::string& name, size_t size, const Loc& loc) {
+  Handle a = OpenNumericArrayAttr(obj, name, size, loc);
+  std::vector<double> out(size);
+  if (size > 0) CheckStatus(H5Aread(a.get(), H5T_NATIVE_DOUBLE, out.data()), AttrLoc(loc, name), "cannot read attribute");
+  return out;
+}
+
+std::vector<int64_t> ReadInt64ArrayAttr(hid_t obj, const std::string& name, size_t size, const Loc& loc) {
+  Handle a = OpenNumericArrayAttr(obj, name, size, loc);
+  std::vector<int64_t> out(size);
+  if (size > 0) CheckStatus(H5Aread(a.get(), H5T_NATIVE_INT64, out.data()), AttrLoc(loc, name), "cannot read attribute");
+  return out;
+}
+
+void WriteArray(hid_t parent, const std::string& name, hid_t file_type, hid_t mem_type,
+                const std::vector<hsize_t>& dims, const void* data, const Loc& loc) {
+  const Loc here{loc.file, loc.path + "/" + name};
+  Handle space = Check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose, here,
+                       "cannot create dataspace");
+  Handle ds = Check(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                    H5Dclose, here, "cannot create dataset");
+  hsize_t n = 1;
+  for (hsize_t d : dims) n *= d;
+  if (n > 0) CheckStatus(H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), here, "cannot write dataset");
+}
+
+void ReadArray(hid_t parent, const std::string& name, hid_t file_type, hid_t mem_type,
+               const std::vector<hsize_t>& dims, void* data, const Loc& loc) {
+  const Loc here{loc.file, loc.path + "/" + name};
+  Handle ds = OpenDataset(parent, name, loc);
+  Handle type = Check(H5Dget_type(ds.get()), H5Tclose, here, "cannot get type");
+  const H5T_class_t want = H5Tget_class(file_type);
+  const H5T_class_t got = H5Tget_class(type.get());
+  // A bool is stored as an int8 enum; accept a plain int8 too.
+  const bool class_ok = got == want || (want == H5T_ENUM && got == H5T_INTEGER);
+  if (!class_ok || H5Tget_size(type.get()) != H5Tget_size(file_type))
+    Fail(here.file, here.path, "wrong element type");
+  Handle space = Check(H5Dget_space(ds.get()), H5Sclose, here, "cannot get dataspace");
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  std::vector<hsize_t> got_dims(rank > 0 ? static_cast<size_t>(rank) : 0);
+  if (rank > 0) H5Sget_simple_extent_dims(space.get(), got_dims.data(), nullptr);
+  if (got_dims != dims) {
+    std::string w, g;
+    for (hsize_t d : dims) w += (w.empty() ? "" : ", ") + std::to_string(d);
+    for (hsize_t d : got_dims) g += (g.empty() ? "" : ", ") + std::to_string(d);
+    Fail(here.file, here.path, "wrong shape: expected (" + w + "), got (" + g + ")");
+  }
+  hsize_t n = 1;
+  for (hsize_t d : dims) n *= d;
+  if (want == H5T_ENUM && got == H5T_INTEGER) mem_type = H5T_NATIVE_INT8;  // HDF5 converts no int -> enum
+  if (n > 0 && H5Dread(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    Fail(here.file, here.path, "cannot read dataset");
+}
+
 }  // namespace tts::dataset::h5

@@ -77,6 +77,8 @@ void WriteStringArrayAttr(hid_t obj, const std::string& name, const std::vector<
 void WriteInt64Attr(hid_t obj, const std::string& name, int64_t value, const Loc& loc);
 void WriteUint64Attr(hid_t obj, const std::string& name, uint64_t value, const Loc& loc);
 void WriteBoolAttr(hid_t obj, const std::string& name, bool value, const Loc& loc);
+void WriteDoubleArrayAttr(hid_t obj, const std::string& name, const std::vector<double>& values, const Loc& loc);
+void WriteInt64ArrayAttr(hid_t obj, const std::string& name, const std::vector<int64_t>& values, const Loc& loc);
 
 // Readers accept variable- and fixed-length strings (h5py writes either).
 std::vector<std::string> ReadStringArrayAttr(hid_t obj, const std::string& name, const Loc& loc,
@@ -85,6 +87,18 @@ std::string ReadStringAttr(hid_t obj, const std::string& name, const Loc& loc);
 int64_t ReadInt64Attr(hid_t obj, const std::string& name, const Loc& loc);
 uint64_t ReadUint64Attr(hid_t obj, const std::string& name, const Loc& loc);
 bool ReadBoolAttr(hid_t obj, const std::string& name, const Loc& loc);
+// One-dimensional numeric attributes of `size` elements (any stored integer/float width).
+std::vector<double> ReadDoubleArrayAttr(hid_t obj, const std::string& name, size_t size, const Loc& loc);
+std::vector<int64_t> ReadInt64ArrayAttr(hid_t obj, const std::string& name, size_t size, const Loc& loc);
+
+// A whole, fixed-size dataset of `dims` (no chunking): written in one call, read back after
+// checking its element class/size and shape; `mem_type` is the native type of `data`.
+void WriteArray(hid_t parent, const std::string& name, hid_t file_type, hid_t mem_type,
+                const std::vector<hsize_t>& dims, const void* data, const Loc& loc);
+// Reads `name` into `data` (product(dims) elements of mem_type) after checking the shape is
+// exactly `dims` and the stored type's class and size match `file_type`'s.
+void ReadArray(hid_t parent, const std::string& name, hid_t file_type, hid_t mem_type,
+               const std::vector<hsize_t>& dims, void* data, const Loc& loc);
 
 // h5py's bool: an int8 enum {FALSE = 0, TRUE = 1}.
 Handle BoolType();

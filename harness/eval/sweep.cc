@@ -1,19 +1,14 @@
 #include "harness/eval/sweep.h"
 
-#include <signal.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 
 #include "controllers/registry.h"
 #include "harness/config/data_path.h"
 #include "harness/episode/episode_runner.h"
 #include "harness/episode/provenance.h"
+#include "harness/process/progress.h"
+#include "harness/process/worker_pool.h"
 #include "metrics/result_record.h"
 #include "scenarios/scenario_spec.h"
 
@@ -63,32 +58,6 @@ void RecordCrash(const Job& job, const SweepOptions& options, const std::string&
   metrics::SaveResultAtomically(r, job.result_path);
 }
 
-class Progress {
- public:
-  explicit Progress(int total) : total_(total), tty_(isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now()) {}
-  void Done(const Job& job, const std::string& what) {
-    ++done_;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double eta = done_ > 0 ? elapsed / done_ * (total_ - done_) : 0;
-    if (tty_) {
-      const int width = 30, filled = total_ > 0 ? width * done_ / total_ : width;
-      std::fprintf(stderr, "\r[%s%s] %d/%d  %-14s seed %-6llu %-12s eta %4.0f s ", std::string(filled, '#').c_str(),
-                   std::string(width - filled, '.').c_str(), done_, total_, job.spec.name.c_str(),
-                   static_cast<unsigned long long>(job.seed), what.c_str(), eta);
-      if (done_ == total_) std::fprintf(stderr, "\n");
-    } else {
-      std::fprintf(stderr, "[%d/%d] %s seed %llu: %s (eta %.0f s)\n", done_, total_, job.spec.name.c_str(),
-                   static_cast<unsigned long long>(job.seed), what.c_str(), eta);
-    }
-  }
-
- private:
-  int total_;
-  int done_ = 0;
-  bool tty_;
-  std::chrono::steady_clock::time_point start_;
-};
-
 }  // namespace
 
 std::string ScenarioPath(const std::string& name_or_path) {
@@ -124,43 +93,27 @@ SweepSummary RunSweep(const SweepOptions& options) {
   }
   for (const Job& job : todo) std::filesystem::create_directories(std::filesystem::path(job.result_path).parent_path());
 
-  Progress progress(static_cast<int>(todo.size()));
-  std::map<pid_t, size_t> running;
+  process::Progress progress(static_cast<int>(todo.size()));
+  auto label = [](const Job& job) { return job.spec.name + " seed " + std::to_string(job.seed); };
+  process::WorkerPool pool(options.jobs);
   size_t next = 0;
-  const pid_t parent = getpid();
-  auto reap_one = [&] {
-    int status = 0;
-    const pid_t pid = wait(&status);
-    if (pid <= 0) return;
-    const Job& job = todo[running.at(pid)];
-    running.erase(pid);
+  while (next < todo.size() || pool.running() > 0) {
+    while (next < todo.size() && !pool.full()) {
+      const size_t i = next++;
+      pool.Start(static_cast<int>(i), [&, i] { return RunJob(todo[i], options); });
+    }
+    const process::WorkerExit exit = pool.WaitOne();
+    const Job& job = todo[static_cast<size_t>(exit.job)];
     ++summary.ran;
     if (!std::filesystem::exists(job.result_path)) {
-      const std::string why = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
-                                                  : "exited with code " + std::to_string(WEXITSTATUS(status));
-      RecordCrash(job, options, why);
+      RecordCrash(job, options, exit.exited_zero ? "exited without a result" : exit.why);
       ++summary.crashed;
-      progress.Done(job, "crashed");
-      return;
+      progress.Done(label(job), "crashed");
+      continue;
     }
     const metrics::ResultRecord r = metrics::LoadResult(job.result_path);
     summary.succeeded += r.success;
-    progress.Done(job, r.success ? "success" : r.outcome);
-  };
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < std::max(1, options.jobs)) {
-      std::fflush(nullptr);
-      const pid_t pid = fork();
-      if (pid < 0) throw std::runtime_error("tts eval: fork failed");
-      if (pid == 0) {
-        // A worker dies with the sweep: a killed sweep leaves no orphans writing behind it.
-        prctl(PR_SET_PDEATHSIG, SIGKILL);
-        if (getppid() != parent) _exit(4);
-        _exit(RunJob(todo[next], options));
-      }
-      running[pid] = next++;
-    }
-    reap_one();
+    progress.Done(label(job), r.success ? "success" : r.outcome);
   }
   return summary;
 }

@@ -3,6 +3,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <utility>
 #include <stdexcept>
 #include <string>
 
@@ -46,6 +48,9 @@ DemoSpec MakeSpec(Embodiment e, uint64_t seed) {
   s.object_names = {"red_block", "yellow_block", "green_block"};
   s.relation_pairs = {{"red_block", "yellow_block"}, {"gripper", "red_block"}};
   s.relation_vocabulary = {"none", "on", "grasped"};
+  s.instances = {{"red_block", 5}, {"yellow_block", 6}, {"gripper", 2}};
+  s.third_person_K = {kW, kH, 11.5, 12.5, 8.0, 6.0};
+  s.eye_in_hand_K = {kW, kH, 9.0, 9.5, 7.5, 5.5};
   return s;
 }
 
@@ -71,6 +76,7 @@ Sample MakeSample(const DemoSpec& spec, int k, int t) {
         v->segmentation.at(x, y) = static_cast<uint16_t>((x + y + t + view) % 4 + 1000 * k);
       }
     }
+    v->world_T_cam = Pose(0.05 * t + view, 1.0 + k);
     ++view;
   }
   for (int j = 0; j < 7; ++j) {
@@ -92,10 +98,36 @@ std::vector<Transition> MakeTransitions(int k) {
           {3, 4, "red_block", "none", "on", "yellow_block"}};
 }
 
+ViewTracks MakeViewTracks(int frames, int points, float offset) {
+  ViewTracks v;
+  v.frames = frames;
+  v.points = points;
+  for (int q = 0; q < points; ++q) v.instance.push_back(static_cast<int8_t>(q % 2));
+  for (int i = 0; i < frames * points; ++i) {
+    v.gt_uv.push_back(offset + 0.5f * i);
+    v.gt_uv.push_back(offset - 0.25f * i);
+    v.lk_uv.push_back(offset + 0.5f * i + 0.125f);
+    v.lk_uv.push_back(offset - 0.25f * i - 0.375f);
+    v.gt_visible.push_back(static_cast<uint8_t>(i % 3 != 0));
+    v.lk_tracked.push_back(static_cast<uint8_t>(i % 4 != 1));
+  }
+  return v;
+}
+
+// Tracks for the second transition only (the first has none), when there are transitions.
+std::vector<SegmentTracks> MakeTracks(int k) {
+  if (MakeTransitions(k).empty()) return {};
+  SegmentTracks st;
+  st.transition = 1;
+  st.third_person = MakeViewTracks(2, 3, 10.0f);
+  st.eye_in_hand = MakeViewTracks(2, 1, 20.0f);
+  return {st};
+}
+
 void WriteDemo(DatasetWriter& w, const DemoSpec& spec, int k) {
   EXPECT_EQ(w.BeginDemo(spec), k);
   for (int t = 0; t < kFrames; ++t) w.AppendFrame(MakeSample(spec, k, t));
-  w.EndDemo(MakeTransitions(k));
+  w.EndDemo(MakeTransitions(k), MakeTracks(k));
 }
 
 fs::path WriteTwoDemos(const std::string& name) {
@@ -132,16 +164,33 @@ TEST(DatasetRoundTrip, ReadsBackEverythingWritten) {
     EXPECT_EQ(d.spec.object_names, want.object_names);
     EXPECT_EQ(d.spec.relation_pairs, want.relation_pairs);
     EXPECT_EQ(d.spec.relation_vocabulary, want.relation_vocabulary);
+    EXPECT_EQ(d.spec.instances, want.instances);
+    for (auto [got, exp] : {std::pair{d.spec.third_person_K, want.third_person_K},
+                            std::pair{d.spec.eye_in_hand_K, want.eye_in_hand_K}}) {
+      EXPECT_EQ(got.width, exp.width);
+      EXPECT_EQ(got.height, exp.height);
+      EXPECT_EQ(got.fx, exp.fx);
+      EXPECT_EQ(got.fy, exp.fy);
+      EXPECT_EQ(got.cx, exp.cx);
+      EXPECT_EQ(got.cy, exp.cy);
+    }
     EXPECT_EQ(d.transitions, MakeTransitions(k));
+    EXPECT_EQ(r.ReadTracks(d), MakeTracks(k));
     for (int t = 0; t < kFrames; ++t) {
       const Sample got = r.ReadSample(d, t);
       const Sample exp = MakeSample(want, k, t);
       EXPECT_EQ(got.third_person.rgb.data, exp.third_person.rgb.data);
       EXPECT_EQ(got.eye_in_hand.rgb.data, exp.eye_in_hand.rgb.data);
-      EXPECT_EQ(got.third_person.depth_m.data, exp.third_person.depth_m.data);
-      EXPECT_EQ(got.eye_in_hand.depth_m.data, exp.eye_in_hand.depth_m.data);
+      // Depth is stored to 0.1 mm (docs/dataset.md, Storage).
+      for (auto [g, e] : {std::pair{&got.third_person.depth_m, &exp.third_person.depth_m},
+                          std::pair{&got.eye_in_hand.depth_m, &exp.eye_in_hand.depth_m}}) {
+        ASSERT_EQ(g->data.size(), e->data.size());
+        for (size_t i = 0; i < e->data.size(); ++i) ASSERT_NEAR(g->data[i], e->data[i], 5.1e-5) << i;
+      }
       EXPECT_EQ(got.third_person.segmentation.data, exp.third_person.segmentation.data);
       EXPECT_EQ(got.eye_in_hand.segmentation.data, exp.eye_in_hand.segmentation.data);
+      ExpectPoseEq(got.third_person.world_T_cam, exp.third_person.world_T_cam);
+      ExpectPoseEq(got.eye_in_hand.world_T_cam, exp.eye_in_hand.world_T_cam);
       EXPECT_EQ(got.third_person.rgb.width, kW);
       EXPECT_EQ(got.third_person.rgb.height, kH);
       EXPECT_EQ(got.joint_pos_rad, exp.joint_pos_rad);
@@ -190,6 +239,47 @@ TEST(DatasetRoundTrip, PartialDemoIsNotListedAndAppendDropsIt) {
   EXPECT_EQ(r.demos()[2].num_samples, kFrames);
 }
 
+TEST(DatasetRoundTrip, AppendDemoFromCopiesADemoWhole) {
+  // How a collection merges a worker's one-demo file into the main one.
+  const fs::path src = WriteTwoDemos("merge_source.h5");
+  const fs::path p = TempPath("merged.h5");
+  {
+    DatasetWriter w(p.string(), "{}");
+    WriteDemo(w, MakeSpec(Embodiment::kHuman, 9), 0);
+    EXPECT_EQ(w.AppendDemoFrom(src.string(), "demo_0", /*annotated=*/false), 1);
+    w.SetDataAttr("attempts", 4);
+    EXPECT_THROW(w.AppendDemoFrom(src.string(), "demo_7", false), std::runtime_error);
+    EXPECT_THROW(w.AppendDemoFrom(TempPath("nope.h5").string(), "demo_0", false), std::runtime_error);
+    EXPECT_EQ(w.num_demos(), 2);
+  }
+  DatasetReader r(p.string());
+  ASSERT_EQ(r.demos().size(), 2u);
+  const DemoInfo& d = r.demos()[1];
+  EXPECT_EQ(d.name, "demo_1");
+  EXPECT_EQ(d.spec.seed, 7u);
+  EXPECT_FALSE(d.spec.annotated);  // overridden (the source's demo_0 is annotated)
+  EXPECT_EQ(d.transitions, MakeTransitions(0));
+  EXPECT_EQ(r.ReadTracks(d), MakeTracks(0));
+  EXPECT_EQ(r.ReadSample(d, 3).third_person.rgb.data, MakeSample(MakeSpec(Embodiment::kRobot, 7), 0, 3).third_person.rgb.data);
+  EXPECT_EQ(r.DataAttr("attempts"), std::optional<int64_t>(4));
+  EXPECT_EQ(r.DataAttr("nothing"), std::nullopt);
+}
+
+TEST(DatasetRoundTrip, EndDemoRejectsTracksThatDoNotFitTheirSegment) {
+  const fs::path p = TempPath("bad_tracks.h5");
+  DatasetWriter w(p.string(), "{}");
+  const DemoSpec spec = MakeSpec(Embodiment::kRobot, 1);
+  w.BeginDemo(spec);
+  for (int t = 0; t < kFrames; ++t) w.AppendFrame(MakeSample(spec, 0, t));
+  std::vector<SegmentTracks> tracks = MakeTracks(0);
+  tracks[0].third_person = MakeViewTracks(3, 3, 1.0f);  // the segment has 2 frames
+  EXPECT_THROW(w.EndDemo(MakeTransitions(0), tracks), std::invalid_argument);
+  tracks = MakeTracks(0);
+  tracks[0].transition = 5;
+  EXPECT_THROW(w.EndDemo(MakeTransitions(0), tracks), std::invalid_argument);
+  EXPECT_TRUE(w.demo_open());
+}
+
 TEST(DatasetRoundTrip, AbortedDemoLeavesNothing) {
   const fs::path p = TempPath("aborted.h5");
   {
@@ -230,8 +320,10 @@ void ExpectClearError(const fs::path& p, bool read_all) {
   try {
     DatasetReader r(p.string());
     if (read_all) {
-      for (const auto& d : r.demos())
+      for (const auto& d : r.demos()) {
         for (int t = 0; t < d.num_samples; ++t) r.ReadSample(d, t);
+        r.ReadTracks(d);
+      }
     }
     ADD_FAILURE() << "no error reading " << p;
   } catch (const std::runtime_error& e) {

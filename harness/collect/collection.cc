@@ -1,0 +1,221 @@
+#include "harness/collect/collection.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "controllers/expert/expert_controller.h"
+#include "harness/collect/episode_recorder.h"
+#include "harness/collect/relation_segments.h"
+#include "harness/dataset/dataset_reader.h"
+#include "harness/dataset/dataset_writer.h"
+#include "harness/episode/episode_runner.h"
+#include "harness/eval/sweep.h"
+#include "harness/process/progress.h"
+#include "harness/process/worker_pool.h"
+#include "scenarios/scenario_spec.h"
+
+namespace tts::collect {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+std::string FileText(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// What makes two collections the same (everything but how many demos).
+ordered_json Request(const CollectOptions& o, const scenarios::ScenarioSpec& spec) {
+  return {{"scenario", spec.name},
+          {"embodiment", dataset::ToString(o.embodiment)},
+          {"demonstrator", o.embodiment == dataset::Embodiment::kRobot ? "expert" : "expert, human style"},
+          {"image_size", {o.image_width, o.image_height}},
+          {"record_every", o.record_every},
+          {"min_hold_frames", o.min_hold_frames},
+          {"points_per_instance", o.tracks.points_per_instance},
+          {"annotated", o.annotated},
+          {"seed_offset", kCollectionSeedOffset}};
+}
+
+std::string PartsDir(const std::string& out) { return out + ".parts"; }
+std::string PartPath(const std::string& out, int a) { return PartsDir(out) + "/attempt_" + std::to_string(a) + ".h5"; }
+std::string FailedPath(const std::string& out, int a) {
+  return PartsDir(out) + "/attempt_" + std::to_string(a) + ".failed";
+}
+
+// One attempt, in a worker: run, record, and leave either a part file or a failure note.
+int RunAttempt(const CollectOptions& o, const scenarios::ScenarioSpec& spec, const std::string& env, int a) {
+  const uint64_t seed = spec.base_seed + kCollectionSeedOffset + static_cast<uint64_t>(a);
+  const bool human = o.embodiment == dataset::Embodiment::kHuman;
+  controllers::expert::ExpertOptions expert_options;
+  expert_options.human_style = human;
+  controllers::expert::ExpertController expert(expert_options);
+  EpisodeRecorder recorder(o.embodiment, o.record_every);
+  episode::RunOptions run;
+  run.embodiment = o.embodiment;
+  run.force_segmentation = true;
+  run.camera_width = o.image_width;
+  run.camera_height = o.image_height;
+  run.episode_index = a;
+  run.on_step = [&recorder](const episode::StepView& step) { recorder.OnStep(step); };
+  const metrics::ResultRecord result = episode::RunEpisode(spec, seed, &expert, run);
+  if (!result.success) {
+    std::ofstream(FailedPath(o.out, a)) << "seed " << seed << ": " << result.outcome << ": " << result.failure_reason
+                                        << "\n";
+    return 0;
+  }
+  RecordedEpisode& ep = recorder.episode();
+  const std::vector<dataset::Transition> transitions =
+      FindTransitions(ep.relation_codes(), ep.spec.relation_pairs, ep.spec.relation_vocabulary, o.min_hold_frames);
+  const std::vector<dataset::SegmentTracks> tracks = ComputeSegmentTracks(ep, transitions, o.tracks);
+  const std::string tmp = PartPath(o.out, a) + ".tmp";
+  {
+    dataset::DatasetWriter writer(tmp, env);
+    writer.BeginDemo(ep.spec);
+    for (const dataset::Sample& s : ep.samples) writer.AppendFrame(s);
+    writer.EndDemo(transitions, tracks);
+    writer.SetDataAttr("sim_time_ms", static_cast<int64_t>(result.sim_time_s * 1000));
+    writer.Close();
+  }
+  fs::rename(tmp, PartPath(o.out, a));
+  return 0;
+}
+
+}  // namespace
+
+int DefaultEpisodes(dataset::Embodiment embodiment) { return embodiment == dataset::Embodiment::kRobot ? 30 : 50; }
+
+CollectSummary RunCollection(const CollectOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  CollectOptions o = options;
+  if (o.episodes <= 0) o.episodes = DefaultEpisodes(o.embodiment);
+  if (o.max_attempts <= 0) o.max_attempts = 2 * o.episodes + 10;
+  if (o.out.empty()) throw std::invalid_argument("--out: a dataset file (.h5) is needed");
+  if (o.image_width <= 0 || o.image_height <= 0) throw std::invalid_argument("--size: must be positive");
+  const std::string scenario_path = eval::ScenarioPath(o.scenario);
+  const scenarios::ScenarioSpec spec = scenarios::LoadScenario(scenario_path);
+  if (o.embodiment == dataset::Embodiment::kRobot && spec.setting != scenarios::Setting::kSeen)
+    throw std::invalid_argument("--scenario " + spec.name + ": robot demonstrations come from seen settings only (" +
+                                spec.name + " is " + scenarios::ToString(spec.setting) + ")");
+  if (!spec.perturbations.empty())
+    throw std::invalid_argument("--scenario " + spec.name +
+                                ": has perturbations; demonstrations are collected without them");
+
+  const ordered_json request = Request(o, spec);
+  ordered_json env;
+  env["collection"] = request;
+  env["episodes_requested"] = o.episodes;
+  env["scenario_file"] = scenario_path;
+  env["scenario_yaml"] = FileText(scenario_path);
+  const std::string env_text = env.dump();
+
+  CollectSummary summary;
+  int attempts = 0, failed = 0;
+  if (fs::exists(o.out)) {
+    const dataset::DatasetReader existing(o.out);  // a damaged file: a clear error, nothing overwritten
+    ordered_json had;
+    try {
+      had = ordered_json::parse(existing.env_args_json());
+    } catch (const std::exception&) {
+      throw std::runtime_error(o.out + ": /data@env_args is not JSON; not a collection file");
+    }
+    if (!had.contains("collection")) throw std::runtime_error(o.out + ": /data@env_args has no \"collection\"");
+    for (const auto& [key, value] : request.items()) {
+      if (!had["collection"].contains(key) || had["collection"][key] != value)
+        throw std::runtime_error(o.out + ": holds a collection with " + key + " = " +
+                                 (had["collection"].contains(key) ? had["collection"][key].dump() : "(none)") +
+                                 ", this request has " + value.dump() + "; use another --out");
+    }
+    summary.stored_before = static_cast<int>(existing.demos().size());
+    attempts = static_cast<int>(existing.DataAttr("attempts").value_or(summary.stored_before));
+    failed = static_cast<int>(existing.DataAttr("failed_attempts").value_or(0));
+  }
+  summary.stored = summary.stored_before;
+  if (summary.stored >= o.episodes) {
+    summary.attempts = attempts;
+    summary.failed = failed;
+    return summary;
+  }
+  if (!fs::path(o.out).parent_path().empty()) fs::create_directories(fs::path(o.out).parent_path());
+  fs::create_directories(PartsDir(o.out));
+  dataset::DatasetWriter writer(o.out, env_text, dataset::DatasetWriter::Mode::kAppend);
+
+  process::Progress progress(o.episodes - summary.stored);
+  process::WorkerPool pool(o.jobs);
+  std::map<int, bool> finished;  // attempt -> exited (its part or failure note is on disk)
+  std::map<int, std::string> crashes;
+  int next = attempts;           // next attempt to start
+  auto label = [&](int a) {
+    return spec.name + " seed " + std::to_string(spec.base_seed + kCollectionSeedOffset + static_cast<uint64_t>(a));
+  };
+  while (summary.stored < o.episodes) {
+    // Start attempts while the ones not yet merged could still be too few.
+    while (!pool.full() && summary.stored + (next - attempts) < o.episodes) {
+      if (next >= o.max_attempts)
+        break;
+      const int a = next++;
+      if (fs::exists(PartPath(o.out, a)) || fs::exists(FailedPath(o.out, a))) {
+        finished[a] = true;  // a killed run finished it
+        continue;
+      }
+      pool.Start(a, [&o, &spec, &env_text, a] { return RunAttempt(o, spec, env_text, a); });
+    }
+    if (!finished.count(attempts)) {
+      if (pool.running() == 0)
+        throw std::runtime_error(o.out + ": gave up after " + std::to_string(attempts) + " attempts (" +
+                                 std::to_string(failed) + " failed); see the failures above");
+      const process::WorkerExit e = pool.WaitOne();
+      finished[e.job] = true;
+      if (!e.exited_zero) crashes[e.job] = e.why;
+      continue;
+    }
+    // Merge attempt `attempts`, the oldest not yet merged.
+    const int a = attempts;
+    finished.erase(a);
+    const std::string part = PartPath(o.out, a);
+    if (fs::exists(part)) {
+      const bool annotated = summary.stored < o.annotated;
+      writer.AppendDemoFrom(part, "demo_0", annotated);
+      const dataset::DatasetReader r(part);
+      summary.sim_time_s += static_cast<double>(r.DataAttr("sim_time_ms").value_or(0)) / 1000.0;
+      ++summary.stored;
+      fs::remove(part);
+      progress.Done(label(a), annotated ? "stored (annotated)" : "stored");
+    } else {
+      std::string why = crashes.count(a) ? "worker " + crashes[a] : "no result";
+      if (fs::exists(FailedPath(o.out, a))) {
+        why = FileText(FailedPath(o.out, a));
+        if (!why.empty() && why.back() == '\n') why.pop_back();
+        fs::remove(FailedPath(o.out, a));
+      }
+      ++failed;
+      std::fprintf(stderr, "\n%s: attempt %d failed, not stored: %s\n", o.out.c_str(), a, why.c_str());
+      progress.SetTotal(o.episodes - summary.stored_before + failed);
+      progress.Done(label(a), "failed");
+    }
+    ++attempts;
+    writer.SetDataAttr("attempts", attempts);
+    writer.SetDataAttr("failed_attempts", failed);
+  }
+  // Attempts started beyond the N-th success are not needed (an extension reruns them).
+  pool.KillAll();
+  writer.Close();
+  std::error_code ec;
+  fs::remove_all(PartsDir(o.out), ec);
+  summary.attempts = attempts;
+  summary.failed = failed;
+  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return summary;
+}
+
+}  // namespace tts::collect

@@ -1,0 +1,2 @@
+tts_library(tts_process
+  SRCS worker_pool.cc progress.cc)

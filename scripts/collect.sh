@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Sets up, builds and collects the default demonstration data of all three task families:
+# per family 30 expert robot demos on the seen setting and 50 human-hand videos on the
+# family's human setting (every order, object and frog pile), into $OUT (default data/):
+# {dsb,ss,dpp}_{robot,human}.h5, then prints `tts dataset info` of each. Rerunning resumes.
+# ROBOT_EPISODES / HUMAN_EPISODES change the counts, JOBS the worker processes (default: one
+# per core).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh --target tts
+tts=./build/harness/cli/tts
+out="${OUT:-data}"
+jobs="${JOBS:-$(nproc)}"
+mkdir -p "$out"
+start=$(date +%s)
+for family in dsb ss dpp; do
+  $tts collect --scenario "${family}_seen" --embodiment robot --episodes "${ROBOT_EPISODES:-30}" \
+    --jobs "$jobs" --out "$out/${family}_robot.h5"
+  $tts collect --scenario "${family}_human" --embodiment human --episodes "${HUMAN_EPISODES:-50}" \
+    --jobs "$jobs" --out "$out/${family}_human.h5"
+done
+for f in "$out"/{dsb,ss,dpp}_{robot,human}.h5; do
+  $tts dataset info "$f"
+done
+echo "collected in $(( $(date +%s) - start )) s; total size: $(du -ch "$out"/*.h5 | tail -1 | cut -f1)"
