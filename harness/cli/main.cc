@@ -6,6 +6,8 @@
 #include <CLI/CLI.hpp>
 
 #include "harness/cli/cli_support.h"
+#include "harness/cli/collect_command.h"
+#include "harness/cli/dataset_command.h"
 #include "harness/cli/demo_command.h"
 #include "harness/cli/eval_command.h"
 #include "harness/cli/render_command.h"
@@ -20,6 +22,8 @@ int main(int argc, char** argv) {
   tts::cli::AddRobotCommand(app);
   tts::cli::AddDemoCommand(app);
   tts::cli::AddEvalCommands(app);
+  tts::cli::AddCollectCommand(app);
+  tts::cli::AddDatasetCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
