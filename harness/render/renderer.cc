@@ -42,10 +42,12 @@ uniform float u_light_intensity[2];
 uniform float u_ambient;
 uniform float u_specular;
 out vec3 v_color;
+out vec3 v_local;
 out float v_z_cam;
 flat out uint v_id;
 void main() {
   vec4 p = vec4(a_position, 1.0);
+  v_local = a_position;
   vec3 p_cam = vec3(dot(i_row0, p), dot(i_row1, p), dot(i_row2, p));
   vec3 n = vec3(dot(i_row0.xyz, a_normal), dot(i_row1.xyz, a_normal), dot(i_row2.xyz, a_normal));
   vec3 c = u_ambient * i_albedo;
@@ -67,13 +69,33 @@ void main() {
 // exact on planar faces), 2 the shape's id.
 constexpr const char* kFragmentShader = R"(#version 330 core
 in vec3 v_color;
+in vec3 v_local;
 in float v_z_cam;
 flat in uint v_id;
+uniform float u_texture_amplitude;
+uniform float u_texture_inv_cell;
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out float o_depth;
 layout(location = 2) out uint o_id;
+// A pseudo-random value in [0, 1) per integer lattice point.
+float Hash(vec3 cell) {
+  vec3 p = fract(cell * vec3(0.1031, 0.1030, 0.0973));
+  p += dot(p, p.yxz + 33.33);
+  return fract((p.x + p.y) * p.z);
+}
+// Value noise: the lattice values, smoothly interpolated.
+float Noise(vec3 x) {
+  vec3 i = floor(x);
+  vec3 f = fract(x);
+  f = f * f * (3.0 - 2.0 * f);
+  float a = mix(mix(Hash(i), Hash(i + vec3(1, 0, 0)), f.x), mix(Hash(i + vec3(0, 1, 0)), Hash(i + vec3(1, 1, 0)), f.x), f.y);
+  float b = mix(mix(Hash(i + vec3(0, 0, 1)), Hash(i + vec3(1, 0, 1)), f.x), mix(Hash(i + vec3(0, 1, 1)), Hash(i + vec3(1, 1, 1)), f.x), f.y);
+  return mix(a, b, f.z);
+}
 void main() {
-  o_color = vec4(v_color, 1.0);
+  vec3 x = v_local * u_texture_inv_cell;
+  float n = Noise(x);
+  o_color = vec4(min(v_color * (1.0 + u_texture_amplitude * (2.0 * n - 1.0)), 1.0), 1.0);
   o_depth = v_z_cam;
   o_id = v_id;
 }
@@ -156,7 +178,7 @@ struct Renderer::Impl {
   GLuint program = 0;
   GLuint instance_buffer = 0;
   GLint u_clip_T_cam = -1, u_to_light_cam = -1, u_half_cam = -1, u_light_intensity = -1,
-        u_ambient = -1, u_specular = -1;
+        u_ambient = -1, u_specular = -1, u_texture_amplitude = -1, u_texture_inv_cell = -1;
   std::set<GLuint> vertex_arrays_with_instances;  // mesh VAOs already wired to instance_buffer
   // Per-frame scratch, kept to avoid allocations.
   std::vector<std::pair<GpuMeshCache::Handle, size_t>> draws;  // mesh, index into shapes
@@ -180,6 +202,8 @@ struct Renderer::Impl {
     u_light_intensity = location("u_light_intensity");
     u_ambient = location("u_ambient");
     u_specular = location("u_specular");
+    u_texture_amplitude = location("u_texture_amplitude");
+    u_texture_inv_cell = location("u_texture_inv_cell");
 
     // Fixed state of this context. No blending, dithering or multisampling, so that the id
     // and depth targets hold exactly what the shader wrote.
@@ -196,6 +220,8 @@ struct Renderer::Impl {
     gl.glUseProgram(program);
     gl.glUniform1f(u_ambient, static_cast<float>(config.ambient));
     gl.glUniform1f(u_specular, static_cast<float>(config.specular));
+    gl.glUniform1f(u_texture_amplitude, static_cast<float>(config.surface_texture_amplitude));
+    gl.glUniform1f(u_texture_inv_cell, static_cast<float>(1.0 / config.surface_texture_cell_m));
     const float intensity[2] = {static_cast<float>(config.lights[0].intensity),
                                 static_cast<float>(config.lights[1].intensity)};
     gl.glUniform1fv(u_light_intensity, 2, intensity);
@@ -417,6 +443,8 @@ Renderer::Renderer(int width, int height, RendererConfig config) {
     throw std::invalid_argument("Renderer: expected a positive size, got " + std::to_string(width) +
                                 "x" + std::to_string(height));
   }
+  if (!(config.surface_texture_cell_m > 0) || !(config.surface_texture_amplitude >= 0))
+    throw std::invalid_argument("Renderer: surface_texture_cell_m must be > 0 and surface_texture_amplitude >= 0");
   impl_ = std::make_unique<Impl>(width, height, config);
 }
 

@@ -45,6 +45,14 @@ struct RendererConfig {
   // within about twice this in pixel footprints (z / f metres per pixel), worse at grazing
   // angles; planar faces are exact.
   double max_tessellation_error_px = 0.5;
+  // Surfaces are not flat colour: every shape carries a fixed mottle (one octave of value noise
+  // over its own frame, cells of `surface_texture_cell_m`) that scales its colour by up to
+  // ±surface_texture_amplitude. Like real materials it gives image trackers (point tracks,
+  // optical flow) and learned models something to hold on to on a block face filling the
+  // wrist camera, and it moves with the shape. It costs about half the render speed on
+  // llvmpipe (docs/benchmarks.md); 0 turns it off.
+  double surface_texture_amplitude = 0.12;
+  double surface_texture_cell_m = 0.008;
 };
 
 // Owns an OSMesa context, a width x height framebuffer and the meshes it has drawn. Any
