@@ -1,5 +1,6 @@
 #include "harness/collect/collection.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -137,8 +138,11 @@ CollectSummary RunCollection(const CollectOptions& options) {
                                  ", this request has " + value.dump() + "; use another --out");
     }
     summary.stored_before = static_cast<int>(existing.demos().size());
-    attempts = static_cast<int>(existing.DataAttr("attempts").value_or(summary.stored_before));
+    attempts = static_cast<int>(existing.DataAttr("attempts").value_or(0));
     failed = static_cast<int>(existing.DataAttr("failed_attempts").value_or(0));
+    // A kill between merging a demo and counting its attempt: the seeds say how far it got.
+    for (const dataset::DemoInfo& d : existing.demos())
+      attempts = std::max(attempts, static_cast<int>(d.spec.seed - spec.base_seed - kCollectionSeedOffset) + 1);
   }
   summary.stored = summary.stored_before;
   if (summary.stored >= o.episodes) {
