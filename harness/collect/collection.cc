@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -123,17 +124,24 @@ CollectSummary RunCollection(const CollectOptions& options) {
   CollectSummary summary;
   int attempts = 0, failed = 0;
   if (fs::exists(o.out)) {
-    const dataset::DatasetReader existing(o.out);  // a damaged file: a clear error, nothing overwritten
+    // A damaged file or another collection's: a clear error, and the file is left as it is.
+    std::optional<dataset::DatasetReader> reader;
+    try {
+      reader.emplace(o.out);
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(std::string(e.what()) + "; --out is not a readable dataset, left untouched");
+    }
+    const dataset::DatasetReader& existing = *reader;
     ordered_json had;
     try {
       had = ordered_json::parse(existing.env_args_json());
     } catch (const std::exception&) {
-      throw std::runtime_error(o.out + ": /data@env_args is not JSON; not a collection file");
+      throw std::invalid_argument(o.out + ": /data@env_args is not JSON; not a collection file");
     }
-    if (!had.contains("collection")) throw std::runtime_error(o.out + ": /data@env_args has no \"collection\"");
+    if (!had.contains("collection")) throw std::invalid_argument(o.out + ": /data@env_args has no \"collection\"");
     for (const auto& [key, value] : request.items()) {
       if (!had["collection"].contains(key) || had["collection"][key] != value)
-        throw std::runtime_error(o.out + ": holds a collection with " + key + " = " +
+        throw std::invalid_argument(o.out + ": holds a collection with " + key + " = " +
                                  (had["collection"].contains(key) ? had["collection"][key].dump() : "(none)") +
                                  ", this request has " + value.dump() + "; use another --out");
     }

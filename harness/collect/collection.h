@@ -54,8 +54,9 @@ struct CollectSummary {
 int DefaultEpisodes(dataset::Embodiment embodiment);
 
 // Throws config::ConfigError (bad scenario), std::invalid_argument (a request that cannot be
-// collected, e.g. robot demos on an unseen setting) or std::runtime_error (an unreadable or
-// mismatched existing FILE.h5, too many failures) naming what is wrong.
+// collected, e.g. robot demos on an unseen setting; an existing FILE.h5 that is unreadable or
+// holds another request) or std::runtime_error (too many failures, a write error) naming what
+// is wrong.
 CollectSummary RunCollection(const CollectOptions& options);
 
 }  // namespace tts::collect

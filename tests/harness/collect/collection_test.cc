@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -116,7 +117,7 @@ TEST(Collection, RobotDemosAndHumanVideosAreStoredAsDocumented) {
   try {
     RunCollection(other);
     ADD_FAILURE() << "no error";
-  } catch (const std::runtime_error& e) {
+  } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("image_size"), std::string::npos) << e.what();
   }
 
@@ -220,13 +221,30 @@ TEST(Collection, RequestsThatCannotBeCollectedAreRefusedBeforeAnythingRuns) {
   try {
     RunCollection(o);
     ADD_FAILURE() << "no error";
-  } catch (const std::runtime_error& e) {
+  } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(o.out), std::string::npos) << e.what();
   }
   std::ifstream in(o.out);
   std::string line;
   std::getline(in, line);
   EXPECT_EQ(line, "not HDF5");
+}
+
+TEST(Collection, CliGivesOneLineAndExitCode2ForAFileItCannotAppendTo) {
+  const std::string dir = TempDir("cli");
+  const std::string out = dir + "/broken.h5";
+  std::ofstream(out) << "not HDF5\n";
+  const std::string log = dir + "/stderr.txt";
+  const std::string command = std::string(TTS_BINARY) + " collect --scenario ss_seen --episodes 1 --out " + out +
+                              " 2> " + log;
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream in(log);
+  std::string first, second;
+  std::getline(in, first);
+  EXPECT_NE(first.find(out), std::string::npos) << first;
+  EXPECT_FALSE(std::getline(in, second)) << second;
 }
 
 }  // namespace
