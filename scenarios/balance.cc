@@ -33,6 +33,7 @@ BalanceModel MakeBalance(const BalanceSpec& s) {
   beam.angular_damping = s.angular_damping;
   beam.pose.translation() = pivot;
   beam.parts.push_back(BoxPart({kBarWidth, 2 * L, kBarThickness}, {0, 0, 0}, s.beam_rgba));
+  beam.part_segments.push_back("");  // the bar: the beam's own id
   const double floor_bottom = kBarThickness / 2;
   m.tray_floor_height_m = floor_bottom + kTrayWall;
   const Eigen::Vector2d in = s.tray_inner_m;  // x across, y along
@@ -45,6 +46,8 @@ BalanceModel MakeBalance(const BalanceSpec& s) {
     beam.parts.push_back(BoxPart({out.x(), kTrayWall, s.tray_rim_m}, {0, y - (in.y() + kTrayWall) / 2, rim_z}, s.beam_rgba));
     beam.parts.push_back(BoxPart({kTrayWall, in.y(), s.tray_rim_m}, {(in.x() + kTrayWall) / 2, y, rim_z}, s.beam_rgba));
     beam.parts.push_back(BoxPart({kTrayWall, in.y(), s.tray_rim_m}, {-(in.x() + kTrayWall) / 2, y, rim_z}, s.beam_rgba));
+    // The pan's floor and rims are an instance of their own in the segmentation images.
+    beam.part_segments.resize(beam.parts.size(), side > 0 ? "left_pan" : "right_pan");
 
     RelationEntity pan;
     pan.name = side > 0 ? "left_pan" : "right_pan";

@@ -28,7 +28,10 @@ std::string WriteEntities(const world::World& world, const std::string& dir) {
   const auto& entities = world.entities();
   for (size_t i = 0; i < entities.size(); ++i) {
     const world::Entity& e = entities[i];
-    const char* kind = e.kind == world::EntityKind::kTable ? "table" : e.kind == world::EntityKind::kRobotLink ? "robot_link" : "object";
+    const char* kind = e.kind == world::EntityKind::kTable       ? "table"
+                       : e.kind == world::EntityKind::kRobotLink ? "robot_link"
+                       : e.kind == world::EntityKind::kObject    ? "object"
+                                                                 : "object_part";
     f << "  {\"id\": " << e.id << ", \"name\": \"" << e.name << "\", \"kind\": \"" << kind << "\"}"
       << (i + 1 < entities.size() ? "," : "") << "\n";
   }

@@ -82,8 +82,14 @@ void EpisodeRecorder::Begin(const episode::StepView& step) {
       } else {
         const scenarios::RelationEntity& e = task.relation_scene().Get(name);
         object = e.object;
-        id = world.ObjectEntityId(object);
-        geometry.part_box = e.object_box;
+        // A part with its own segmentation id (a scale's pan) is its pixels; otherwise the
+        // part's box picks them out of its object's.
+        if (const std::optional<uint16_t> part = world.ObjectPartEntityId(object, name)) {
+          id = *part;
+        } else {
+          id = world.ObjectEntityId(object);
+          geometry.part_box = e.object_box;
+        }
       }
       spec.instances.push_back({name, id});
       instance_object_.push_back(object);

@@ -22,8 +22,9 @@ const std::vector<std::string>& RelationVocabulary();
 
 // What the tracks need about an instance beyond its segmentation id.
 struct InstanceGeometry {
-  // A part of a bigger object (a scale's pan): its box in the object's frame. Only pixels whose
-  // 3-D point falls in it belong to the instance (the part shares its object's id).
+  // A part of a bigger object without a segmentation id of its own: its box in the object's
+  // frame. Only pixels whose 3-D point falls in it belong to the instance. (The scale's pans
+  // have their own ids, ObjectSpec::part_segments, and need none.)
   std::optional<scenarios::Aabb> part_box;
 };
 

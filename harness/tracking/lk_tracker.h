@@ -22,7 +22,11 @@ namespace tts::tracking {
 //  - fb_threshold_px 1.0: a correct track of textured content comes back within ~0.1 px; one
 //    that slid onto another surface or into a flat region does not come back at all.
 //  - 30 iterations or a step below 0.01 px (OpenCV's defaults).
-//  - min_eigen_threshold 1e-4: OpenCV's default; flat patches fail it and are lost.
+//  - min_eigen_threshold 1e-5, a tenth of OpenCV's default: the renderer's surface mottle on
+//    a dark saturated face (a red block filling the wrist camera) gives gradients that fail
+//    1e-4 although they track well; measured on ss_seen demos, the wrist view's lost points
+//    fell from 66% to 54% and its median error from 0.50 to 0.39 px (third person unchanged),
+//    while truly flat patches still fail it and the forward-backward check still guards.
 //  - max_patch_error 0 (off): an optional appearance check on top of the forward-backward
 //    one. On a smooth synthetic texture a correct step has a patch error of ~0.3-1.2 grey
 //    levels, while the ~5 % of points that pass the forward-backward check after the content
@@ -34,7 +38,7 @@ struct LkOptions {
   double fb_threshold_px = 1.0;
   int max_iterations = 30;
   double epsilon_px = 0.01;
-  double min_eigen_threshold = 1e-4;
+  double min_eigen_threshold = 1e-5;
   // > 0: also lost when the forward step's mean absolute grey difference between the window
   // at t and at t+1 (OpenCV's err, grey levels 0-255) exceeds it. 0 = no such check.
   double max_patch_error = 0;

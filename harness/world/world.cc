@@ -141,6 +141,9 @@ int World::AddObject(const ObjectSpec& spec) {
   if (spec.mass_kg < 0) throw std::invalid_argument("object '" + spec.name + "': negative mass");
   for (const ObjectSpec& o : objects_)
     if (o.name == spec.name) throw std::invalid_argument("object name '" + spec.name + "' is used twice");
+  if (!spec.part_segments.empty() && spec.part_segments.size() != spec.parts.size())
+    throw std::invalid_argument("object '" + spec.name + "': part_segments must name every part (" +
+                                std::to_string(spec.parts.size()) + "), got " + std::to_string(spec.part_segments.size()));
   // Bullet's body frame is the centre of mass; shapes sit in it at com_T_object · object_T_part.
   Eigen::Isometry3d object_T_com = Eigen::Isometry3d::Identity();
   if (spec.com_m) {
@@ -182,6 +185,19 @@ int World::AddObject(const ObjectSpec& spec) {
   const auto id = static_cast<uint16_t>(entities_.size() + 1);
   entities_.push_back({id, spec.name, EntityKind::kObject, index});
   object_entity_id_.push_back(id);
+  std::vector<uint16_t> part_ids(spec.parts.size(), id);
+  for (size_t p = 0; p < spec.part_segments.size(); ++p) {
+    const std::string& name = spec.part_segments[p];
+    if (name.empty()) continue;
+    const std::optional<uint16_t> existing = ObjectPartEntityId(index, name);
+    if (existing) {
+      part_ids[p] = *existing;
+    } else {
+      part_ids[p] = static_cast<uint16_t>(entities_.size() + 1);
+      entities_.push_back({part_ids[p], name, EntityKind::kObjectPart, index});
+    }
+  }
+  part_entity_id_.push_back(std::move(part_ids));
   return index;
 }
 
@@ -245,6 +261,12 @@ uint16_t World::ObjectEntityId(int object) const {
   return object_entity_id_[object];
 }
 
+std::optional<uint16_t> World::ObjectPartEntityId(int object, const std::string& part) const {
+  for (const Entity& e : entities_)
+    if (e.kind == EntityKind::kObjectPart && e.index == object && e.name == part) return e.id;
+  return std::nullopt;
+}
+
 uint16_t World::RobotLinkEntityId(int link) const {
   return static_cast<uint16_t>(2 + link);  // the table is 1, links follow in URDF order
 }
@@ -285,10 +307,11 @@ std::vector<VisualShape> World::VisualShapes() const {
     if (removed_[o]) continue;
     const ObjectSpec& spec = objects_[o];
     const Eigen::Isometry3d world_T_object = ObjectPose(static_cast<int>(o));
-    const uint16_t id = ObjectEntityId(static_cast<int>(o));
-    if (spec.parts.empty()) out.push_back({spec.geometry, world_T_object, spec.rgba, id});
-    for (const robots::Shape& part : spec.parts)
-      out.push_back({part.geometry, world_T_object * part.link_T_shape, part.rgba, id});
+    if (spec.parts.empty()) out.push_back({spec.geometry, world_T_object, spec.rgba, ObjectEntityId(static_cast<int>(o))});
+    for (size_t p = 0; p < spec.parts.size(); ++p) {
+      const robots::Shape& part = spec.parts[p];
+      out.push_back({part.geometry, world_T_object * part.link_T_shape, part.rgba, part_entity_id_[o][p]});
+    }
   }
   return out;
 }

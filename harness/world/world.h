@@ -29,6 +29,10 @@ struct ObjectSpec {
   // object frame with its own colour (Shape::link_T_shape is object_T_part). `geometry` and
   // `rgba` are then unused.
   std::vector<robots::Shape> parts;
+  // Optional, one per part: a name makes that part an instance of its own in the
+  // segmentation (a scale's pan: floor and rim parts named "left_pan" share an entity id of
+  // their own, kind kObjectPart); an empty name, or no list, keeps the object's id.
+  std::vector<std::string> part_segments;
   double mass_kg = 0.1;  // 0: static
   // Centre of mass in the object frame; default: the centre of the geometry (for compounds,
   // the volume-weighted centre of the parts).
@@ -74,13 +78,13 @@ struct WorldConfig {
   // hand_links.left_finger and right_finger get the finger-pad contact material.
 };
 
-enum class EntityKind { kTable, kRobotLink, kObject };
+enum class EntityKind { kTable, kRobotLink, kObject, kObjectPart };
 
 struct Entity {
   uint16_t id = 0;
   std::string name;  // object name, URDF link name, or "table"
   EntityKind kind = EntityKind::kObject;
-  int index = 0;  // object index or robot link index
+  int index = 0;  // object index (also for an object's part) or robot link index
 };
 
 // A visual shape in the world frame, as the renderer draws it.
@@ -120,6 +124,8 @@ class World {
   int ObjectIndex(const std::string& name) const;  // throws std::out_of_range
   uint16_t ObjectEntityId(int object) const;
   uint16_t RobotLinkEntityId(int link) const;
+  // The id of an object's named part (ObjectSpec::part_segments); nullopt if it has none.
+  std::optional<uint16_t> ObjectPartEntityId(int object, const std::string& part) const;
 
   Eigen::Isometry3d ObjectPose(int object) const;
   Eigen::Vector3d ObjectLinearVelocity(int object) const;
@@ -151,6 +157,7 @@ class World {
   std::vector<Eigen::Isometry3d> object_T_com_;  // per object: Bullet's body frame is the COM
   std::vector<bool> removed_;
   std::vector<uint16_t> object_entity_id_;  // per object: its entity id (rendered every frame)
+  std::vector<std::vector<uint16_t>> part_entity_id_;  // per object, per part: the id it renders with
   std::vector<Entity> entities_;
   std::vector<std::function<void(double)>> pre_step_hooks_;
   int64_t step_count_ = 0;

@@ -47,6 +47,39 @@ TEST(World, ARimmedTrayCarriesABallAndRendersAllItsParts) {
   EXPECT_EQ(tray_shapes, 5);
 }
 
+TEST(World, NamedPartsAreInstancesOfTheirOwnInTheSegmentation) {
+  testing::ServoedWorld held;
+  World& w = held.world;
+  ObjectSpec beam;
+  beam.name = "beam";
+  beam.mass_kg = 0.0;
+  beam.parts = {Box({0.3, 0.02, 0.01}, {0, 0, 0.2}), Box({0.08, 0.08, 0.01}, {0.15, 0, 0.2}),
+                Box({0.08, 0.01, 0.02}, {0.15, 0.04, 0.21}), Box({0.08, 0.08, 0.01}, {-0.15, 0, 0.2})};
+  beam.part_segments = {"", "left_pan", "left_pan", "right_pan"};
+  beam.pose.translation() << 0.5, 0.0, 0.0;
+  const int o = w.AddObject(beam);
+  const int later = w.AddObject(Ball("ball", {0.3, 0.2, 0.015}, 0.05));
+  const std::optional<uint16_t> left = w.ObjectPartEntityId(o, "left_pan");
+  const std::optional<uint16_t> right = w.ObjectPartEntityId(o, "right_pan");
+  ASSERT_TRUE(left && right);
+  EXPECT_FALSE(w.ObjectPartEntityId(o, "bar"));
+  EXPECT_NE(*left, *right);
+  EXPECT_NE(*left, w.ObjectEntityId(o));
+  EXPECT_EQ(w.EntityById(*left).kind, EntityKind::kObjectPart);
+  EXPECT_EQ(w.EntityById(*left).name, "left_pan");
+  EXPECT_EQ(w.EntityById(*left).index, o);
+  EXPECT_EQ(w.EntityById(w.ObjectEntityId(later)).name, "ball");  // ids stay sequential
+  std::vector<uint16_t> ids;
+  for (const VisualShape& s : w.VisualShapes())
+    if (s.id == w.ObjectEntityId(o) || s.id == *left || s.id == *right) ids.push_back(s.id);
+  EXPECT_EQ(ids, (std::vector<uint16_t>{w.ObjectEntityId(o), *left, *left, *right}));
+
+  ObjectSpec bad = beam;
+  bad.name = "bad";
+  bad.part_segments = {"left_pan"};  // must name every part
+  EXPECT_THROW(w.AddObject(bad), std::invalid_argument);
+}
+
 TEST(World, AHingedBeamWithItsMassBelowThePivotTiltsMoreUnderMoreWeight) {
   auto tilt_with = [](double load_kg) {
     testing::ServoedWorld held;
