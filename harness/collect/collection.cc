@@ -160,7 +160,12 @@ CollectSummary RunCollection(const CollectOptions& options) {
   }
   if (!fs::path(o.out).parent_path().empty()) fs::create_directories(fs::path(o.out).parent_path());
   fs::create_directories(PartsDir(o.out));
-  dataset::DatasetWriter writer(o.out, env_text, dataset::DatasetWriter::Mode::kAppend);
+  // FILE.h5 is open only while the parent writes to it, never while a worker is forked: a
+  // worker would inherit the open file and its lock, and one still dying after a kill would
+  // keep the rerun from opening it. Created (with the request) before any worker runs, so a
+  // killed run is recognised on resume.
+  auto open_writer = [&] { return dataset::DatasetWriter(o.out, env_text, dataset::DatasetWriter::Mode::kAppend); };
+  open_writer().Close();
 
   process::Progress progress(o.episodes - summary.stored);
   process::WorkerPool pool(o.jobs);
@@ -195,6 +200,7 @@ CollectSummary RunCollection(const CollectOptions& options) {
     const int a = attempts;
     finished.erase(a);
     const std::string part = PartPath(o.out, a);
+    dataset::DatasetWriter writer = open_writer();
     if (fs::exists(part)) {
       const bool annotated = summary.stored < o.annotated;
       writer.AppendDemoFrom(part, "demo_0", annotated);
@@ -218,10 +224,10 @@ CollectSummary RunCollection(const CollectOptions& options) {
     ++attempts;
     writer.SetDataAttr("attempts", attempts);
     writer.SetDataAttr("failed_attempts", failed);
+    writer.Close();
   }
   // Attempts started beyond the N-th success are not needed (an extension reruns them).
   pool.KillAll();
-  writer.Close();
   std::error_code ec;
   fs::remove_all(PartsDir(o.out), ec);
   summary.attempts = attempts;

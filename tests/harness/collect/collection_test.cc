@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -35,7 +36,7 @@ uint64_t AttemptSeed(const scenarios::ScenarioSpec& spec, int a) {
 }
 
 std::string TempDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/collection_test_" + name;
+  const std::string dir = ::testing::TempDir() + "/collection_test_" + std::to_string(::getpid()) + "_" + name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -161,10 +162,10 @@ TEST(Collection, RobotDemosAndHumanVideosAreStoredAsDocumented) {
   }
 }
 
-pid_t StartCollect(const std::string& out) {
+pid_t StartCollect(const std::string& out, const std::string& log) {
   const pid_t pid = fork();
   if (pid == 0) {
-    freopen("/dev/null", "w", stderr);
+    freopen(log.c_str(), "w", stderr);
     freopen("/dev/null", "w", stdout);
     execl(TTS_BINARY, TTS_BINARY, "collect", "--scenario", "ss_seen", "--embodiment", "robot", "--episodes", "3",
           "--jobs", "2", "--out", out.c_str(), static_cast<char*>(nullptr));
@@ -173,28 +174,35 @@ pid_t StartCollect(const std::string& out) {
   return pid;
 }
 
+bool Contains(const std::string& file, const std::string& text) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str().find(text) != std::string::npos;
+}
+
 TEST(Collection, KilledMidRunAndRerunStoresTheSameDemosOnce) {
   const std::string dir = TempDir("kill");
   const std::string out = dir + "/ss.h5";
-  const pid_t first = StartCollect(out);
-  // Kill it once a worker has finished an episode.
+  const std::string log = dir + "/first.log";
+  const pid_t first = StartCollect(out, log);
+  // Kill it once the first demo is merged (its progress line), while the third still runs.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(180);
-  auto part_done = [&] {
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(out + ".parts", ec))
-      if (e.path().extension() == ".h5") return true;
-    return false;
-  };
-  while (!part_done() && std::chrono::steady_clock::now() < deadline)
+  while (!Contains(log, "[1/3]") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   kill(first, SIGKILL);
   int status = 0;
   waitpid(first, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the collection finished before it could be killed";
 
-  const pid_t second = StartCollect(out);
+  const pid_t second = StartCollect(out, dir + "/second.log");
   waitpid(second, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << [&] {
+    std::ifstream in(dir + "/second.log");
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }();
   const dataset::DatasetReader r(out);
   ASSERT_EQ(r.demos().size(), 3u);
   const scenarios::ScenarioSpec spec = Load("ss_seen");
