@@ -127,6 +127,20 @@ struct DatasetWriter::Impl {
     h5::WriteInt64Attr(data.get(), "total", total_samples, loc);
   }
 
+  // Makes the finished group data/demo_K.partial visible as data/demo_K, counts it and
+  // flushes: the one step that publishes a demo (EndDemo, AppendDemoFrom).
+  void Publish(int index, int64_t frames) {
+    const std::string partial = h5::DemoName(index, true);
+    const std::string final_name = h5::DemoName(index, false);
+    CheckStatus(H5Lmove(data.get(), partial.c_str(), data.get(), final_name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+                {path, "/data/" + partial}, "cannot rename to demo_K");
+    next_index = index + 1;
+    ++num_demos;
+    total_samples += frames;
+    WriteDataAttrs();
+    CheckStatus(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), {path, "/"}, "cannot flush");
+  }
+
   void DeleteOpenDemo() {
     if (!demo) return;
     const std::string name = demo->partial_name;
@@ -205,7 +219,7 @@ int DatasetWriter::BeginDemo(const DemoSpec& spec) {
 
   auto d = std::make_unique<Impl::OpenDemo>();
   d->index = impl_->next_index;
-  d->partial_name = "demo_" + std::to_string(d->index) + ".partial";
+  d->partial_name = h5::DemoName(d->index, true);
   d->spec = spec;
   const Loc loc{impl_->path, "/data/" + d->partial_name};
   d->group = Check(H5Gcreate2(impl_->data.get(), d->partial_name.c_str(), H5P_DEFAULT, H5P_DEFAULT,
@@ -428,19 +442,10 @@ void DatasetWriter::EndDemo(const std::vector<Transition>& transitions, const st
   h5::WriteInt64Attr(d.group.get(), "num_samples", d.frames, loc);
 
   // Publish: close the group's ids, then rename.
-  const std::string partial = d.partial_name;
-  const std::string final_name = "demo_" + std::to_string(d.index);
   const int frames = d.frames;
   const int index = d.index;
   impl_->demo.reset();
-  CheckStatus(H5Lmove(impl_->data.get(), partial.c_str(), impl_->data.get(), final_name.c_str(),
-                      H5P_DEFAULT, H5P_DEFAULT),
-              loc, "cannot rename to demo_K");
-  impl_->next_index = index + 1;
-  ++impl_->num_demos;
-  impl_->total_samples += frames;
-  impl_->WriteDataAttrs();
-  CheckStatus(H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL), {impl_->path, "/"}, "cannot flush");
+  impl_->Publish(index, frames);
 }
 
 int DatasetWriter::AppendDemoFrom(const std::string& source_path, const std::string& demo_name, bool annotated) {
@@ -457,8 +462,7 @@ int DatasetWriter::AppendDemoFrom(const std::string& source_path, const std::str
     return h5::ReadInt64Attr(g.get(), "num_samples", src_loc);
   }();
   const int index = impl_->next_index;
-  const std::string partial = "demo_" + std::to_string(index) + ".partial";
-  const std::string final_name = "demo_" + std::to_string(index);
+  const std::string partial = h5::DemoName(index, true);
   const Loc loc{impl_->path, "/data/" + partial};
   CheckStatus(H5Ocopy(src_data.get(), demo_name.c_str(), impl_->data.get(), partial.c_str(), H5P_DEFAULT,
                       H5P_DEFAULT),
@@ -470,14 +474,7 @@ int DatasetWriter::AppendDemoFrom(const std::string& source_path, const std::str
     H5Ldelete(impl_->data.get(), partial.c_str(), H5P_DEFAULT);
     throw;
   }
-  CheckStatus(H5Lmove(impl_->data.get(), partial.c_str(), impl_->data.get(), final_name.c_str(), H5P_DEFAULT,
-                      H5P_DEFAULT),
-              loc, "cannot rename to demo_K");
-  impl_->next_index = index + 1;
-  ++impl_->num_demos;
-  impl_->total_samples += frames;
-  impl_->WriteDataAttrs();
-  CheckStatus(H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL), {impl_->path, "/"}, "cannot flush");
+  impl_->Publish(index, frames);
   return index;
 }
 

@@ -91,6 +91,8 @@ int ParseDemoName(const std::string& name, bool* partial) {
   return std::stoi(rest);
 }
 
+std::string DemoName(int k, bool partial) { return "demo_" + std::to_string(k) + (partial ? ".partial" : ""); }
+
 Handle OpenGroup(hid_t parent, const std::string& name, const Loc& loc) {
   const Loc here{loc.file, loc.path + "/" + name};
   if (!LinkExists(parent, name)) Fail(here.file, here.path, "missing group");

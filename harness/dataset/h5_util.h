@@ -68,6 +68,8 @@ bool AttrExists(hid_t obj, const std::string& name);
 std::vector<std::string> ListLinks(hid_t group, const Loc& loc);
 // K of "demo_K" (partial = false) or "demo_K.partial" (partial = true); -1 for other names.
 int ParseDemoName(const std::string& name, bool* partial);
+// Its inverse: "demo_K" or "demo_K.partial".
+std::string DemoName(int k, bool partial);
 
 // Attributes. Writers replace an existing attribute of the same name.
 void WriteStringAttr(hid_t obj, const std::string& name, const std::string& value, const Loc& loc);
