@@ -128,9 +128,7 @@ RobotState HumanHandBackend::ReadState() const {
   const Eigen::Matrix<double, 6, 6> jjt = ghost_jacobian * ghost_jacobian.transpose() +
                                           1e-6 * Eigen::Matrix<double, 6, 6>::Identity();
   s.dq = ghost_jacobian.transpose() * jjt.ldlt().solve(twist);
-  s.gripper_width_m = gripper_.Width();
-  s.gripper_busy = gripper_.busy();
-  s.grasp_detected = gripper_.GraspDetected(s.gripper_width_m);
+  gripper_.ReportTo(&s);
   return s;
 }
 

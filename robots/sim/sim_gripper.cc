@@ -31,6 +31,12 @@ bool SimGripper::GraspDetected(double width_m) const {
   return mode_ == Mode::kHolding && width_m >= grasp_width_ - eps_inner_ && width_m <= grasp_width_ + eps_outer_;
 }
 
+void SimGripper::ReportTo(RobotState* state) const {
+  state->gripper_width_m = Width();
+  state->gripper_busy = busy();
+  state->grasp_detected = GraspDetected(state->gripper_width_m);
+}
+
 void SimGripper::Move(double width_m, double speed_mps) {
   const Joint& f = robot_->description().joints[finger_joint_];
   finger_goal_ = std::clamp(width_m / 2, f.lower, f.upper);

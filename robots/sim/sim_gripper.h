@@ -9,6 +9,7 @@
 #include <string>
 
 #include "robots/bullet/bullet_robot.h"
+#include "robots/robot_backend.h"
 
 namespace tts::robots {
 
@@ -40,6 +41,8 @@ class SimGripper final {
   bool busy() const;     // a move or grasp is still running
   // franka::GripperState::is_grasped at this width: holding after a grasp, within its band.
   bool GraspDetected(double width_m) const;
+  // Fills the gripper's fields of a backend's state: width, busy, grasp detected.
+  void ReportTo(RobotState* state) const;
 
  private:
   enum class Mode { kIdle, kMoving, kGrasping, kHolding };

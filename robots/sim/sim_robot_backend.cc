@@ -43,9 +43,7 @@ RobotState SimRobotBackend::ReadState() const {
     s.dq[i] = robot_->JointVelocity(arm_joint_[i]);
   }
   s.base_T_tcp = ik_.chain().FK(s.q);
-  s.gripper_width_m = gripper_.Width();
-  s.gripper_busy = gripper_.busy();
-  s.grasp_detected = gripper_.GraspDetected(s.gripper_width_m);
+  gripper_.ReportTo(&s);
   return s;
 }
 
