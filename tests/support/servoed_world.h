@@ -3,6 +3,8 @@
 // so it holds its pose (an unpowered arm would fold onto the table) and takes commands; and
 // the same with the human hand in the Panda's place (its backend driving a ghost Panda).
 
+#include <utility>
+
 #include "harness/config/data_path.h"
 #include "harness/world/world.h"
 #include "robots/sim/human_hand_backend.h"
@@ -19,21 +21,29 @@ inline world::WorldConfig DefaultWorldConfig() {
   return c;
 }
 
-struct ServoedWorld {
+// A world whose robot is servoed by `Backend` at every physics step; Backend is built from
+// the world's robot and `backend_args`.
+template <typename Backend>
+struct ServoedRig {
   world::World world;
-  robots::SimRobotBackend backend;
+  Backend backend;
 
-  explicit ServoedWorld(const world::WorldConfig& config = DefaultWorldConfig())
-      : world(config), backend(&world.robot()) {
+  template <typename... BackendArgs>
+  explicit ServoedRig(const world::WorldConfig& config, BackendArgs&&... backend_args)
+      : world(config), backend(&world.robot(), std::forward<BackendArgs>(backend_args)...) {
     world.AddPreStepHook([this](double dt) { backend.Servo(dt); });
   }
-  ServoedWorld(const ServoedWorld&) = delete;
-  ServoedWorld& operator=(const ServoedWorld&) = delete;
+  ServoedRig(const ServoedRig&) = delete;
+  ServoedRig& operator=(const ServoedRig&) = delete;
 
   void Simulate(double seconds) {
     const double end = world.time_s() + seconds;
     while (world.time_s() < end - 1e-9) world.Step();
   }
+};
+
+struct ServoedWorld : ServoedRig<robots::SimRobotBackend> {
+  explicit ServoedWorld(const world::WorldConfig& config = DefaultWorldConfig()) : ServoedRig(config) {}
 };
 
 // The project's physics settings and the human hand, nothing on the table.
@@ -45,21 +55,9 @@ inline world::WorldConfig HumanHandWorldConfig() {
   return c;
 }
 
-struct ServoedHandWorld {
-  world::World world;
-  robots::HumanHandBackend backend;
-
+struct ServoedHandWorld : ServoedRig<robots::HumanHandBackend> {
   explicit ServoedHandWorld(const world::WorldConfig& config = HumanHandWorldConfig())
-      : world(config), backend(&world.robot(), robots::LoadUrdfFile(config.ghost_arm_urdf)) {
-    world.AddPreStepHook([this](double dt) { backend.Servo(dt); });
-  }
-  ServoedHandWorld(const ServoedHandWorld&) = delete;
-  ServoedHandWorld& operator=(const ServoedHandWorld&) = delete;
-
-  void Simulate(double seconds) {
-    const double end = world.time_s() + seconds;
-    while (world.time_s() < end - 1e-9) world.Step();
-  }
+      : ServoedRig(config, robots::LoadUrdfFile(config.ghost_arm_urdf)) {}
 };
 
 }  // namespace tts::testing

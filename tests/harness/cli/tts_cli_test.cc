@@ -13,25 +13,15 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/cli_run.h"
+
 #include "harness/config/data_path.h"
 
 namespace tts {
 namespace {
 
-struct CliRun {
-  int exit_code;
-  std::string out;  // stdout and stderr
-};
-
-CliRun Tts(const std::string& args) {
-  const std::string cmd = std::string(TTS_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) out += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using tts::testing::CliRun;
+using tts::testing::Tts;
 
 // The numbers of a JSON array field, e.g. "position":[x,y,z].
 std::vector<double> Field(const std::string& json, const std::string& key) {
@@ -93,8 +83,8 @@ TEST(TtsCli, BadInputIsOneLineAndExitCode2) {
 }
 
 TEST(TtsCli, EverySubcommandHasHelp) {
-  for (const std::string& sub : {"render", "robot", "robot fk", "robot ik", "demo", "eval", "report", "run"}) {
-    const CliRun r = Tts(sub + " --help");
+  for (const char* sub : {"render", "robot", "robot fk", "robot ik", "demo", "eval", "report", "run", "collect"}) {
+    const CliRun r = Tts(std::string(sub) + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub << ": " << r.out;
   }

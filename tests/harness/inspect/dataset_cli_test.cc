@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/cli_run.h"
+
 #include "tests/harness/inspect/synthetic_dataset.h"
 
 namespace tts::inspect {
@@ -19,26 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class RemoveTempDir : public ::testing::Environment {
- public:
-  void TearDown() override { fs::remove_all(testing::TempDir()); }
-};
-const auto* const kRemoveTempDir = ::testing::AddGlobalTestEnvironment(new RemoveTempDir);
-
-struct CliRun {
-  int exit_code;
-  std::string out;  // stdout and stderr
-};
-
-CliRun Tts(const std::string& args) {
-  const std::string cmd = std::string(TTS_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) out += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using tts::testing::CliRun;
+using tts::testing::Tts;
 
 const std::string& File() {
   static const std::string p = testing::WriteSyntheticDataset("cli.h5").string();

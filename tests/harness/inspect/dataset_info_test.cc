@@ -14,12 +14,6 @@
 namespace tts::inspect {
 namespace {
 
-class RemoveTempDir : public ::testing::Environment {
- public:
-  void TearDown() override { std::filesystem::remove_all(testing::TempDir()); }
-};
-const auto* const kRemoveTempDir = ::testing::AddGlobalTestEnvironment(new RemoveTempDir);
-
 const DatasetInfo& Info() {
   static const DatasetInfo info = ReadDatasetInfo(testing::WriteSyntheticDataset("info.h5").string(), true);
   return info;

@@ -15,12 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class RemoveTempDir : public ::testing::Environment {
- public:
-  void TearDown() override { fs::remove_all(testing::TempDir()); }
-};
-const auto* const kRemoveTempDir = ::testing::AddGlobalTestEnvironment(new RemoveTempDir);
-
 const fs::path& Dataset() {
   static const fs::path p = testing::WriteSyntheticDataset("video.h5");
   return p;

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "harness/dataset/dataset_writer.h"
 
 namespace tts::inspect::testing {
@@ -32,6 +34,13 @@ inline fs::path TempPath(const std::string& name) {
   fs::create_directories(TempDir());
   return TempDir() / name;
 }
+
+// TempDir() is removed when the test program ends (one registration per program).
+class RemoveTempDir : public ::testing::Environment {
+ public:
+  void TearDown() override { fs::remove_all(TempDir()); }
+};
+inline const ::testing::Environment* const kRemoveTempDir = ::testing::AddGlobalTestEnvironment(new RemoveTempDir);
 
 // Vocabulary codes.
 enum Code { kApart = 0, kOn = 1, kNotGrasped = 2, kGrasped = 3 };

@@ -16,12 +16,6 @@ namespace {
 
 using testing::PlaceTransitions;
 
-class RemoveTempDir : public ::testing::Environment {
- public:
-  void TearDown() override { std::filesystem::remove_all(testing::TempDir()); }
-};
-const auto* const kRemoveTempDir = ::testing::AddGlobalTestEnvironment(new RemoveTempDir);
-
 const Triplet kFreeRed{"gripper", "not_grasped", "red_block"}, kHoldRed{"gripper", "grasped", "red_block"},
     kRedOn{"red_block", "on", "plate"}, kFreeGreen{"gripper", "not_grasped", "green_block"},
     kHoldGreen{"gripper", "grasped", "green_block"}, kGreenOn{"green_block", "on", "plate"};

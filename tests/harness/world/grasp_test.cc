@@ -2,6 +2,7 @@
 // The same for the Franka Hand and the human hand (its digits run the same gripper model).
 
 #include <string>
+#include <type_traits>
 
 #include <gtest/gtest.h>
 
@@ -32,60 +33,42 @@ void ExpectHeld(const demo::PickReport& r) {
   EXPECT_LT(r.slip_m, 0.005) << "slip relative to the hand";
 }
 
-TEST(Grasp, CubeOf4cmAnd100gIsLiftedAndHeld5s) {
-  testing::ServoedWorld rig;
+// Every test runs with the Panda (ServoedWorld) and with the human hand (ServoedHandWorld).
+template <typename Rig>
+class Grasp : public ::testing::Test {};
+class RigNames {
+ public:
+  template <typename Rig>
+  static std::string GetName(int) {
+    return std::is_same_v<Rig, testing::ServoedWorld> ? "FrankaHand" : "HumanHand";
+  }
+};
+using Rigs = ::testing::Types<testing::ServoedWorld, testing::ServoedHandWorld>;
+TYPED_TEST_SUITE(Grasp, Rigs, RigNames);
+
+TYPED_TEST(Grasp, CubeOf4cmAnd100gIsLiftedAndHeld5s) {
+  TypeParam rig;
   const int cube = rig.world.AddObject(Object(robots::Geometry::Type::kBox, 0.04, 0.1));
   ExpectHeld(demo::RunPick(&rig.world, &rig.backend, cube));
   EXPECT_EQ(rig.world.HealthProblem(), "");
 }
 
-TEST(Grasp, CylinderLyingOnItsSideIsLiftedAndHeld) {
-  testing::ServoedWorld rig;
+TYPED_TEST(Grasp, CylinderLyingOnItsSideIsLiftedAndHeld) {
+  TypeParam rig;
   world::ObjectSpec cyl = Object(robots::Geometry::Type::kCylinder, 0.04, 0.2);
   cyl.pose.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // axis along x
   const int id = rig.world.AddObject(cyl);
   ExpectHeld(demo::RunPick(&rig.world, &rig.backend, id));
 }
 
-TEST(Grasp, SphereOf5cmIsLiftedAndHeld) {
-  testing::ServoedWorld rig;
+TYPED_TEST(Grasp, SphereOf5cmIsLiftedAndHeld) {
+  TypeParam rig;
   const int id = rig.world.AddObject(Object(robots::Geometry::Type::kSphere, 0.05, 0.1));
   ExpectHeld(demo::RunPick(&rig.world, &rig.backend, id));
 }
 
-TEST(Grasp, ClosingOnAirReportsNothingGrasped) {
-  testing::ServoedWorld rig;
-  rig.backend.GripperGrasp(0.04, 0.05, 40, 0.01, 0.01);
-  for (int i = 0; i < 960 && (i < 10 || rig.backend.ReadState().gripper_busy); ++i) rig.world.Step();
-  const robots::RobotState s = rig.backend.ReadState();
-  EXPECT_FALSE(s.gripper_busy);
-  EXPECT_FALSE(s.grasp_detected);
-  EXPECT_LT(s.gripper_width_m, 0.002);
-}
-
-TEST(HumanHandGrasp, CubeOf4cmAnd100gIsLiftedAndHeld5s) {
-  testing::ServoedHandWorld rig;
-  const int cube = rig.world.AddObject(Object(robots::Geometry::Type::kBox, 0.04, 0.1));
-  ExpectHeld(demo::RunPick(&rig.world, &rig.backend, cube));
-  EXPECT_EQ(rig.world.HealthProblem(), "");
-}
-
-TEST(HumanHandGrasp, CylinderLyingOnItsSideIsLiftedAndHeld) {
-  testing::ServoedHandWorld rig;
-  world::ObjectSpec cyl = Object(robots::Geometry::Type::kCylinder, 0.04, 0.2);
-  cyl.pose.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // axis along x
-  const int id = rig.world.AddObject(cyl);
-  ExpectHeld(demo::RunPick(&rig.world, &rig.backend, id));
-}
-
-TEST(HumanHandGrasp, SphereOf5cmIsLiftedAndHeld) {
-  testing::ServoedHandWorld rig;
-  const int id = rig.world.AddObject(Object(robots::Geometry::Type::kSphere, 0.05, 0.1));
-  ExpectHeld(demo::RunPick(&rig.world, &rig.backend, id));
-}
-
-TEST(HumanHandGrasp, ClosingOnAirReportsNothingGrasped) {
-  testing::ServoedHandWorld rig;
+TYPED_TEST(Grasp, ClosingOnAirReportsNothingGrasped) {
+  TypeParam rig;
   rig.backend.GripperGrasp(0.04, 0.05, 40, 0.01, 0.01);
   for (int i = 0; i < 960 && (i < 10 || rig.backend.ReadState().gripper_busy); ++i) rig.world.Step();
   const robots::RobotState s = rig.backend.ReadState();
