@@ -63,8 +63,7 @@ BENCHMARK(BM_FKAndJacobian);
 // One solve per iteration, cycling through the target set, seeded from the ready pose.
 void BM_IK(benchmark::State& state) {
   const InverseKinematics ik(PandaChain());
-  const std::vector<kinematics_test::Target> targets =
-      kinematics_test::TableTopTargets(PandaChain(), 1000, 7);
+  const std::vector<kinematics_test::Target> targets = kinematics_test::TableTopTargets(PandaChain(), 1000, 7);
   std::vector<double> times_us;
   size_t k = 0, successes = 0;
   for (auto _ : state) {

@@ -17,8 +17,9 @@ world::SceneConfig SceneWithObjects(int count) {
     world::ObjectSpec o;
     o.name = "object_" + std::to_string(i);
     const int kind = i % 3;
-    o.geometry.type = kind == 0 ? robots::Geometry::Type::kBox : kind == 1 ? robots::Geometry::Type::kCylinder
-                                                                            : robots::Geometry::Type::kSphere;
+    o.geometry.type = kind == 0   ? robots::Geometry::Type::kBox
+                      : kind == 1 ? robots::Geometry::Type::kCylinder
+                                  : robots::Geometry::Type::kSphere;
     o.geometry.box_size_m.setConstant(0.04);
     o.geometry.radius_m = 0.02;
     o.geometry.length_m = 0.05;
@@ -47,10 +48,15 @@ void BM_PhysicsStep(benchmark::State& state) {
     ++steps;
   }
   state.SetItemsProcessed(steps);
-  state.counters["realtime_factor"] = benchmark::Counter(
-      static_cast<double>(steps) * world.config().physics.time_step_s, benchmark::Counter::kIsRate);
+  state.counters["realtime_factor"] =
+      benchmark::Counter(static_cast<double>(steps) * world.config().physics.time_step_s, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PhysicsStep)->Args({0, 1})->Args({20, 1})->Args({20, 0})->ArgNames({"objects", "sleep"})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PhysicsStep)
+    ->Args({0, 1})
+    ->Args({20, 1})
+    ->Args({20, 0})
+    ->ArgNames({"objects", "sleep"})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace tts

@@ -36,9 +36,8 @@ std::vector<RenderShape> TableScene() {
     s.geometry.radius_m = size / 2;
     s.geometry.length_m = size * 1.5;
     const double height = kind == 0 ? size : kind == 1 ? size * 1.5 : size;
-    s.world_T_shape =
-        Eigen::Translation3d(0.05 + 0.17 * (i % 6), -0.3 + 0.15 * (i / 6), height / 2) *
-        Eigen::AngleAxisd(0.3 * i, Eigen::Vector3d::UnitZ());
+    s.world_T_shape = Eigen::Translation3d(0.05 + 0.17 * (i % 6), -0.3 + 0.15 * (i / 6), height / 2) *
+                      Eigen::AngleAxisd(0.3 * i, Eigen::Vector3d::UnitZ());
     s.rgba = {0.2 + 0.15 * (i % 5), 0.3 + 0.1 * (i % 7), 0.9 - 0.1 * (i % 6), 1.0};
     s.id = static_cast<uint16_t>(2 + i);
     shapes.push_back(s);
@@ -72,8 +71,7 @@ void BM_RenderTableScene(benchmark::State& state) {
     renderer.RenderInto(camera, shapes, with_segmentation, frame);
     benchmark::DoNotOptimize(frame.depth_m.data.data());
   }
-  state.counters["fps"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderTableScene)
     ->ArgNames({"w", "h", "seg"})
@@ -95,8 +93,7 @@ void BM_RenderTableSceneAllocating(benchmark::State& state) {
     robots::CameraFrame frame = renderer.Render(camera, shapes, true);
     benchmark::DoNotOptimize(frame.depth_m.data.data());
   }
-  state.counters["fps"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderTableSceneAllocating)
     ->ArgNames({"w", "h"})

@@ -21,7 +21,7 @@ namespace tts::controllers {
 class GroundTruth;
 
 struct Observation {
-  double t_s = 0.0;  // episode time
+  double t_s = 0.0;                        // episode time
   std::vector<robots::CameraFrame> views;  // third_person, eye_in_hand
   robots::RobotState robot;
   std::string instruction;
@@ -48,13 +48,13 @@ struct StepReport {
 
 struct ControllerSpecs {
   std::string name;
-  bool privileged = false;         // reads GroundTruth; results are marked
-  bool needs_segmentation = false; // camera frames carry instance masks (perception stand-in)
+  bool privileged = false;          // reads GroundTruth; results are marked
+  bool needs_segmentation = false;  // camera frames carry instance masks (perception stand-in)
   // Both views, px; 0 takes the scenario's `cameras` size (a learned model asks for its own).
   int camera_width = 0;
   int camera_height = 0;
   double control_rate_hz = 15.0;
-  int check_every_steps = 5;       // cadence of the controller's own relation checks
+  int check_every_steps = 5;  // cadence of the controller's own relation checks
 };
 
 struct EpisodeInfo {

@@ -32,8 +32,7 @@ class GroundTruth {
   virtual std::vector<Triplet> Relations() const = 0;
   // Whether the arm at joints q (rad) collides with anything but the objects named in
   // `ignore` (e.g. the one being grasped). For motion planning.
-  virtual bool ArmCollisionFree(const Eigen::Matrix<double, 7, 1>& q,
-                                const std::vector<std::string>& ignore) const = 0;
+  virtual bool ArmCollisionFree(const Eigen::Matrix<double, 7, 1>& q, const std::vector<std::string>& ignore) const = 0;
 };
 
 }  // namespace tts::controllers

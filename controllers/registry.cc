@@ -19,11 +19,13 @@ void RequireNoConfig(const std::string& name, const std::string& config_path) {
 
 const std::map<std::string, ControllerFactory>& Factories() {
   static const std::map<std::string, ControllerFactory> factories = {
-      {"idle", [](const std::string& config) {
+      {"idle",
+       [](const std::string& config) {
          RequireNoConfig("idle", config);
          return std::make_unique<IdleController>();
        }},
-      {"expert", [](const std::string& config) {
+      {"expert",
+       [](const std::string& config) {
          RequireNoConfig("expert", config);
          return std::make_unique<expert::ExpertController>();
        }},

@@ -32,16 +32,14 @@ void CsvWriter::Write(const Table1& table, std::ostream& out) {
     const char* privileged = row.privileged ? "true" : "false";
     for (std::size_t i = 0; i < row.cells.size(); ++i) {
       const Table1Cell& cell = row.cells[i];
-      out << name << ',' << Field(table.columns[i].label) << ',' << cell.successes << ','
-          << cell.n << ',';
+      out << name << ',' << Field(table.columns[i].label) << ',' << cell.successes << ',' << cell.n << ',';
       if (cell.empty())
         out << ",,";
       else
         out << Number(cell.rate) << ',' << Number(cell.ci.low) << ',' << Number(cell.ci.high);
       out << ',' << privileged << '\n';
     }
-    out << name << ",Average,,," << (row.average ? Number(*row.average) : "") << ",,,"
-        << privileged << '\n';
+    out << name << ",Average,,," << (row.average ? Number(*row.average) : "") << ",,," << privileged << '\n';
   }
 }
 

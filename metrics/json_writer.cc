@@ -14,8 +14,7 @@ void JsonWriter::Write(const Table1& table, std::ostream& out) {
   j["warnings"] = table.warnings;
   Json columns = Json::array();
   for (const Table1Column& c : table.columns)
-    columns.push_back(
-        {{"id", c.id}, {"family", c.family}, {"setting", c.setting}, {"label", c.label}});
+    columns.push_back({{"id", c.id}, {"family", c.family}, {"setting", c.setting}, {"label", c.label}});
   j["columns"] = std::move(columns);
 
   Json rows = Json::array();
@@ -45,12 +44,9 @@ void JsonWriter::Write(const Table1& table, std::ostream& out) {
     for (const FailureGroup& g : row.failures) {
       Json examples = Json::array();
       for (const EpisodeRef& e : g.examples)
-        examples.push_back(
-            {{"scenario", e.scenario}, {"seed", e.seed}, {"episode_index", e.episode_index}});
-      failures.push_back({{"outcome", g.outcome},
-                          {"reason", g.reason},
-                          {"count", g.count},
-                          {"examples", std::move(examples)}});
+        examples.push_back({{"scenario", e.scenario}, {"seed", e.seed}, {"episode_index", e.episode_index}});
+      failures.push_back(
+          {{"outcome", g.outcome}, {"reason", g.reason}, {"count", g.count}, {"examples", std::move(examples)}});
     }
     r["failures"] = std::move(failures);
     rows.push_back(std::move(r));

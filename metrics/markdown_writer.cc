@@ -15,9 +15,12 @@ std::string Percent(double fraction) {
 std::string Escape(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n' || c == '\r') out += ' ';
-    else out += c;
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n' || c == '\r')
+      out += ' ';
+    else
+      out += c;
   }
   return out;
 }
@@ -35,9 +38,8 @@ std::string Examples(const FailureGroup& g) {
 
 std::string MarkdownCell(const Table1Cell& cell) {
   if (cell.empty()) return "—";
-  return Percent(cell.rate) + "% (" + std::to_string(cell.successes) + "/" +
-         std::to_string(cell.n) + ") [" + Percent(cell.ci.low) + "–" + Percent(cell.ci.high) +
-         "]";
+  return Percent(cell.rate) + "% (" + std::to_string(cell.successes) + "/" + std::to_string(cell.n) + ") [" +
+         Percent(cell.ci.low) + "–" + Percent(cell.ci.high) + "]";
 }
 
 void MarkdownWriter::Write(const Table1& table, std::ostream& out) {
@@ -62,8 +64,7 @@ void MarkdownWriter::Write(const Table1& table, std::ostream& out) {
   out << "\nCells: success rate (successes/episodes) [95% Wilson interval, %]; — = no "
          "episodes. Average: unweighted mean of the non-empty cells. Episodes that ended in an "
          "error count as failed. Privileged controllers read simulator ground truth.\n\n";
-  out << "Result files read: " << table.result_files_read
-      << "; episodes in the table: " << table.records_used << ".\n";
+  out << "Result files read: " << table.result_files_read << "; episodes in the table: " << table.records_used << ".\n";
 
   if (!table.notes.empty()) {
     out << "\n**Stand-ins and notes**\n\n";
@@ -78,8 +79,7 @@ void MarkdownWriter::Write(const Table1& table, std::ostream& out) {
   for (const Table1Row& row : table.rows) {
     int episodes = 0;
     for (const Table1Cell& cell : row.cells) episodes += cell.n;
-    out << "\n**" << row.label << "**: " << row.failed_episodes << " of " << episodes
-        << " episodes failed";
+    out << "\n**" << row.label << "**: " << row.failed_episodes << " of " << episodes << " episodes failed";
     if (row.failures.empty()) {
       out << ".\n";
       continue;
@@ -87,8 +87,7 @@ void MarkdownWriter::Write(const Table1& table, std::ostream& out) {
     out << ".\n\n| count | outcome | reason | examples |\n|---:|:---|:---|:---|\n";
     for (const FailureGroup& g : row.failures)
       out << "| " << g.count << " | " << g.outcome << " | "
-          << (g.reason.empty() ? "(no reason given)" : Escape(g.reason)) << " | " << Examples(g)
-          << " |\n";
+          << (g.reason.empty() ? "(no reason given)" : Escape(g.reason)) << " | " << Examples(g) << " |\n";
   }
 }
 

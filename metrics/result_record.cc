@@ -37,46 +37,35 @@ std::string Join(const char* const (&options)[N]) {
 }
 
 bool IsHex(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) {
-    return std::isxdigit(c) != 0;
-  });
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isxdigit(c) != 0; });
 }
 
 // The first schema violation of `r`, or "" if there is none.
 std::string FirstProblem(const ResultRecord& r) {
-  static const char* const kOutcomes[] = {kOutcomeSuccess, kOutcomeTimeLimit,
-                                          kOutcomeDeclaredFailure, kOutcomeError};
+  static const char* const kOutcomes[] = {kOutcomeSuccess, kOutcomeTimeLimit, kOutcomeDeclaredFailure, kOutcomeError};
   auto quoted = [](const std::string& s) { return "\"" + s + "\""; };
   if (r.schema_version != kResultSchemaVersion)
     return "schema_version: expected " + std::to_string(kResultSchemaVersion) + ", got " +
            std::to_string(r.schema_version);
   if (r.scenario.empty()) return "scenario: expected a non-empty string";
-  if (!OneOf(r.family, kFamilies))
-    return "family: expected one of " + Join(kFamilies) + ", got " + quoted(r.family);
-  if (!OneOf(r.setting, kSettings))
-    return "setting: expected one of " + Join(kSettings) + ", got " + quoted(r.setting);
+  if (!OneOf(r.family, kFamilies)) return "family: expected one of " + Join(kFamilies) + ", got " + quoted(r.family);
+  if (!OneOf(r.setting, kSettings)) return "setting: expected one of " + Join(kSettings) + ", got " + quoted(r.setting);
   if (r.controller.empty()) return "controller: expected a non-empty string";
-  if (r.episode_index < 0)
-    return "episode_index: expected >= 0, got " + std::to_string(r.episode_index);
-  if (!IsHex(r.config_hash))
-    return "config_hash: expected a non-empty hex string, got " + quoted(r.config_hash);
+  if (r.episode_index < 0) return "episode_index: expected >= 0, got " + std::to_string(r.episode_index);
+  if (!IsHex(r.config_hash)) return "config_hash: expected a non-empty hex string, got " + quoted(r.config_hash);
   if (!r.resolved_config.is_object())
-    return std::string("resolved_config: expected an object, got ") +
-           r.resolved_config.type_name();
-  if (!OneOf(r.outcome, kOutcomes))
-    return "outcome: expected one of " + Join(kOutcomes) + ", got " + quoted(r.outcome);
+    return std::string("resolved_config: expected an object, got ") + r.resolved_config.type_name();
+  if (!OneOf(r.outcome, kOutcomes)) return "outcome: expected one of " + Join(kOutcomes) + ", got " + quoted(r.outcome);
   if (r.success != (r.outcome == kOutcomeSuccess))
-    return std::string("success: is ") + (r.success ? "true" : "false") + " but outcome is " +
-           quoted(r.outcome);
+    return std::string("success: is ") + (r.success ? "true" : "false") + " but outcome is " + quoted(r.outcome);
   if (r.success && !r.failure_reason.empty())
     return "failure_reason: expected empty on success, got " + quoted(r.failure_reason);
   if (r.outcome != kOutcomeError && !r.error.empty())
     return "error: expected empty unless outcome is \"error\", got " + quoted(r.error);
-  if (r.subgoals_total < 0)
-    return "subgoals_total: expected >= 0, got " + std::to_string(r.subgoals_total);
+  if (r.subgoals_total < 0) return "subgoals_total: expected >= 0, got " + std::to_string(r.subgoals_total);
   if (r.subgoals_reached < 0 || r.subgoals_reached > r.subgoals_total)
-    return "subgoals_reached: expected in [0, subgoals_total = " +
-           std::to_string(r.subgoals_total) + "], got " + std::to_string(r.subgoals_reached);
+    return "subgoals_reached: expected in [0, subgoals_total = " + std::to_string(r.subgoals_total) + "], got " +
+           std::to_string(r.subgoals_reached);
   if (!std::isfinite(r.sim_time_s) || r.sim_time_s < 0)
     return "sim_time_s: expected a finite number >= 0, got " + std::to_string(r.sim_time_s);
   if (!std::isfinite(r.wall_time_s) || r.wall_time_s < 0)
@@ -114,8 +103,7 @@ class Reader {
     const Json& v = Get(key);
     if (!v.is_number_integer()) Fail(key, "expected an integer, got " + Describe(v));
     const auto i = v.get<std::int64_t>();
-    if (v.is_number_unsigned() && v.get<std::uint64_t>() >
-                                      static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+    if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
       Fail(key, "integer out of range: " + v.dump());
     if (i < std::numeric_limits<int>::min() || i > std::numeric_limits<int>::max())
       Fail(key, "integer out of range: " + v.dump());
@@ -123,8 +111,7 @@ class Reader {
   }
   std::uint64_t Uint64(const std::string& key) const {
     const Json& v = Get(key);
-    if (!v.is_number_unsigned())
-      Fail(key, "expected a non-negative integer, got " + Describe(v));
+    if (!v.is_number_unsigned()) Fail(key, "expected a non-negative integer, got " + Describe(v));
     return v.get<std::uint64_t>();
   }
   double Double(const std::string& key) const {
@@ -152,8 +139,7 @@ class Reader {
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read result file '" + path + "': " +
-                                    std::strerror(errno));
+  if (!in) throw std::runtime_error("cannot read result file '" + path + "': " + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw std::runtime_error("error reading result file '" + path + "'");
@@ -168,14 +154,12 @@ bool operator==(const Provenance& a, const Provenance& b) {
 }
 
 bool operator==(const ResultRecord& a, const ResultRecord& b) {
-  return std::tie(a.schema_version, a.scenario, a.family, a.setting, a.controller, a.privileged,
-                  a.seed, a.episode_index, a.config_hash, a.resolved_config, a.success,
-                  a.outcome, a.failure_reason, a.subgoals_reached, a.subgoals_total,
-                  a.sim_time_s, a.wall_time_s, a.error, a.provenance) ==
-         std::tie(b.schema_version, b.scenario, b.family, b.setting, b.controller, b.privileged,
-                  b.seed, b.episode_index, b.config_hash, b.resolved_config, b.success,
-                  b.outcome, b.failure_reason, b.subgoals_reached, b.subgoals_total,
-                  b.sim_time_s, b.wall_time_s, b.error, b.provenance);
+  return std::tie(a.schema_version, a.scenario, a.family, a.setting, a.controller, a.privileged, a.seed,
+                  a.episode_index, a.config_hash, a.resolved_config, a.success, a.outcome, a.failure_reason,
+                  a.subgoals_reached, a.subgoals_total, a.sim_time_s, a.wall_time_s, a.error, a.provenance) ==
+         std::tie(b.schema_version, b.scenario, b.family, b.setting, b.controller, b.privileged, b.seed,
+                  b.episode_index, b.config_hash, b.resolved_config, b.success, b.outcome, b.failure_reason,
+                  b.subgoals_reached, b.subgoals_total, b.sim_time_s, b.wall_time_s, b.error, b.provenance);
 }
 
 void ValidateResult(const ResultRecord& record) {
@@ -221,15 +205,14 @@ ResultRecord ResultFromJson(const std::string& text, const std::string& source) 
   } catch (const nlohmann::json::parse_error& e) {
     throw std::runtime_error(source + ": not valid JSON (" + e.what() + ")");
   }
-  if (!j.is_object())
-    throw std::runtime_error(source + ": expected a JSON object, got " + j.type_name());
+  if (!j.is_object()) throw std::runtime_error(source + ": expected a JSON object, got " + j.type_name());
 
   const Reader in(source, j);
   ResultRecord r;
   r.schema_version = in.Int("schema_version");
   if (r.schema_version != kResultSchemaVersion)
-    in.Fail("schema_version", "expected " + std::to_string(kResultSchemaVersion) + ", got " +
-                                  std::to_string(r.schema_version));
+    in.Fail("schema_version",
+            "expected " + std::to_string(kResultSchemaVersion) + ", got " + std::to_string(r.schema_version));
   r.scenario = in.String("scenario");
   r.family = in.String("family");
   r.setting = in.String("setting");
@@ -271,15 +254,14 @@ void SaveResultAtomically(const ResultRecord& record, const std::string& path) {
   std::error_code ec;
   if (!parent.empty()) fs::create_directories(parent, ec);
   if (ec)
-    throw std::runtime_error("cannot create directory '" + parent.string() + "' for result '" +
-                             path + "': " + ec.message());
+    throw std::runtime_error("cannot create directory '" + parent.string() + "' for result '" + path +
+                             "': " + ec.message());
 
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   auto fail = [&](const std::string& what) {
     const std::string reason = std::strerror(errno);
     ::unlink(tmp.c_str());
-    throw std::runtime_error("cannot save result '" + path + "': " + what + " '" + tmp +
-                             "': " + reason);
+    throw std::runtime_error("cannot save result '" + path + "': " + what + " '" + tmp + "': " + reason);
   };
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("open");
@@ -302,12 +284,11 @@ void SaveResultAtomically(const ResultRecord& record, const std::string& path) {
   if (::rename(tmp.c_str(), path.c_str()) != 0) fail("rename");
 }
 
-std::vector<ResultRecord> LoadResultsDir(const std::string& dir,
-                                         std::vector<std::string>* warnings,
-                                         LoadStats* stats) {
+std::vector<ResultRecord> LoadResultsDir(const std::string& dir, std::vector<std::string>* warnings, LoadStats* stats) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw std::runtime_error("results directory '" + dir + "' does not exist or is not a "
+    throw std::runtime_error("results directory '" + dir +
+                             "' does not exist or is not a "
                              "directory");
   auto warn = [&](const std::string& w) {
     if (warnings) warnings->push_back(w);
@@ -322,8 +303,7 @@ std::vector<ResultRecord> LoadResultsDir(const std::string& dir,
       break;
     }
     std::error_code type_ec;
-    if (it->is_regular_file(type_ec) && it->path().extension() == ".json")
-      paths.push_back(it->path().string());
+    if (it->is_regular_file(type_ec) && it->path().extension() == ".json") paths.push_back(it->path().string());
   }
   // Directory order is unspecified; sorted paths make "the first" of duplicates well defined.
   std::sort(paths.begin(), paths.end());
@@ -347,12 +327,10 @@ std::vector<ResultRecord> LoadResultsDir(const std::string& dir,
     if (!inserted) {
       ++local.duplicates;
       const ResultRecord& kept = records[pos->second];
-      std::string w = "duplicate episode (" + r.scenario + ", " + r.controller + ", seed " +
-                      std::to_string(r.seed) + ") in '" + path + "' ignored; kept '" +
-                      origin[pos->second] + "'";
+      std::string w = "duplicate episode (" + r.scenario + ", " + r.controller + ", seed " + std::to_string(r.seed) +
+                      ") in '" + path + "' ignored; kept '" + origin[pos->second] + "'";
       if (kept.config_hash != r.config_hash)
-        w += " (config_hash differs: " + kept.config_hash + " kept, " + r.config_hash +
-             " ignored)";
+        w += " (config_hash differs: " + kept.config_hash + " kept, " + r.config_hash + " ignored)";
       warn(w);
       continue;
     }

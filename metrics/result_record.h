@@ -40,10 +40,10 @@ struct Provenance {
 
 struct ResultRecord {
   int schema_version = kResultSchemaVersion;
-  std::string scenario;    // e.g. "dsb_perturbed"
-  std::string family;      // "dsb" | "ss" | "dpp"
-  std::string setting;     // "seen" | "unseen" | "perturbed" | "human"
-  std::string controller;  // registry name, e.g. "tts", "expert"
+  std::string scenario;     // e.g. "dsb_perturbed"
+  std::string family;       // "dsb" | "ss" | "dpp"
+  std::string setting;      // "seen" | "unseen" | "perturbed" | "human"
+  std::string controller;   // registry name, e.g. "tts", "expert"
   bool privileged = false;  // the controller read ground truth (ControllerSpecs)
   std::uint64_t seed = 0;
   int episode_index = 0;
@@ -102,8 +102,7 @@ struct LoadStats {
 // the same (scenario, controller, seed) as one read earlier are dropped with a warning (the
 // first in path order is kept; the warning says if the config hashes differ). `warnings` and
 // `stats` may be null. Throws std::runtime_error if `dir` is not a directory.
-std::vector<ResultRecord> LoadResultsDir(const std::string& dir,
-                                         std::vector<std::string>* warnings,
+std::vector<ResultRecord> LoadResultsDir(const std::string& dir, std::vector<std::string>* warnings,
                                          LoadStats* stats = nullptr);
 
 }  // namespace tts::metrics

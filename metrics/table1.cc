@@ -32,8 +32,7 @@ struct RowBuilder {
 };
 
 bool RefLess(const EpisodeRef& a, const EpisodeRef& b) {
-  return std::tie(a.scenario, a.seed, a.episode_index) <
-         std::tie(b.scenario, b.seed, b.episode_index);
+  return std::tie(a.scenario, a.seed, a.episode_index) < std::tie(b.scenario, b.seed, b.episode_index);
 }
 
 }  // namespace
@@ -100,8 +99,7 @@ Table1 BuildTable1(const std::vector<ResultRecord>& records, const Table1Inputs&
   Table1 table;
   table.columns = Table1Columns();
   table.notes = inputs.notes;
-  table.result_files_read =
-      inputs.result_files_read >= 0 ? inputs.result_files_read : static_cast<int>(records.size());
+  table.result_files_read = inputs.result_files_read >= 0 ? inputs.result_files_read : static_cast<int>(records.size());
 
   std::map<std::string, RowBuilder> builders;
   std::map<std::pair<std::string, std::string>, int> outside;  // (family, setting) -> count
@@ -121,12 +119,11 @@ Table1 BuildTable1(const std::vector<ResultRecord>& records, const Table1Inputs&
       continue;
     }
     if (r.outcome == kOutcomeError) ++cell.errors;
-    b.failures[{r.outcome, NormalizeFailureReason(r.failure_reason)}].push_back(
-        {r.scenario, r.seed, r.episode_index});
+    b.failures[{r.outcome, NormalizeFailureReason(r.failure_reason)}].push_back({r.scenario, r.seed, r.episode_index});
   }
   for (const auto& [key, count] : outside)
-    table.warnings.push_back(std::to_string(count) + " record(s) of family \"" + key.first +
-                             "\", setting \"" + key.second + "\" are in no Table I column");
+    table.warnings.push_back(std::to_string(count) + " record(s) of family \"" + key.first + "\", setting \"" +
+                             key.second + "\" are in no Table I column");
 
   // Row order: the caller's list, then by (privileged, name).
   std::vector<std::string> order;

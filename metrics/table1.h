@@ -37,9 +37,9 @@ const std::vector<Table1Column>& Table1Columns();
 
 struct Table1Cell {
   int successes = 0;
-  int n = 0;            // episodes; 0 = empty cell, shown as "—"
-  int errors = 0;       // of n, episodes with outcome "error"
-  double rate = 0.0;    // successes / n; 0 for an empty cell
+  int n = 0;              // episodes; 0 = empty cell, shown as "—"
+  int errors = 0;         // of n, episodes with outcome "error"
+  double rate = 0.0;      // successes / n; 0 for an empty cell
   Interval ci{0.0, 1.0};  // 95% Wilson interval
   bool empty() const { return n == 0; }
 };
@@ -60,8 +60,8 @@ struct FailureGroup {
 
 struct Table1Row {
   std::string controller;
-  bool privileged = false;  // any of its records is privileged
-  std::string label;        // controller, plus " (privileged)" if privileged
+  bool privileged = false;        // any of its records is privileged
+  std::string label;              // controller, plus " (privileged)" if privileged
   std::vector<Table1Cell> cells;  // one per Table1Columns(), same order
   // Unweighted mean of the rates of the non-empty cells; nullopt if all are empty.
   std::optional<double> average;

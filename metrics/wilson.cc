@@ -9,10 +9,9 @@ namespace tts::metrics {
 
 Interval Wilson(int successes, int n, double z) {
   if (n < 0 || successes < 0 || successes > n)
-    throw std::invalid_argument("Wilson: expected 0 <= successes <= n, got successes = " +
-                                std::to_string(successes) + ", n = " + std::to_string(n));
-  if (!(z > 0) || !std::isfinite(z))
-    throw std::invalid_argument("Wilson: expected z > 0, got " + std::to_string(z));
+    throw std::invalid_argument("Wilson: expected 0 <= successes <= n, got successes = " + std::to_string(successes) +
+                                ", n = " + std::to_string(n));
+  if (!(z > 0) || !std::isfinite(z)) throw std::invalid_argument("Wilson: expected z > 0, got " + std::to_string(z));
   if (n == 0) return {0.0, 1.0};
 
   const double nn = n;

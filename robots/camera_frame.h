@@ -19,9 +19,7 @@ struct Image {
   Image() = default;
   Image(int w, int h) : width(w), height(h), data(static_cast<size_t>(w) * h * kChannels) {}
   T& at(int u, int v, int c = 0) { return data[(static_cast<size_t>(v) * width + u) * kChannels + c]; }
-  const T& at(int u, int v, int c = 0) const {
-    return data[(static_cast<size_t>(v) * width + u) * kChannels + c];
-  }
+  const T& at(int u, int v, int c = 0) const { return data[(static_cast<size_t>(v) * width + u) * kChannels + c]; }
   bool empty() const { return data.empty(); }
 };
 

@@ -40,8 +40,8 @@ class RobotBackend {
   // franka::Gripper::grasp: close at `speed` until the fingers stop, then hold with `force`
   // (N). grasp_detected is true while the width is within [width - eps_inner,
   // width + eps_outer].
-  virtual void GripperGrasp(double width_m, double speed_mps, double force_n,
-                            double epsilon_inner_m, double epsilon_outer_m) = 0;
+  virtual void GripperGrasp(double width_m, double speed_mps, double force_n, double epsilon_inner_m,
+                            double epsilon_outer_m) = 0;
   virtual void GripperStop() = 0;
 };
 

@@ -6,14 +6,12 @@ namespace tts::robots {
 namespace {
 
 template <typename T>
-int IndexByName(const std::vector<T>& items, const std::string& name, const char* what,
-                const std::string& robot) {
+int IndexByName(const std::vector<T>& items, const std::string& name, const char* what, const std::string& robot) {
   for (size_t i = 0; i < items.size(); ++i)
     if (items[i].name == name) return static_cast<int>(i);
   std::string known;
   for (const T& item : items) known += (known.empty() ? "" : ", ") + item.name;
-  throw std::out_of_range("robot '" + robot + "' has no " + what + " named '" + name +
-                          "' (it has: " + known + ")");
+  throw std::out_of_range("robot '" + robot + "' has no " + what + " named '" + name + "' (it has: " + known + ")");
 }
 
 }  // namespace
@@ -21,12 +19,16 @@ int IndexByName(const std::vector<T>& items, const std::string& name, const char
 double Volume(const Geometry& g) {
   constexpr double kPi = 3.14159265358979323846;
   switch (g.type) {
-    case Geometry::Type::kBox: return g.box_size_m.prod();
-    case Geometry::Type::kSphere: return 4.0 / 3.0 * kPi * g.radius_m * g.radius_m * g.radius_m;
-    case Geometry::Type::kCylinder: return kPi * g.radius_m * g.radius_m * g.length_m;
+    case Geometry::Type::kBox:
+      return g.box_size_m.prod();
+    case Geometry::Type::kSphere:
+      return 4.0 / 3.0 * kPi * g.radius_m * g.radius_m * g.radius_m;
+    case Geometry::Type::kCylinder:
+      return kPi * g.radius_m * g.radius_m * g.length_m;
     case Geometry::Type::kCapsule:
       return kPi * g.radius_m * g.radius_m * (g.length_m + 4.0 / 3.0 * g.radius_m);
-    case Geometry::Type::kMesh: return 0.0;
+    case Geometry::Type::kMesh:
+      return 0.0;
   }
   return 0.0;
 }

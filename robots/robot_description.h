@@ -58,10 +58,10 @@ struct Joint {
   int parent_link = -1;
   int child_link = -1;
   Eigen::Isometry3d parent_T_joint = Eigen::Isometry3d::Identity();  // joint frame at q = 0
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();                    // unit, in joint frame
-  double lower = 0.0, upper = 0.0;  // rad or m; both 0 for fixed and continuous joints
-  double max_velocity = 0.0;        // rad/s or m/s
-  double max_effort = 0.0;          // N·m or N
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();                   // unit, in joint frame
+  double lower = 0.0, upper = 0.0;                                   // rad or m; both 0 for fixed and continuous joints
+  double max_velocity = 0.0;                                         // rad/s or m/s
+  double max_effort = 0.0;                                           // N·m or N
   double damping = 0.0;
   double friction = 0.0;
   std::optional<JointMimic> mimic;

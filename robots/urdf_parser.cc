@@ -23,8 +23,7 @@ class MessageCollector final : public console_bridge::OutputHandler {
   MessageCollector& operator=(const MessageCollector&) = delete;
 
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN)
-      messages_ += (messages_.empty() ? "" : "; ") + text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages_ += (messages_.empty() ? "" : "; ") + text;
   }
   const std::string& messages() const { return messages_; }
 
@@ -37,23 +36,19 @@ using ShapeKey = std::tuple<std::string, std::string, int>;
 
 // urdfdom does not know <capsule>. Rewrite each into a <cylinder> of the same radius and
 // length for urdfdom, and remember where they were so the shapes can be turned back.
-std::string RewriteCapsules(const std::string& xml, const std::string& source,
-                            std::set<ShapeKey>* capsules) {
+std::string RewriteCapsules(const std::string& xml, const std::string& source, std::set<ShapeKey>* capsules) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error())
-    throw UrdfError(source + ": not well-formed XML at line " + std::to_string(doc.ErrorRow()) +
-                    ": " + doc.ErrorDesc());
+    throw UrdfError(source + ": not well-formed XML at line " + std::to_string(doc.ErrorRow()) + ": " +
+                    doc.ErrorDesc());
   TiXmlElement* robot = doc.RootElement();
-  if (!robot || std::string(robot->Value()) != "robot")
-    throw UrdfError(source + ": the root element must be <robot>");
-  for (TiXmlElement* link = robot->FirstChildElement("link"); link;
-       link = link->NextSiblingElement("link")) {
+  if (!robot || std::string(robot->Value()) != "robot") throw UrdfError(source + ": the root element must be <robot>");
+  for (TiXmlElement* link = robot->FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
     const char* link_name = link->Attribute("name");
     for (const char* kind : {"visual", "collision"}) {
       int index = 0;
-      for (TiXmlElement* e = link->FirstChildElement(kind); e;
-           e = e->NextSiblingElement(kind), ++index) {
+      for (TiXmlElement* e = link->FirstChildElement(kind); e; e = e->NextSiblingElement(kind), ++index) {
         TiXmlElement* geometry = e->FirstChildElement("geometry");
         TiXmlElement* capsule = geometry ? geometry->FirstChildElement("capsule") : nullptr;
         if (!capsule) continue;
@@ -70,16 +65,13 @@ std::string RewriteCapsules(const std::string& xml, const std::string& source,
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() << pose.position.x, pose.position.y, pose.position.z;
-  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
-                                  pose.rotation.z)
+  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
                    .normalized()
                    .toRotationMatrix();
   return t;
 }
 
-std::string Where(const std::string& source, const std::string& element) {
-  return source + ": " + element + ": ";
-}
+std::string Where(const std::string& source, const std::string& element) { return source + ": " + element + ": "; }
 
 Geometry ToGeometry(const urdf::Geometry& g, bool is_capsule, const std::string& where) {
   Geometry out;
@@ -88,8 +80,7 @@ Geometry ToGeometry(const urdf::Geometry& g, bool is_capsule, const std::string&
       const auto& box = static_cast<const urdf::Box&>(g);
       out.type = Geometry::Type::kBox;
       out.box_size_m << box.dim.x, box.dim.y, box.dim.z;
-      if (out.box_size_m.minCoeff() <= 0)
-        throw UrdfError(where + "<box size> must be three positive lengths");
+      if (out.box_size_m.minCoeff() <= 0) throw UrdfError(where + "<box size> must be three positive lengths");
       break;
     }
     case urdf::Geometry::SPHERE:
@@ -122,8 +113,7 @@ Link ToLink(const urdf::Link& in, const std::string& source, const std::set<Shap
   link.name = in.name;
   if (in.inertial) {
     const urdf::Inertial& i = *in.inertial;
-    if (i.mass < 0)
-      throw UrdfError(Where(source, "link '" + in.name + "' <inertial>") + "mass is negative");
+    if (i.mass < 0) throw UrdfError(Where(source, "link '" + in.name + "' <inertial>") + "mass is negative");
     link.inertial.mass_kg = i.mass;
     link.inertial.link_T_com = ToIsometry(i.origin);
     link.inertial.inertia_com << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
@@ -142,8 +132,7 @@ Link ToLink(const urdf::Link& in, const std::string& source, const std::set<Shap
   }
   for (size_t k = 0; k < in.collision_array.size(); ++k) {
     const urdf::Collision& c = *in.collision_array[k];
-    const std::string where =
-        Where(source, "link '" + in.name + "' <collision> " + std::to_string(k));
+    const std::string where = Where(source, "link '" + in.name + "' <collision> " + std::to_string(k));
     Shape shape;
     shape.geometry = ToGeometry(*c.geometry, capsules.count({in.name, "collision", k}) > 0, where);
     shape.link_T_shape = ToIsometry(c.origin);
@@ -158,10 +147,18 @@ Joint ToJoint(const urdf::Joint& in, const std::string& source) {
   joint.name = in.name;
   joint.parent_T_joint = ToIsometry(in.parent_to_joint_origin_transform);
   switch (in.type) {
-    case urdf::Joint::FIXED: joint.type = JointType::kFixed; break;
-    case urdf::Joint::REVOLUTE: joint.type = JointType::kRevolute; break;
-    case urdf::Joint::CONTINUOUS: joint.type = JointType::kContinuous; break;
-    case urdf::Joint::PRISMATIC: joint.type = JointType::kPrismatic; break;
+    case urdf::Joint::FIXED:
+      joint.type = JointType::kFixed;
+      break;
+    case urdf::Joint::REVOLUTE:
+      joint.type = JointType::kRevolute;
+      break;
+    case urdf::Joint::CONTINUOUS:
+      joint.type = JointType::kContinuous;
+      break;
+    case urdf::Joint::PRISMATIC:
+      joint.type = JointType::kPrismatic;
+      break;
     default:
       throw UrdfError(where + "type must be revolute, continuous, prismatic or fixed");
   }
@@ -176,8 +173,8 @@ Joint ToJoint(const urdf::Joint& in, const std::string& source) {
     joint.max_velocity = in.limits->velocity;
     joint.max_effort = in.limits->effort;
     if (joint.type != JointType::kContinuous && joint.movable() && joint.lower > joint.upper)
-      throw UrdfError(where + "<limit> lower " + std::to_string(joint.lower) +
-                      " is above upper " + std::to_string(joint.upper));
+      throw UrdfError(where + "<limit> lower " + std::to_string(joint.lower) + " is above upper " +
+                      std::to_string(joint.upper));
   }
   if (in.dynamics) {
     joint.damping = in.dynamics->damping;
@@ -228,8 +225,8 @@ RobotDescription ParseUrdf(const std::string& xml, const std::string& source) {
     try {
       mimic.joint = robot.JointIndex(in->mimic->joint_name);
     } catch (const std::out_of_range&) {
-      throw UrdfError(Where(source, "joint '" + name + "' <mimic>") + "names unknown joint '" +
-                      in->mimic->joint_name + "'");
+      throw UrdfError(Where(source, "joint '" + name + "' <mimic>") + "names unknown joint '" + in->mimic->joint_name +
+                      "'");
     }
     mimic.multiplier = in->mimic->multiplier;
     mimic.offset = in->mimic->offset;

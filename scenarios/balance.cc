@@ -13,8 +13,8 @@ constexpr double kBarWidth = 0.02;       // across the beam (x)
 constexpr double kBarThickness = 0.012;  // centred on the pivot
 constexpr double kTrayWall = 0.006;      // floor and rim thickness
 constexpr double kPostWidth = 0.02;
-constexpr double kYokeDrop = 0.04;        // yoke crossbar top below the pivot
-constexpr double kUprightGap = 0.013;     // bar side to upright inner face
+constexpr double kYokeDrop = 0.04;     // yoke crossbar top below the pivot
+constexpr double kUprightGap = 0.013;  // bar side to upright inner face
 
 }  // namespace
 
@@ -42,10 +42,13 @@ BalanceModel MakeBalance(const BalanceSpec& s) {
   for (const double side : {1.0, -1.0}) {  // +y: left pan
     const double y = side * L;
     beam.parts.push_back(BoxPart({out.x(), out.y(), kTrayWall}, {0, y, floor_bottom + kTrayWall / 2}, s.beam_rgba));
-    beam.parts.push_back(BoxPart({out.x(), kTrayWall, s.tray_rim_m}, {0, y + (in.y() + kTrayWall) / 2, rim_z}, s.beam_rgba));
-    beam.parts.push_back(BoxPart({out.x(), kTrayWall, s.tray_rim_m}, {0, y - (in.y() + kTrayWall) / 2, rim_z}, s.beam_rgba));
+    beam.parts.push_back(
+        BoxPart({out.x(), kTrayWall, s.tray_rim_m}, {0, y + (in.y() + kTrayWall) / 2, rim_z}, s.beam_rgba));
+    beam.parts.push_back(
+        BoxPart({out.x(), kTrayWall, s.tray_rim_m}, {0, y - (in.y() + kTrayWall) / 2, rim_z}, s.beam_rgba));
     beam.parts.push_back(BoxPart({kTrayWall, in.y(), s.tray_rim_m}, {(in.x() + kTrayWall) / 2, y, rim_z}, s.beam_rgba));
-    beam.parts.push_back(BoxPart({kTrayWall, in.y(), s.tray_rim_m}, {-(in.x() + kTrayWall) / 2, y, rim_z}, s.beam_rgba));
+    beam.parts.push_back(
+        BoxPart({kTrayWall, in.y(), s.tray_rim_m}, {-(in.x() + kTrayWall) / 2, y, rim_z}, s.beam_rgba));
     // The pan's floor and rims are an instance of their own in the segmentation images.
     beam.part_segments.resize(beam.parts.size(), side > 0 ? "left_pan" : "right_pan");
 
@@ -72,10 +75,12 @@ BalanceModel MakeBalance(const BalanceSpec& s) {
   const double post_top = h - kYokeDrop - 0.01;
   const double upright_x = kBarWidth / 2 + kUprightGap + 0.004;
   stand.parts.push_back(BoxPart({0.12, 0.10, base_t}, {0, 0, base_t / 2}, s.stand_rgba));
-  stand.parts.push_back(BoxPart({kPostWidth, kPostWidth, post_top - base_t}, {0, 0, (post_top + base_t) / 2}, s.stand_rgba));
+  stand.parts.push_back(
+      BoxPart({kPostWidth, kPostWidth, post_top - base_t}, {0, 0, (post_top + base_t) / 2}, s.stand_rgba));
   stand.parts.push_back(BoxPart({2 * upright_x + 0.008, kPostWidth, 0.01}, {0, 0, post_top + 0.005}, s.stand_rgba));
   for (const double side : {1.0, -1.0})
-    stand.parts.push_back(BoxPart({0.008, kPostWidth, h + 0.015 - post_top}, {side * upright_x, 0, (h + 0.015 + post_top) / 2}, s.stand_rgba));
+    stand.parts.push_back(BoxPart({0.008, kPostWidth, h + 0.015 - post_top},
+                                  {side * upright_x, 0, (h + 0.015 + post_top) / 2}, s.stand_rgba));
   return m;
 }
 
@@ -88,8 +93,7 @@ double PredictedTilt(const BalanceSpec& s, double left_kg, double right_kg, doub
 }
 
 std::optional<std::vector<int>> BalancingSubset(const BalanceSpec& s, double left_kg,
-                                                const std::vector<double>& weights_kg,
-                                                double load_height_m) {
+                                                const std::vector<double>& weights_kg, double load_height_m) {
   const int n = static_cast<int>(weights_kg.size());
   double best = std::numeric_limits<double>::infinity();
   unsigned best_mask = 0;

@@ -38,7 +38,6 @@ double PredictedTilt(const BalanceSpec& spec, double left_kg, double right_kg, d
 // pan within spec.solvable_margin * spec.level_tolerance_rad, the one closest to level; none if
 // no subset does. The empty subset counts (no frogs: nothing to add).
 std::optional<std::vector<int>> BalancingSubset(const BalanceSpec& spec, double left_kg,
-                                                const std::vector<double>& weights_kg,
-                                                double load_height_m);
+                                                const std::vector<double>& weights_kg, double load_height_m);
 
 }  // namespace tts::scenarios

@@ -26,11 +26,9 @@ std::vector<robots::Shape> SpecShapes(const world::ObjectSpec& spec) {
 
 void Placer::Occupy(const Aabb& world_box) { occupied_.push_back(world_box); }
 
-std::optional<Eigen::Isometry3d> Placer::Place(const PlacementArea& area,
-                                               const std::vector<robots::Shape>& shapes,
+std::optional<Eigen::Isometry3d> Placer::Place(const PlacementArea& area, const std::vector<robots::Shape>& shapes,
                                                const Eigen::Matrix3d& base_rotation, double yaw_min_rad,
-                                               double yaw_max_rad, std::mt19937_64* rng, double lift_m,
-                                               int tries) {
+                                               double yaw_max_rad, std::mt19937_64* rng, double lift_m, int tries) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int t = 0; t < tries; ++t) {
     const double yaw = yaw_min_rad + (yaw_max_rad - yaw_min_rad) * unit(*rng);

@@ -31,11 +31,9 @@ class Placer {
   // drawn uniformly so its box lies inside the area, resting on the floor (+ lift_m), clear
   // of everything occupied by gap_m. Up to `tries` draws; occupies the result; nullopt if
   // nothing fits.
-  std::optional<Eigen::Isometry3d> Place(const PlacementArea& area,
-                                         const std::vector<robots::Shape>& shapes,
-                                         const Eigen::Matrix3d& base_rotation, double yaw_min_rad,
-                                         double yaw_max_rad, std::mt19937_64* rng,
-                                         double lift_m = 0.0, int tries = 500);
+  std::optional<Eigen::Isometry3d> Place(const PlacementArea& area, const std::vector<robots::Shape>& shapes,
+                                         const Eigen::Matrix3d& base_rotation, double yaw_min_rad, double yaw_max_rad,
+                                         std::mt19937_64* rng, double lift_m = 0.0, int tries = 500);
   const std::vector<Aabb>& occupied() const { return occupied_; }
 
  private:

@@ -38,8 +38,7 @@ bool FootprintsOverlap(const Aabb& a, const Aabb& b, const RelationTolerances& t
   return smaller > 0 && FootprintOverlap(a, b) >= tol.min_overlap * smaller;
 }
 
-bool InHolds(const world::World& world, const RelationScene& scene, const RelationEntity& x,
-             const RelationEntity& y) {
+bool InHolds(const world::World& world, const RelationScene& scene, const RelationEntity& x, const RelationEntity& y) {
   if (!y.container || x.object == y.object) return false;
   const Aabb box = EntityAabb(world, x, InteriorPose(world, y).inverse());
   const Eigen::Vector3d c = box.centre();
@@ -47,8 +46,7 @@ bool InHolds(const world::World& world, const RelationScene& scene, const Relati
          box.min.z() >= -scene.tolerances.in_floor_m && box.min.z() < y.interior_size_m.z();
 }
 
-bool OnHolds(const world::World& world, const RelationScene& scene, const RelationEntity& x,
-             const RelationEntity& y) {
+bool OnHolds(const world::World& world, const RelationScene& scene, const RelationEntity& x, const RelationEntity& y) {
   if (x.object == y.object) return false;
   const Aabb a = EntityAabb(world, x), b = EntityAabb(world, y);
   return std::abs(a.min.z() - b.max.z()) <= scene.tolerances.on_gap_m && FootprintsOverlap(a, b, scene.tolerances);
@@ -61,8 +59,7 @@ bool OverHolds(const world::World& world, const RelationScene& scene, const Rela
   return a.min.z() > b.max.z() + scene.tolerances.on_gap_m && FootprintsOverlap(a, b, scene.tolerances);
 }
 
-bool GraspedHolds(const world::World& world, const Hand& hand, const RelationEntity& x,
-                  const RelationTolerances& tol) {
+bool GraspedHolds(const world::World& world, const Hand& hand, const RelationEntity& x, const RelationTolerances& tol) {
   const Aabb box = EntityAabb(world, x, hand.world_T_hand.inverse());
   const double left = hand.left_face.y(), right = hand.right_face.y();  // left > right
   const double z = (hand.left_face.z() + hand.right_face.z()) / 2;
@@ -97,7 +94,8 @@ PairKind Classify(const RelationScene& scene, const std::string& x, const std::s
     if (x == scene.scale->left_pan && y == scene.scale->right_pan) return PairKind::kScale;
     if (x == scene.scale->right_pan && y == scene.scale->left_pan) return PairKind::kScaleFlipped;
   }
-  if (y == kGripper) throw std::invalid_argument("relations: the gripper is the subject of its relations, (gripper, r, " + x + ")");
+  if (y == kGripper)
+    throw std::invalid_argument("relations: the gripper is the subject of its relations, (gripper, r, " + x + ")");
   scene.Get(y);
   if (x == kGripper) return PairKind::kGripper;
   scene.Get(x);
@@ -184,7 +182,8 @@ bool Holds(const world::World& world, const RelationScene& scene, const controll
       if (r == rel::kGrasped) return grasped;
       if (r == rel::kNotGrasped) return !grasped;
       if (r == rel::kOver) return !grasped && !Removed(world, x) && GripperOverHolds(world, x, scene.tolerances);
-      throw std::invalid_argument("relations: " + c.ToString() + ": the gripper's relations are grasped, not_grasped, over");
+      throw std::invalid_argument("relations: " + c.ToString() +
+                                  ": the gripper's relations are grasped, not_grasped, over");
     }
     case PairKind::kObjects: {
       if (r != rel::kIn && r != rel::kOn && r != rel::kOver && r != rel::kApart)
@@ -198,8 +197,10 @@ bool Holds(const world::World& world, const RelationScene& scene, const controll
 std::string CurrentRelation(const world::World& world, const RelationScene& scene, const std::string& x_name,
                             const std::string& y_name) {
   switch (Classify(scene, x_name, y_name)) {
-    case PairKind::kScale: return ScaleRelation(world, *scene.scale, false);
-    case PairKind::kScaleFlipped: return ScaleRelation(world, *scene.scale, true);
+    case PairKind::kScale:
+      return ScaleRelation(world, *scene.scale, false);
+    case PairKind::kScaleFlipped:
+      return ScaleRelation(world, *scene.scale, true);
     case PairKind::kGripper: {
       const RelationEntity& x = scene.Get(y_name);
       if (Removed(world, x)) return rel::kNotGrasped;

@@ -40,8 +40,8 @@
 #include <Eigen/Geometry>
 
 #include "controllers/triplet.h"
-#include "scenarios/geometry.h"
 #include "harness/world/world.h"
+#include "scenarios/geometry.h"
 
 namespace tts::scenarios {
 
@@ -61,7 +61,7 @@ inline constexpr const char* kGripper = "gripper";  // the name of the robot's h
 
 struct RelationTolerances {
   double on_gap_m = 0.01;
-  double min_overlap = 0.1;       // fraction of the smaller footprint
+  double min_overlap = 0.1;  // fraction of the smaller footprint
   double in_floor_m = 0.01;
   double grasp_gap_m = 0.004;
   double over_xy_margin_m = 0.02;
@@ -102,8 +102,8 @@ struct RelationScene {
 // A removed object holds nothing but apart / not_grasped.
 bool Holds(const world::World& world, const RelationScene& scene, const controllers::Triplet& c);
 // The relation of the pair now, as defined above (first that holds).
-std::string CurrentRelation(const world::World& world, const RelationScene& scene,
-                            const std::string& x, const std::string& y);
+std::string CurrentRelation(const world::World& world, const RelationScene& scene, const std::string& x,
+                            const std::string& y);
 
 // The parts of the definitions, for triggers and the expert.
 Aabb EntityAabb(const world::World& world, const RelationEntity& e,

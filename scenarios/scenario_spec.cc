@@ -4,8 +4,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "harness/config/data_path.h"
@@ -19,8 +19,7 @@ using config::ConfigError;
 using config::ConfigNode;
 
 // Names the scenario itself gives to things; objects may not take them.
-const std::set<std::string> kReserved = {"gripper", "table", "left_pan", "right_pan",
-                                         "scale_beam", "scale_stand"};
+const std::set<std::string> kReserved = {"gripper", "table", "left_pan", "right_pan", "scale_beam", "scale_stand"};
 
 double Positive(const ConfigNode& node, const std::string& what = "a positive number") {
   const double v = node.AsDouble();
@@ -116,9 +115,8 @@ robots::Geometry ReadShape(const ConfigNode& o) {
 }
 
 ObjectTemplate ReadObject(const ConfigNode& o) {
-  o.RequireOnlyKeys({"name", "label", "shape", "size", "radius", "length", "mass", "rgba",
-                     "friction", "rolling_friction", "spinning_friction", "rpy", "yaw",
-                     "region", "count"});
+  o.RequireOnlyKeys({"name", "label", "shape", "size", "radius", "length", "mass", "rgba", "friction",
+                     "rolling_friction", "spinning_friction", "rpy", "yaw", "region", "count"});
   ObjectTemplate t;
   t.name = ReadName(o["name"]);
   t.label = o.Has("label") ? o["label"].AsString() : DefaultLabel(t.name);
@@ -129,8 +127,7 @@ ObjectTemplate ReadObject(const ConfigNode& o) {
   }
   if (o.Has("rgba")) t.rgba = ReadColour(o["rgba"]);
   if (o.Has("friction")) t.friction = NonNegative(o["friction"], "a friction coefficient >= 0");
-  if (o.Has("rolling_friction"))
-    t.rolling_friction = NonNegative(o["rolling_friction"], "a friction coefficient >= 0");
+  if (o.Has("rolling_friction")) t.rolling_friction = NonNegative(o["rolling_friction"], "a friction coefficient >= 0");
   if (o.Has("spinning_friction"))
     t.spinning_friction = NonNegative(o["spinning_friction"], "a friction coefficient >= 0");
   if (o.Has("rpy")) t.rpy_rad = o["rpy"].AsVector<3>();
@@ -145,7 +142,8 @@ ContainerSpec ReadContainer(const ConfigNode& c) {
   ContainerSpec s;
   s.name = ReadName(c["name"]);
   s.label = c.Has("label") ? c["label"].AsString() : DefaultLabel(s.name);
-  if (c.Has("inner_size")) s.inner_size_m = ReadPositive2(c["inner_size"], "two positive lengths (m): x, y inside the walls");
+  if (c.Has("inner_size"))
+    s.inner_size_m = ReadPositive2(c["inner_size"], "two positive lengths (m): x, y inside the walls");
   if (c.Has("height")) s.height_m = Positive(c["height"], "a positive height (m)");
   if (c.Has("wall")) s.wall_m = Positive(c["wall"], "a positive thickness (m)");
   if (s.wall_m >= s.height_m) c["wall"].Fail("a wall thinner than the box is high");
@@ -157,18 +155,19 @@ ContainerSpec ReadContainer(const ConfigNode& c) {
 }
 
 BalanceSpec ReadBalance(const ConfigNode& b) {
-  b.RequireOnlyKeys({"position", "pivot_height", "arm_length", "tray_inner", "tray_rim",
-                     "beam_mass", "com_below_pivot", "angular_damping", "beam_rgba",
-                     "stand_rgba", "level_tolerance", "solvable_margin", "frogs", "weights",
-                     "max_redraws"});
+  b.RequireOnlyKeys({"position", "pivot_height", "arm_length", "tray_inner", "tray_rim", "beam_mass", "com_below_pivot",
+                     "angular_damping", "beam_rgba", "stand_rgba", "level_tolerance", "solvable_margin", "frogs",
+                     "weights", "max_redraws"});
   BalanceSpec s;
   if (b.Has("position")) s.position_m = b["position"].AsVector<2>();
   if (b.Has("pivot_height")) s.pivot_height_m = Positive(b["pivot_height"], "a positive height (m)");
   if (b.Has("arm_length")) s.arm_length_m = Positive(b["arm_length"], "a positive length (m)");
-  if (b.Has("tray_inner")) s.tray_inner_m = ReadPositive2(b["tray_inner"], "two positive lengths (m): across, along the beam");
+  if (b.Has("tray_inner"))
+    s.tray_inner_m = ReadPositive2(b["tray_inner"], "two positive lengths (m): across, along the beam");
   if (b.Has("tray_rim")) s.tray_rim_m = Positive(b["tray_rim"], "a positive height (m)");
   if (b.Has("beam_mass")) s.beam_mass_kg = Positive(b["beam_mass"], "a mass > 0 kg");
-  if (b.Has("com_below_pivot")) s.com_below_pivot_m = Positive(b["com_below_pivot"], "a positive depth (m): the beam must hang below its pivot");
+  if (b.Has("com_below_pivot"))
+    s.com_below_pivot_m = Positive(b["com_below_pivot"], "a positive depth (m): the beam must hang below its pivot");
   if (b.Has("angular_damping")) {
     s.angular_damping = b["angular_damping"].AsDouble();
     if (!(s.angular_damping >= 0 && s.angular_damping < 1)) b["angular_damping"].Fail("a damping in [0, 1)");
@@ -223,7 +222,8 @@ PerturbationSpec ReadPerturbation(const ConfigNode& p, size_t index) {
     t.RequireOnlyKeys({"type", "time_s"});
     s.trigger = TriggerType::kTime;
     s.time_s = NonNegative(t["time_s"], "a time >= 0 s");
-    if (s.repeat != 1) p["repeat"].Fail("repeat: 1 for a time trigger (it fires once; add another perturbation for a later time)");
+    if (s.repeat != 1)
+      p["repeat"].Fail("repeat: 1 for a time trigger (it fires once; add another perturbation for a later time)");
   } else if (type == "target_grasped") {
     t.RequireOnlyKeys({"type"});
     s.trigger = TriggerType::kTargetGrasped;
@@ -277,19 +277,26 @@ void CheckPlaceholders(const ConfigNode& node, const std::vector<std::string>& a
 
 std::string ToString(Family family) {
   switch (family) {
-    case Family::kDsb: return "dsb";
-    case Family::kSs: return "ss";
-    case Family::kDpp: return "dpp";
+    case Family::kDsb:
+      return "dsb";
+    case Family::kSs:
+      return "ss";
+    case Family::kDpp:
+      return "dpp";
   }
   return "?";
 }
 
 std::string ToString(Setting setting) {
   switch (setting) {
-    case Setting::kSeen: return "seen";
-    case Setting::kUnseen: return "unseen";
-    case Setting::kPerturbed: return "perturbed";
-    case Setting::kHuman: return "human";
+    case Setting::kSeen:
+      return "seen";
+    case Setting::kUnseen:
+      return "unseen";
+    case Setting::kPerturbed:
+      return "perturbed";
+    case Setting::kHuman:
+      return "human";
   }
   return "?";
 }
@@ -334,9 +341,9 @@ ScenarioSpec LoadScenario(const std::string& path) {
 ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
   const ConfigNode root = ConfigNode::Parse(yaml, source);
   if (!root.IsMap()) root.Fail("a map of scenario keys");
-  root.RequireOnlyKeys({"family", "setting", "scene", "time_limit_s", "success_hold_s", "cameras",
-                        "seeds", "instruction", "regions", "objects", "containers", "balance",
-                        "stacking", "specifications", "perturbations"});
+  root.RequireOnlyKeys({"family", "setting", "scene", "time_limit_s", "success_hold_s", "cameras", "seeds",
+                        "instruction", "regions", "objects", "containers", "balance", "stacking", "specifications",
+                        "perturbations"});
   ScenarioSpec spec;
   spec.source = source;
   spec.yaml = yaml;
@@ -344,17 +351,26 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
 
   const ConfigNode fam = root["family"];
   const std::string family = fam.AsString();
-  if (family == "dsb") spec.family = Family::kDsb;
-  else if (family == "ss") spec.family = Family::kSs;
-  else if (family == "dpp") spec.family = Family::kDpp;
-  else fam.Fail("one of dsb, ss, dpp");
+  if (family == "dsb")
+    spec.family = Family::kDsb;
+  else if (family == "ss")
+    spec.family = Family::kSs;
+  else if (family == "dpp")
+    spec.family = Family::kDpp;
+  else
+    fam.Fail("one of dsb, ss, dpp");
   const ConfigNode set = root["setting"];
   const std::string setting = set.AsString();
-  if (setting == "seen") spec.setting = Setting::kSeen;
-  else if (setting == "unseen") spec.setting = Setting::kUnseen;
-  else if (setting == "perturbed") spec.setting = Setting::kPerturbed;
-  else if (setting == "human") spec.setting = Setting::kHuman;
-  else set.Fail("one of seen, unseen, perturbed, human");
+  if (setting == "seen")
+    spec.setting = Setting::kSeen;
+  else if (setting == "unseen")
+    spec.setting = Setting::kUnseen;
+  else if (setting == "perturbed")
+    spec.setting = Setting::kPerturbed;
+  else if (setting == "human")
+    spec.setting = Setting::kHuman;
+  else
+    set.Fail("one of seen, unseen, perturbed, human");
 
   // The scene: read now so that a bad scene file is refused before anything runs.
   world::SceneConfig scene;
@@ -366,8 +382,7 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
   }
 
   spec.time_limit_s = Positive(root["time_limit_s"], "a positive time limit (s)");
-  if (root.Has("success_hold_s"))
-    spec.success_hold_s = NonNegative(root["success_hold_s"], "a time >= 0 s");
+  if (root.Has("success_hold_s")) spec.success_hold_s = NonNegative(root["success_hold_s"], "a time >= 0 s");
   if (root.Has("cameras")) world::ReadCameraSize(root["cameras"], &spec.camera_width, &spec.camera_height);
   if (root.Has("seeds")) {
     const ConfigNode s = root["seeds"];
@@ -403,7 +418,8 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
         r["size"].Fail("a region on the table");
       for (const Eigen::Vector2d& corner : {lo, hi, Eigen::Vector2d(lo.x(), hi.y()), Eigen::Vector2d(hi.x(), lo.y())}) {
         const double reach = (corner - base_xy).norm();
-        if (reach < 0.25 || reach > 0.8) r["size"].Fail("a region within the arm's reach (every corner 0.25-0.8 m from the robot base)");
+        if (reach < 0.25 || reach > 0.8)
+          r["size"].Fail("a region within the arm's reach (every corner 0.25-0.8 m from the robot base)");
       }
       spec.regions.push_back(region);
     }
@@ -415,7 +431,10 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
   for (size_t i = 0; i < objects.size(); ++i) {
     const ConfigNode o = objects[i];
     ObjectTemplate t = ReadObject(o);
-    if (kReserved.count(t.name) || names.count(t.name)) o["name"].Fail("a name not used by another object or by the scene (gripper, table, left_pan, right_pan, scale_beam, scale_stand)");
+    if (kReserved.count(t.name) || names.count(t.name))
+      o["name"].Fail(
+          "a name not used by another object or by the scene (gripper, table, left_pan, right_pan, scale_beam, "
+          "scale_stand)");
     names.insert(t.name);
     if (t.count.max > 1)
       for (int k = 1; k <= t.count.max; ++k) names.insert(t.name + "_" + std::to_string(k));
@@ -426,13 +445,16 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
       t.region = "left_pan";
     }
     const bool pan = spec.family == Family::kDsb && (t.region == "left_pan" || t.region == "right_pan");
-    if (!pan && !spec.Region(t.region)) o["region"].Fail("the name of a region under 'regions'" + std::string(spec.family == Family::kDsb ? " (or left_pan, right_pan)" : ""));
+    if (!pan && !spec.Region(t.region))
+      o["region"].Fail("the name of a region under 'regions'" +
+                       std::string(spec.family == Family::kDsb ? " (or left_pan, right_pan)" : ""));
     spec.objects.push_back(t);
   }
 
   // Family sections.
   auto only_for = [&](const std::string& key, Family f) {
-    if (root.Has(key) && spec.family != f) root[key].Fail("no '" + key + "' for family " + ToString(spec.family) + " (it belongs to " + ToString(f) + ")");
+    if (root.Has(key) && spec.family != f)
+      root[key].Fail("no '" + key + "' for family " + ToString(spec.family) + " (it belongs to " + ToString(f) + ")");
   };
   only_for("balance", Family::kDsb);
   only_for("stacking", Family::kSs);
@@ -466,15 +488,18 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
     const ConfigNode s = root["stacking"];
     s.RequireOnlyKeys({"orders"});
     const ConfigNode orders = s["orders"];
-    if (!orders.IsSequence() || orders.size() == 0) orders.Fail("a non-empty list of stacking orders (each a list of block names, bottom to top)");
+    if (!orders.IsSequence() || orders.size() == 0)
+      orders.Fail("a non-empty list of stacking orders (each a list of block names, bottom to top)");
     for (size_t i = 0; i < orders.size(); ++i) {
       const ConfigNode order = orders[i];
-      if (!order.IsSequence() || order.size() < 2) order.Fail("a stacking order of at least two block names, bottom to top");
+      if (!order.IsSequence() || order.size() < 2)
+        order.Fail("a stacking order of at least two block names, bottom to top");
       std::vector<std::string> blocks;
       for (size_t j = 0; j < order.size(); ++j) {
         const std::string name = ReadName(order[j]);
         single_object(order[j], name);
-        if (std::find(blocks.begin(), blocks.end(), name) != blocks.end()) order[j].Fail("a block not already in this order");
+        if (std::find(blocks.begin(), blocks.end(), name) != blocks.end())
+          order[j].Fail("a block not already in this order");
         blocks.push_back(name);
       }
       spec.stacking.orders.push_back(blocks);
@@ -484,7 +509,8 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
     if (!containers.IsSequence() || containers.size() == 0) containers.Fail("a non-empty list of containers");
     for (size_t i = 0; i < containers.size(); ++i) {
       ContainerSpec c = ReadContainer(containers[i]);
-      if (kReserved.count(c.name) || names.count(c.name)) containers[i]["name"].Fail("a name not used by another object or container");
+      if (kReserved.count(c.name) || names.count(c.name))
+        containers[i]["name"].Fail("a name not used by another object or container");
       names.insert(c.name);
       spec.containers.push_back(c);
     }
@@ -506,7 +532,8 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
         for (size_t k = 0; k < placement.alternatives.size(); ++k) {
           const ConfigNode which = pl["object"].IsSequence() ? pl["object"][k] : pl["object"];
           single_object(which, placement.alternatives[k]);
-          if (!used.insert(placement.alternatives[k]).second) which.Fail("an object placed only once per specification");
+          if (!used.insert(placement.alternatives[k]).second)
+            which.Fail("an object placed only once per specification");
         }
         placement.into = ReadName(pl["into"]);
         if (std::none_of(spec.containers.begin(), spec.containers.end(),
@@ -535,12 +562,17 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
       PerturbationSpec p = ReadPerturbation(ps[i], i);
       if (!pnames.insert(p.name).second) ps[i]["name"].Fail("a perturbation name not used before");
       const bool frog_effect = p.effect == EffectType::kAddFrogs || p.effect == EffectType::kRemoveFrogs;
-      if (frog_effect && spec.family != Family::kDsb) ps[i]["effect"]["type"].Fail("an effect of family " + ToString(spec.family) + " (add_frogs / remove_frogs are dsb's)");
+      if (frog_effect && spec.family != Family::kDsb)
+        ps[i]["effect"]["type"].Fail("an effect of family " + ToString(spec.family) +
+                                     " (add_frogs / remove_frogs are dsb's)");
       if (p.trigger == TriggerType::kWeightPlaced) {
-        if (spec.family != Family::kDsb) ps[i]["trigger"]["type"].Fail("a trigger of family " + ToString(spec.family) + " (weight_placed is dsb's)");
-        if (p.k > static_cast<int>(spec.balance.weights.size())) ps[i]["trigger"]["k"].Fail("k at most the number of weights");
+        if (spec.family != Family::kDsb)
+          ps[i]["trigger"]["type"].Fail("a trigger of family " + ToString(spec.family) + " (weight_placed is dsb's)");
+        if (p.k > static_cast<int>(spec.balance.weights.size()))
+          ps[i]["trigger"]["k"].Fail("k at most the number of weights");
       }
-      if (!p.region.empty() && !spec.Region(p.region)) ps[i]["effect"]["region"].Fail("the name of a region under 'regions'");
+      if (!p.region.empty() && !spec.Region(p.region))
+        ps[i]["effect"]["region"].Fail("the name of a region under 'regions'");
       spec.perturbations.push_back(p);
     }
   }

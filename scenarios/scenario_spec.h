@@ -17,7 +17,7 @@
 
 namespace tts::scenarios {
 
-enum class Family { kDsb, kSs, kDpp };        // "dsb", "ss", "dpp"
+enum class Family { kDsb, kSs, kDpp };  // "dsb", "ss", "dpp"
 // kHuman: every variation of the family, for human videos (data collection; not a Table I column).
 enum class Setting { kSeen, kUnseen, kPerturbed, kHuman };  // "seen", "unseen", "perturbed", "human"
 std::string ToString(Family family);
@@ -52,7 +52,7 @@ struct ObjectTemplate {
   double friction = -1.0;          // lateral; < 0: the physics default for objects
   double rolling_friction = -1.0;  // < 0: the physics default
   double spinning_friction = -1.0;
-  Eigen::Vector3d rpy_rad = Eigen::Vector3d::Zero();  // base orientation (e.g. a lying capsule)
+  Eigen::Vector3d rpy_rad = Eigen::Vector3d::Zero();       // base orientation (e.g. a lying capsule)
   Range yaw_rad{-0.7853981633974483, 0.7853981633974483};  // random turn about world z
   std::string region;
   // Number of instances, drawn per episode; more than one are named name_1, name_2, ...
@@ -77,12 +77,12 @@ struct ContainerSpec {
 struct BalanceSpec {
   Eigen::Vector2d position_m{0.55, 0.0};  // pivot above this table point
   double pivot_height_m = 0.20;
-  double arm_length_m = 0.16;             // pivot to each tray centre, along the beam
+  double arm_length_m = 0.16;                // pivot to each tray centre, along the beam
   Eigen::Vector2d tray_inner_m{0.16, 0.08};  // tray interior: x (across the beam), y (along)
-  double tray_rim_m = 0.025;               // rim height above the tray floor
+  double tray_rim_m = 0.025;                 // rim height above the tray floor
   double beam_mass_kg = 1.0;
-  double com_below_pivot_m = 0.08;         // centre of mass of the beam below the pivot
-  double angular_damping = 0.99;           // Bullet's, per second: settles in ~2 s
+  double com_below_pivot_m = 0.08;  // centre of mass of the beam below the pivot
+  double angular_damping = 0.99;    // Bullet's, per second: settles in ~2 s
   Eigen::Vector4d beam_rgba{0.75, 0.75, 0.78, 1.0};
   Eigen::Vector4d stand_rgba{0.35, 0.35, 0.38, 1.0};
   // (left_pan, level, right_pan) holds while |hinge angle| <= this.
@@ -152,9 +152,9 @@ struct ScenarioSpec {
   std::string instruction;
   std::vector<RegionSpec> regions;
   std::vector<ObjectTemplate> objects;
-  std::vector<ContainerSpec> containers;  // dpp
-  BalanceSpec balance;                     // dsb
-  StackingSpec stacking;                   // ss
+  std::vector<ContainerSpec> containers;      // dpp
+  BalanceSpec balance;                        // dsb
+  StackingSpec stacking;                      // ss
   std::vector<PickPlaceSpec> specifications;  // dpp: one drawn per episode
   std::vector<PerturbationSpec> perturbations;
 

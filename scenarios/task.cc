@@ -19,15 +19,15 @@ namespace {
 
 using controllers::Triplet;
 
-constexpr double kTableGap = 0.03;   // between objects on the table: room for a finger
-constexpr double kTrayGap = 0.004;   // between frogs in a tray
+constexpr double kTableGap = 0.03;  // between objects on the table: room for a finger
+constexpr double kTrayGap = 0.004;  // between frogs in a tray
 constexpr int kPlacementRestarts = 50;
 constexpr double kHandClearance = 0.03;  // take_from_gripper puts nothing this close (xy) under the hand
 
 Eigen::Matrix3d Rpy(const Eigen::Vector3d& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
 }
 
 std::string Fixed(double v, int digits = 3) {
@@ -60,7 +60,8 @@ Aabb HandKeepOut(const world::World& world) {
   Aabb box;
   for (const std::string* link : {&links.hand, &links.left_finger, &links.right_finger}) {
     const int l = d.LinkIndex(*link);
-    for (const robots::Shape& s : d.links[l].collisions) box.Extend(ShapeAabb(s.geometry, robot.LinkPose(l) * s.link_T_shape));
+    for (const robots::Shape& s : d.links[l].collisions)
+      box.Extend(ShapeAabb(s.geometry, robot.LinkPose(l) * s.link_T_shape));
   }
   box.min.head<2>() -= Eigen::Vector2d::Constant(kHandClearance);
   box.max.head<2>() += Eigen::Vector2d::Constant(kHandClearance);
@@ -123,7 +124,8 @@ class TaskBuilder {
   static double LoadHeight(const ScenarioSpec& s) {
     // Centre of a typical load above the tray floor: half the tallest weight or frog.
     double h = 0;
-    for (const std::string& w : s.balance.weights) h = std::max(h, ShapeAabb(s.Object(w).geometry, Eigen::Isometry3d(Rpy(s.Object(w).rpy_rad))).size().z() / 2);
+    for (const std::string& w : s.balance.weights)
+      h = std::max(h, ShapeAabb(s.Object(w).geometry, Eigen::Isometry3d(Rpy(s.Object(w).rpy_rad))).size().z() / 2);
     return h;
   }
 
@@ -160,7 +162,8 @@ class TaskBuilder {
   Instance Single(const ObjectTemplate& tmpl, int count, int k, double mass) const {
     Instance in;
     in.tmpl = &tmpl;
-    const bool numbered = count > 1 || tmpl.count.max > 1 || (s_.family == Family::kDsb && tmpl.name == s_.balance.frogs);
+    const bool numbered =
+        count > 1 || tmpl.count.max > 1 || (s_.family == Family::kDsb && tmpl.name == s_.balance.frogs);
     in.name = numbered ? tmpl.name + "_" + std::to_string(k + 1) : tmpl.name;
     in.mass_kg = mass;
     const bool target = std::find(t_.targets_.begin(), t_.targets_.end(), tmpl.name) != t_.targets_.end();
@@ -223,7 +226,8 @@ class TaskBuilder {
         next.erase(std::unique(next.begin(), next.end()), next.end());
         reachable = next;
       }
-      for (int n : reachable) ok = ok && n >= 1 && n <= capacity && BalancingSubset(b, n * mf, masses, load_h).has_value();
+      for (int n : reachable)
+        ok = ok && n >= 1 && n <= capacity && BalancingSubset(b, n * mf, masses, load_h).has_value();
       // The task must need weights: the frogs alone tilt the scale well beyond level.
       ok = ok && std::abs(PredictedTilt(b, n0 * mf, 0, load_h)) > 1.5 * b.level_tolerance_rad;
       if (!ok) continue;
@@ -259,7 +263,8 @@ class TaskBuilder {
         return;
       }
     }
-    Refuse("the objects do not fit their regions (" + failed_region_ + ") in " + std::to_string(kPlacementRestarts) + " tries");
+    Refuse("the objects do not fit their regions (" + failed_region_ + ") in " + std::to_string(kPlacementRestarts) +
+           " tries");
   }
 
   bool TryPlace(std::vector<TaskObject>* objects) {
@@ -293,7 +298,8 @@ class TaskBuilder {
         PlacementArea area;
         area.world_T_area.translation() << r->centre_m.x(), r->centre_m.y(), 0.0;
         area.size_m = r->size_m;
-        pose = table.Place(area, shapes, Rpy(in.tmpl->rpy_rad), in.tmpl->yaw_rad.min, in.tmpl->yaw_rad.max, rng_, 0.0005);
+        pose =
+            table.Place(area, shapes, Rpy(in.tmpl->rpy_rad), in.tmpl->yaw_rad.min, in.tmpl->yaw_rad.max, rng_, 0.0005);
       }
       if (!pose) {
         failed_region_ = in.tmpl->region;
@@ -385,7 +391,8 @@ Task::~Task() = default;
 
 void Task::Build(world::World* world) {
   if (built_) throw std::logic_error("Task::Build: the task is built already (one world per Task)");
-  if (world->num_objects() != 0) throw std::invalid_argument("Task::Build: the world has objects already; it needs a fresh one");
+  if (world->num_objects() != 0)
+    throw std::invalid_argument("Task::Build: the world has objects already; it needs a fresh one");
   for (size_t i = 0; i < objects_.size(); ++i) {
     const int index = world->AddObject(objects_[i].spec);
     relation_scene_.entities[i].object = index;
@@ -473,7 +480,8 @@ std::vector<PerturbationEvent> Task::Perturb(world::World* world, double t_s) {
         const RelationEntity& pan = relation_scene_.Get("left_pan");
         Placer tray(kTrayGap);
         for (int o = 0; o < world->num_objects(); ++o)
-          if (!world->ObjectRemoved(o) && objects_[o].role != TaskObject::Role::kFixture) tray.Occupy(ObjectAabb(*world, o));
+          if (!world->ObjectRemoved(o) && objects_[o].role != TaskObject::Role::kFixture)
+            tray.Occupy(ObjectAabb(*world, o));
         PlacementArea area{InteriorPose(*world, pan), TaskBuilder::FrogStrip(spec_)};
         TaskBuilder::Instance in;
         in.tmpl = &frog;
@@ -485,7 +493,8 @@ std::vector<PerturbationEvent> Task::Perturb(world::World* world, double t_s) {
                          frog.yaw_rad.min, frog.yaw_rad.max, &runtime_rng_, 0.003);
           if (!pose) break;
           in.name = frog.name + "_" + std::to_string(next_frog_number_++);
-          objects_.push_back({TaskBuilder::MakeSpec(in, *pose, scene_.world.physics), in.role, "left_pan", frog.label, frog.name});
+          objects_.push_back(
+              {TaskBuilder::MakeSpec(in, *pose, scene_.world.physics), in.role, "left_pan", frog.label, frog.name});
           RelationEntity entity;
           entity.name = in.name;
           entity.object = world->AddObject(objects_.back().spec);

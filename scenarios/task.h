@@ -31,10 +31,10 @@ namespace tts::scenarios {
 // A perturbation that fired: everything the trace needs.
 struct PerturbationEvent {
   double t_s = 0.0;
-  std::string name;         // the perturbation's name in the scenario file
-  std::string trigger;      // e.g. "time 20.0 s", "target_grasped (potato)", "weight_placed k=1"
-  std::string effect;       // "add_frogs", "remove_frogs", "take_from_gripper"
-  std::string description;  // human-readable, e.g. "added 2 frogs to left_pan (now 6)"
+  std::string name;                                // the perturbation's name in the scenario file
+  std::string trigger;                             // e.g. "time 20.0 s", "target_grasped (potato)", "weight_placed k=1"
+  std::string effect;                              // "add_frogs", "remove_frogs", "take_from_gripper"
+  std::string description;                         // human-readable, e.g. "added 2 frogs to left_pan (now 6)"
   std::vector<std::string> added, removed, moved;  // object names
 };
 
@@ -54,9 +54,9 @@ struct BalanceInfo {
   Eigen::Vector3d pivot_world = Eigen::Vector3d::Zero();
   Eigen::Vector3d axis_world = Eigen::Vector3d::UnitX();  // angle > 0 raises left_pan
   double level_tolerance_rad = 0.04;
-  double frog_mass_kg = 0.0;                 // each frog
+  double frog_mass_kg = 0.0;                            // each frog
   std::vector<std::pair<std::string, double>> weights;  // name, mass (kg)
-  std::vector<std::string> balancing_subset;  // weights that balance the initial frogs
+  std::vector<std::string> balancing_subset;            // weights that balance the initial frogs
 };
 
 class Task {

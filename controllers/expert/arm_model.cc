@@ -33,8 +33,9 @@ std::optional<Vector7d> ArmModel::Solve(const Eigen::Isometry3d& base_T_tcp, con
 
 Eigen::Isometry3d TopDownPose(const Eigen::Vector3d& position, double yaw_rad) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) *
-                   Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  pose.linear() =
+      (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   pose.translation() = position;
   return pose;
 }

@@ -260,13 +260,13 @@ void ExpertController::Advance(const Observation& obs, StepReport* report) {
       return;
     }
     case Phase::kToPlace:
-      if (!Linear(obs, grasp_.Pose(), options_.lower_speed_mps))
-        return Fail("no straight lowering", report);
+      if (!Linear(obs, grasp_.Pose(), options_.lower_speed_mps)) return Fail("no straight lowering", report);
       subgoal_ = placed_;
       phase_ = Phase::kLower;
       return;
     case Phase::kLower:
-      executor_.Push(Primitive::Gripper("release", std::min(kOpenWidth, release_opening_), options_.grasp_force_n, 0.2));
+      executor_.Push(
+          Primitive::Gripper("release", std::min(kOpenWidth, release_opening_), options_.grasp_force_n, 0.2));
       phase_ = Phase::kRelease;
       return;
     case Phase::kRelease: {

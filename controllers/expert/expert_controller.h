@@ -38,18 +38,18 @@ namespace tts::controllers::expert {
 
 struct ExpertOptions {
   double control_rate_hz = 15.0;
-  double hover_m = 0.12;             // pre-grasp height above the grasp (pick_demo)
-  double descend_speed_mps = 0.15;   // approach and lift (pick_demo)
-  double lower_speed_mps = 0.08;     // lowering a held object onto its support
-  double grasp_force_n = 40.0;       // pick_demo
+  double hover_m = 0.12;                 // pre-grasp height above the grasp (pick_demo)
+  double descend_speed_mps = 0.15;       // approach and lift (pick_demo)
+  double lower_speed_mps = 0.08;         // lowering a held object onto its support
+  double grasp_force_n = 40.0;           // pick_demo
   double transit_velocity_scale = 0.35;  // of the joint velocity limits
   double transit_accel_scale = 0.3;
   double transit_tcp_speed_mps = 0.6;
   double linear_velocity_scale = 0.5;
-  double lost_distance_m = 0.06;     // object centre this far from the TCP: not in the hand
-  int max_consecutive_failures = 12; // planning/grasp failures in a row before giving up
+  double lost_distance_m = 0.06;      // object centre this far from the TCP: not in the hand
+  int max_consecutive_failures = 12;  // planning/grasp failures in a row before giving up
   PlannerOptions planner;
-  bool human_style = false;          // demonstrate like a person (above); for the human hand
+  bool human_style = false;  // demonstrate like a person (above); for the human hand
   HumanStyleOptions human_style_options;
 };
 
@@ -76,8 +76,8 @@ class ExpertController final : public Controller {
   bool Linear(const Observation& obs, const Eigen::Isometry3d& world_T_tcp, double speed_mps);
   // A straight TCP segment (base frame) from configuration q_from, timed at speed_mps: appends
   // the per-step targets and gives the end configuration.
-  bool LinearPath(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, const Vector7d& q_from,
-                  double speed_mps, std::vector<Eigen::Isometry3d>* targets, Vector7d* q_to);
+  bool LinearPath(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, const Vector7d& q_from, double speed_mps,
+                  std::vector<Eigen::Isometry3d>* targets, Vector7d* q_to);
   // World yaw of the line from the robot base to a point (where the wrist rests facing it).
   double Bearing(const Eigen::Vector3d& world_point) const;
   // Human style: a hover point off to the side of `hover` (above `end`), if the straight
@@ -96,7 +96,7 @@ class ExpertController final : public Controller {
   ExpertOptions base_options_;  // as configured
   ExpertOptions options_;       // this episode's: the configured ones, scaled by the human style
   std::optional<HumanStyle> style_;
-  bool pause_pending_ = false;  // a phase's motion ran since the last pause draw
+  bool pause_pending_ = false;             // a phase's motion ran since the last pause draw
   std::vector<std::string> style_events_;  // for the trace, reported at the next step
   ArmModel arm_;
   PrimitiveExecutor executor_;

@@ -36,10 +36,14 @@ void FromVector(const Vector7d& q, ob::State* s) {
 
 std::string ToString(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kSolved: return "solved";
-    case PlanStatus::kInvalidStart: return "start in collision";
-    case PlanStatus::kInvalidGoal: return "goal in collision";
-    case PlanStatus::kNoPath: return "no path found";
+    case PlanStatus::kSolved:
+      return "solved";
+    case PlanStatus::kInvalidStart:
+      return "start in collision";
+    case PlanStatus::kInvalidGoal:
+      return "goal in collision";
+    case PlanStatus::kNoPath:
+      return "no path found";
   }
   return "?";
 }
@@ -51,9 +55,8 @@ bool SegmentValid(const Vector7d& a, const Vector7d& b, const StateValidity& val
   return true;
 }
 
-JointPath PlanJointPath(const Vector7d& start, const Vector7d& goal, const Vector7d& lower,
-                        const Vector7d& upper, const StateValidity& valid, std::uint64_t seed,
-                        const PlannerOptions& options) {
+JointPath PlanJointPath(const Vector7d& start, const Vector7d& goal, const Vector7d& lower, const Vector7d& upper,
+                        const StateValidity& valid, std::uint64_t seed, const PlannerOptions& options) {
   JointPath out;
   if (!valid(start)) {
     out.status = PlanStatus::kInvalidStart;

@@ -43,9 +43,8 @@ struct JointPath {
 using StateValidity = std::function<bool(const Vector7d& q)>;
 
 // A path from `start` to `goal` within [lower, upper] through valid states.
-JointPath PlanJointPath(const Vector7d& start, const Vector7d& goal, const Vector7d& lower,
-                        const Vector7d& upper, const StateValidity& valid, std::uint64_t seed,
-                        const PlannerOptions& options = {});
+JointPath PlanJointPath(const Vector7d& start, const Vector7d& goal, const Vector7d& lower, const Vector7d& upper,
+                        const StateValidity& valid, std::uint64_t seed, const PlannerOptions& options = {});
 
 // Whether the straight segment a -> b is valid at the planner's resolution (rad).
 bool SegmentValid(const Vector7d& a, const Vector7d& b, const StateValidity& valid, double step_rad = 0.02);

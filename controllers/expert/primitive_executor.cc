@@ -61,8 +61,7 @@ bool PrimitiveExecutor::Advance(const robots::RobotState& state) {
       // Settle: the arm reaches the last target and comes to rest.
       elapsed_s_ += dt;
       const double position_error = (state.base_T_tcp.translation() - target_.translation()).norm();
-      const double rotation_error =
-          Eigen::AngleAxisd(state.base_T_tcp.linear().transpose() * target_.linear()).angle();
+      const double rotation_error = Eigen::AngleAxisd(state.base_T_tcp.linear().transpose() * target_.linear()).angle();
       const bool arrived = position_error < options_.settle_position_m &&
                            rotation_error < options_.settle_rotation_rad &&
                            state.dq.cwiseAbs().maxCoeff() < options_.settle_joint_speed_rps;

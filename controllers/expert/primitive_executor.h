@@ -60,7 +60,7 @@ class PrimitiveExecutor final {
 
   ExecutorOptions options_;
   std::deque<Primitive> queue_;
-  std::size_t index_ = 0;  // next target of a move
+  std::size_t index_ = 0;   // next target of a move
   double elapsed_s_ = 0.0;  // in the front primitive (after its motion, for moves)
   bool started_ = false;
   bool gripper_done_ = false;

@@ -23,8 +23,8 @@ namespace {
 bool InPan(const Box3& object, const ObjectTruth& pan) {
   const Box3 p = WorldBox(pan);
   const Eigen::Vector3d c = object.centre();
-  return c.x() > p.min.x() - 0.01 && c.x() < p.max.x() + 0.01 && c.y() > p.min.y() - 0.01 &&
-         c.y() < p.max.y() + 0.01 && c.z() > p.min.z() - 0.03 && c.z() < p.max.z() + 0.06;
+  return c.x() > p.min.x() - 0.01 && c.x() < p.max.x() + 0.01 && c.y() > p.min.y() - 0.01 && c.y() < p.max.y() + 0.01 &&
+         c.z() > p.min.z() - 0.03 && c.z() < p.max.z() + 0.06;
 }
 
 class ScaleLogic final : public TaskLogic {
@@ -43,8 +43,10 @@ class ScaleLogic final : public TaskLogic {
       const Box3 b = WorldBox(o);
       if (b.size().maxCoeff() > 0.1) continue;  // the beam, the stand
       known_.insert(o.name);
-      if (initialised_ || InPan(b, *left)) frogs_.insert(o.name);
-      else weights_[o.name] = o.world_T_object.translation();
+      if (initialised_ || InPan(b, *left))
+        frogs_.insert(o.name);
+      else
+        weights_[o.name] = o.world_T_object.translation();
     }
     initialised_ = true;
 
@@ -201,7 +203,8 @@ class ScaleLogic final : public TaskLogic {
         for (const ObjectTruth& o : objects) {
           if (!o.present || o.name == self) continue;
           const Box3 b = WorldBox(o);
-          if (p.x() > b.min.x() - 0.05 && p.x() < b.max.x() + 0.05 && p.y() > b.min.y() - 0.05 && p.y() < b.max.y() + 0.05)
+          if (p.x() > b.min.x() - 0.05 && p.x() < b.max.x() + 0.05 && p.y() > b.min.y() - 0.05 &&
+              p.y() < b.max.y() + 0.05)
             free = false;
         }
         if (free) return {p.x(), p.y(), 0.0};

@@ -10,11 +10,16 @@ namespace {
 
 Eigen::Vector3d HalfExtents(const robots::Geometry& g) {
   switch (g.type) {
-    case robots::Geometry::Type::kBox: return g.box_size_m / 2;
-    case robots::Geometry::Type::kSphere: return Eigen::Vector3d::Constant(g.radius_m);
-    case robots::Geometry::Type::kCylinder: return {g.radius_m, g.radius_m, g.length_m / 2};
-    case robots::Geometry::Type::kCapsule: return {g.radius_m, g.radius_m, g.length_m / 2 + g.radius_m};
-    default: return Eigen::Vector3d::Constant(0.02);
+    case robots::Geometry::Type::kBox:
+      return g.box_size_m / 2;
+    case robots::Geometry::Type::kSphere:
+      return Eigen::Vector3d::Constant(g.radius_m);
+    case robots::Geometry::Type::kCylinder:
+      return {g.radius_m, g.radius_m, g.length_m / 2};
+    case robots::Geometry::Type::kCapsule:
+      return {g.radius_m, g.radius_m, g.length_m / 2 + g.radius_m};
+    default:
+      return Eigen::Vector3d::Constant(0.02);
   }
 }
 
@@ -85,7 +90,8 @@ std::optional<Grasp> TopDownGrasp(const ObjectTruth& object, double max_width_m,
     Eigen::Vector3d axis = R.col(up) * (R(2, up) < 0 ? -1.0 : 1.0);
     const double tilt = std::acos(std::clamp(axis.z(), -1.0, 1.0));
     if (object.geometry.type == robots::Geometry::Type::kBox && tilt > 0.03 && tilt < 0.5)
-      g.world_R_tcp = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix() * g.world_R_tcp;
+      g.world_R_tcp =
+          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix() * g.world_R_tcp;
   }
   const Box3 box = WorldBox(object);
   g.tcp_world = object.world_T_object.translation();

@@ -160,7 +160,8 @@ std::unique_ptr<TaskLogic> MakeTaskLogic(const std::vector<Triplet>& full_goal) 
   if (goal.empty()) throw std::invalid_argument("expert: the scenario has no goal");
   const std::string& r = goal.front().relation;
   for (const Triplet& t : goal)
-    if (t.relation != r) throw std::invalid_argument("expert: a goal mixing relations ('" + r + "', '" + t.relation + "') is not handled");
+    if (t.relation != r)
+      throw std::invalid_argument("expert: a goal mixing relations ('" + r + "', '" + t.relation + "') is not handled");
   if (r == "on") return MakeStackingLogic(goal);
   if (r == "in") return MakePickPlaceLogic(goal);
   if (r == "level" && goal.size() == 1) return MakeScaleLogic(goal.front());

@@ -40,7 +40,7 @@ struct PlaceTarget {
 struct MoveDecision {
   std::string object;  // to pick
   std::string destination;
-  std::string why;     // for the trace
+  std::string why;  // for the trace
 };
 
 class TaskLogic {

@@ -20,8 +20,8 @@ std::vector<Vector7d> Densify(const std::vector<Vector7d>& path, double max_step
   return out;
 }
 
-std::vector<Vector7d> TimeParameterize(const std::vector<Vector7d>& path, const TimingLimits& limits,
-                                       double dt_s, const std::vector<Eigen::Vector3d>* tcp) {
+std::vector<Vector7d> TimeParameterize(const std::vector<Vector7d>& path, const TimingLimits& limits, double dt_s,
+                                       const std::vector<Eigen::Vector3d>* tcp) {
   std::vector<Vector7d> samples;
   if (path.size() < 2) return samples;
   if (path.size() == 2) {
@@ -70,8 +70,7 @@ std::vector<Vector7d> TimeParameterize(const std::vector<Vector7d>& path, const 
   }
   for (std::size_t k = 1; k <= n; ++k)
     v[k] = std::min(v[k], std::sqrt(v[k - 1] * v[k - 1] + 2 * acap[k - 1] * len[k - 1]));
-  for (std::size_t k = n; k-- > 0;)
-    v[k] = std::min(v[k], std::sqrt(v[k + 1] * v[k + 1] + 2 * acap[k] * len[k]));
+  for (std::size_t k = n; k-- > 0;) v[k] = std::min(v[k], std::sqrt(v[k + 1] * v[k + 1] + 2 * acap[k] * len[k]));
   // Times at the points, the speed varying linearly in time over a segment (constant
   // acceleration): dt = 2 L / (v0 + v1).
   std::vector<double> t(n + 1, 0.0);

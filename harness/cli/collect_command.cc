@@ -29,12 +29,15 @@ struct CollectArgs {
 void AddCollectCommand(CLI::App& app) {
   auto a = std::make_shared<CollectArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "collect", "Collect demonstrations (expert robot demos or human-hand videos) into an HDF5 dataset; rerun to resume");
+      "collect",
+      "Collect demonstrations (expert robot demos or human-hand videos) into an HDF5 dataset; rerun to resume");
   cmd->add_option("--scenario", a->scenario, "setting name (scenarios/settings/NAME.yaml) or file")->required();
-  cmd->add_option("--embodiment", a->embodiment, "robot (expert demos, seen settings only) or human (action-free videos)")
+  cmd->add_option("--embodiment", a->embodiment,
+                  "robot (expert demos, seen settings only) or human (action-free videos)")
       ->check(CLI::IsMember({"robot", "human"}))
       ->capture_default_str();
-  cmd->add_option("--episodes", a->episodes, "demos to store (default: 30 robot, 50 human)")->check(CLI::Range(0, 100000));
+  cmd->add_option("--episodes", a->episodes, "demos to store (default: 30 robot, 50 human)")
+      ->check(CLI::Range(0, 100000));
   cmd->add_option("--annotated", a->annotated, "the first this many demos are marked annotated")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
@@ -68,7 +71,8 @@ void AddCollectCommand(CLI::App& app) {
     std::error_code ec;
     const double mb = static_cast<double>(std::filesystem::file_size(a->out, ec)) / 1e6;
     if (s.stored_before >= wanted) {
-      std::printf("%s: already holds %d demos (asked for %d); nothing to do\n", a->out.c_str(), s.stored_before, wanted);
+      std::printf("%s: already holds %d demos (asked for %d); nothing to do\n", a->out.c_str(), s.stored_before,
+                  wanted);
       return;
     }
     std::printf("%s: %d %s demos (%d new), %d attempts, %d failed; %.1f MB\n", a->out.c_str(), s.stored,

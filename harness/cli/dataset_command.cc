@@ -61,7 +61,8 @@ void RequireOutputDir(const std::string& path, const std::string& flag) {
 
 void AddInfo(CLI::App& parent) {
   auto a = std::make_shared<InfoArgs>();
-  CLI::App* cmd = parent.add_subcommand("info", "Summarise a dataset: demos, frames, lengths, transitions, attempts, tracker error");
+  CLI::App* cmd = parent.add_subcommand(
+      "info", "Summarise a dataset: demos, frames, lengths, transitions, attempts, tracker error");
   cmd->add_option("file", a->file, "dataset (.h5)")->required();
   cmd->add_flag("--json", a->json, "print JSON instead of text");
   cmd->add_flag("--verify", a->verify, "also read back every frame (finds damaged image chunks; slower)");
@@ -79,14 +80,21 @@ void AddInfo(CLI::App& parent) {
 
 void AddVideo(CLI::App& parent) {
   auto a = std::make_shared<VideoArgs>();
-  CLI::App* cmd = parent.add_subcommand("video", "Write one demo as a video: both views, time, transition, relations, point tracks");
+  CLI::App* cmd = parent.add_subcommand(
+      "video", "Write one demo as a video: both views, time, transition, relations, point tracks");
   cmd->add_option("file", a->file, "dataset (.h5)")->required();
   cmd->add_option("--demo", a->demo, "demo: K or demo_K")->required();
   cmd->add_option("--out", a->out, "output video (.mp4)")->required();
-  cmd->add_option("--scale", a->scale, "pixel scale of each view (128 -> 384 at 3)")->check(CLI::Range(1, 16))->capture_default_str();
-  cmd->add_option("--trail", a->trail, "tracker trail length, frames")->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--scale", a->scale, "pixel scale of each view (128 -> 384 at 3)")
+      ->check(CLI::Range(1, 16))
+      ->capture_default_str();
+  cmd->add_option("--trail", a->trail, "tracker trail length, frames")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   cmd->add_option("--frames-dir", a->frames_dir, "also write every --every-th frame here as PNG");
-  cmd->add_option("--every", a->every, "PNG every N frames (with --frames-dir)")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--every", a->every, "PNG every N frames (with --frames-dir)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
   cmd->callback([a] {
     RequireOutputDir(a->out, "--out");
     inspect::VideoOptions o;

@@ -23,7 +23,8 @@ struct DemoArgs {
 
 void AddDemoCommand(CLI::App& app) {
   auto args = std::make_shared<DemoArgs>();
-  CLI::App* cmd = app.add_subcommand("demo", "Render the scene, pick up an object by physics, render again; prints what happened");
+  CLI::App* cmd =
+      app.add_subcommand("demo", "Render the scene, pick up an object by physics, render again; prints what happened");
   cmd->add_option("--scene", args->scene, "scene YAML")->capture_default_str();
   cmd->add_option("--object", args->object, "the object to pick")->capture_default_str();
   cmd->add_option("--out", args->out, "output directory for the images")->capture_default_str();
@@ -39,7 +40,8 @@ void AddDemoCommand(CLI::App& app) {
     }
     MakeDirectories(args->out);
     std::vector<std::string> files = WriteViews(rig.cameras().Capture(), args->out, "before_");
-    std::cout << "scene " << args->scene << ": " << rig.world().num_objects() << " objects, picking '" << args->object << "'\n";
+    std::cout << "scene " << args->scene << ": " << rig.world().num_objects() << " objects, picking '" << args->object
+              << "'\n";
     const demo::PickReport report = demo::RunPick(&rig.world(), &rig.backend(), object);
     for (const demo::PickPhase& p : report.phases)
       std::printf("  t=%6.2f s  %-9s %s\n", p.end_time_s, p.name.c_str(), p.detail.c_str());

@@ -53,11 +53,16 @@ std::unique_ptr<controllers::Controller> Controller(const std::string& name, con
 
 void AddEval(CLI::App& app) {
   auto a = std::make_shared<EvalArgs>();
-  CLI::App* cmd = app.add_subcommand("eval", "Run a controller on scenarios in worker processes; one result file per episode; rerun to resume");
-  cmd->add_option("--scenario", a->scenarios, "setting names (scenarios/settings/NAME.yaml) or files")->required()->expected(1, -1);
+  CLI::App* cmd = app.add_subcommand(
+      "eval", "Run a controller on scenarios in worker processes; one result file per episode; rerun to resume");
+  cmd->add_option("--scenario", a->scenarios, "setting names (scenarios/settings/NAME.yaml) or files")
+      ->required()
+      ->expected(1, -1);
   cmd->add_option("--controller", a->controller, "controller name")->required();
   cmd->add_option("--config", a->config, "controller YAML");
-  cmd->add_option("--episodes", a->episodes, "episodes per scenario")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--episodes", a->episodes, "episodes per scenario")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
   cmd->add_option("--jobs", a->jobs, "worker processes")->check(CLI::Range(1, 256))->capture_default_str();
   cmd->add_option("--out", a->out, "results directory")->required();
   cmd->add_flag("--no-traces", a->no_traces, "do not write per-episode traces");
@@ -73,14 +78,15 @@ void AddEval(CLI::App& app) {
     o.out_dir = a->out;
     o.write_traces = !a->no_traces;
     const eval::SweepSummary s = eval::RunSweep(o);
-    std::printf("%d episodes: %d already done, %d run now (%d succeeded, %d crashed workers); results in %s\n",
-                s.total, s.already_done, s.ran, s.succeeded, s.crashed, a->out.c_str());
+    std::printf("%d episodes: %d already done, %d run now (%d succeeded, %d crashed workers); results in %s\n", s.total,
+                s.already_done, s.ran, s.succeeded, s.crashed, a->out.c_str());
   });
 }
 
 void AddReport(CLI::App& app) {
   auto a = std::make_shared<ReportArgs>();
-  CLI::App* cmd = app.add_subcommand("report", "Print the Table I layout of the results under DIR; writes DIR/table1.md and DIR/table1.csv");
+  CLI::App* cmd = app.add_subcommand(
+      "report", "Print the Table I layout of the results under DIR; writes DIR/table1.md and DIR/table1.csv");
   cmd->add_option("dir", a->dir, "results directory (of tts eval)")->required()->check(CLI::ExistingDirectory);
   cmd->callback([a] {
     std::vector<std::string> warnings;
@@ -104,7 +110,8 @@ void AddReport(CLI::App& app) {
 
 void AddRun(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
-  CLI::App* cmd = app.add_subcommand("run", "Run one episode; optionally write a video of both views with the subgoal and time drawn on");
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run one episode; optionally write a video of both views with the subgoal and time drawn on");
   cmd->add_option("--scenario", a->scenario, "setting name or file")->required();
   cmd->add_option("--controller", a->controller, "controller name")->required();
   cmd->add_option("--config", a->config, "controller YAML");
@@ -127,8 +134,8 @@ void AddRun(CLI::App& app) {
     const metrics::ResultRecord r = episode::RunEpisode(spec, a->seed, controller.get(), run);
     std::printf("%s seed %llu, %s: %s after %.1f s simulated (%.1f s wall), %d/%d goal relations%s%s\n",
                 spec.name.c_str(), static_cast<unsigned long long>(a->seed), r.controller.c_str(), r.outcome.c_str(),
-                r.sim_time_s, r.wall_time_s, r.subgoals_reached, r.subgoals_total,
-                r.failure_reason.empty() ? "" : ": ", r.failure_reason.c_str());
+                r.sim_time_s, r.wall_time_s, r.subgoals_reached, r.subgoals_total, r.failure_reason.empty() ? "" : ": ",
+                r.failure_reason.c_str());
     if (video) std::printf("video: %s (%d frames)\n", a->video.c_str(), video->frames());
   });
 }

@@ -61,7 +61,8 @@ std::vector<std::string> WriteViews(const std::vector<robots::CameraFrame>& fram
 
 void AddRenderCommand(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd = app.add_subcommand("render", "Render a scene from both cameras into PNGs (rgb, depth, 16-bit depth in mm, segmentation)");
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Render a scene from both cameras into PNGs (rgb, depth, 16-bit depth in mm, segmentation)");
   cmd->add_option("--scene", args->scene, "scene YAML (e.g. scenarios/scenes/default.yaml)")->required();
   cmd->add_option("--out", args->out, "output directory")->required();
   cmd->add_option("--width", args->width, "image width in px (default: the scene's)")->check(CLI::Range(8, 4096));

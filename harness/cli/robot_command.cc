@@ -34,9 +34,9 @@ robots::KinematicChain LoadChain(const RobotArgs& a) {
 std::string PoseJson(const Eigen::Isometry3d& pose, const Eigen::VectorXd& q) {
   const Eigen::Quaterniond quat(pose.linear());
   const Eigen::Vector3d p = pose.translation();
-  return "{\"position\":" + JsonArray({p.x(), p.y(), p.z()}) + ",\"quaternion\":" +
-         JsonArray({quat.w(), quat.x(), quat.y(), quat.z()}) + ",\"joints\":" +
-         JsonArray(std::vector<double>(q.data(), q.data() + q.size())) + "}";
+  return "{\"position\":" + JsonArray({p.x(), p.y(), p.z()}) +
+         ",\"quaternion\":" + JsonArray({quat.w(), quat.x(), quat.y(), quat.z()}) +
+         ",\"joints\":" + JsonArray(std::vector<double>(q.data(), q.data() + q.size())) + "}";
 }
 
 void AddChainOptions(CLI::App* cmd, RobotArgs* a) {
@@ -52,15 +52,15 @@ void AddRobotCommand(CLI::App& app) {
   CLI::App* robot = app.add_subcommand("robot", "Robot kinematics: forward and inverse, TCP in the base frame");
   robot->require_subcommand(1);
 
-  CLI::App* fk = robot->add_subcommand("fk", "TCP pose of joint values; prints JSON {position, quaternion [w,x,y,z], joints}");
+  CLI::App* fk =
+      robot->add_subcommand("fk", "TCP pose of joint values; prints JSON {position, quaternion [w,x,y,z], joints}");
   fk->add_option("--joints", args->joints, "q1,...,q7 in rad")->required();
   AddChainOptions(fk, args.get());
   fk->callback([args] {
     const robots::KinematicChain chain = LoadChain(*args);
     const std::vector<double> q = ParseNumberList(args->joints, chain.num_joints(), "--joints");
     const Eigen::VectorXd qv = Eigen::Map<const Eigen::VectorXd>(q.data(), q.size());
-    if (!chain.WithinLimits(qv))
-      std::cerr << "tts robot fk: warning: the joints are outside the robot's limits\n";
+    if (!chain.WithinLimits(qv)) std::cerr << "tts robot fk: warning: the joints are outside the robot's limits\n";
     std::cout << PoseJson(chain.FK(qv), qv) << "\n";
   });
 

@@ -142,8 +142,8 @@ CollectSummary RunCollection(const CollectOptions& options) {
     for (const auto& [key, value] : request.items()) {
       if (!had["collection"].contains(key) || had["collection"][key] != value)
         throw std::invalid_argument(o.out + ": holds a collection with " + key + " = " +
-                                 (had["collection"].contains(key) ? had["collection"][key].dump() : "(none)") +
-                                 ", this request has " + value.dump() + "; use another --out");
+                                    (had["collection"].contains(key) ? had["collection"][key].dump() : "(none)") +
+                                    ", this request has " + value.dump() + "; use another --out");
     }
     summary.stored_before = static_cast<int>(existing.demos().size());
     attempts = static_cast<int>(existing.DataAttr("attempts").value_or(0));
@@ -171,15 +171,14 @@ CollectSummary RunCollection(const CollectOptions& options) {
   process::WorkerPool pool(o.jobs);
   std::map<int, bool> finished;  // attempt -> exited (its part or failure note is on disk)
   std::map<int, std::string> crashes;
-  int next = attempts;           // next attempt to start
+  int next = attempts;  // next attempt to start
   auto label = [&](int a) {
     return spec.name + " seed " + std::to_string(spec.base_seed + kCollectionSeedOffset + static_cast<uint64_t>(a));
   };
   while (summary.stored < o.episodes) {
     // Start attempts while the ones not yet merged could still be too few.
     while (!pool.full() && summary.stored + (next - attempts) < o.episodes) {
-      if (next >= o.max_attempts)
-        break;
+      if (next >= o.max_attempts) break;
       const int a = next++;
       if (fs::exists(PartPath(o.out, a)) || fs::exists(FailedPath(o.out, a))) {
         finished[a] = true;  // a killed run finished it

@@ -29,25 +29,25 @@ inline constexpr uint64_t kCollectionSeedOffset = 100000;
 struct CollectOptions {
   std::string scenario;  // setting name (scenarios/settings/<name>.yaml) or path
   dataset::Embodiment embodiment = dataset::Embodiment::kRobot;
-  int episodes = 0;      // demos to store; 0: the paper's 30 robot demos / 50 human videos
-  int annotated = 5;     // the first this many are marked annotated
+  int episodes = 0;   // demos to store; 0: the paper's 30 robot demos / 50 human videos
+  int annotated = 5;  // the first this many are marked annotated
   int jobs = 1;
-  std::string out;       // FILE.h5
-  int image_width = 128;   // both views
+  std::string out;        // FILE.h5
+  int image_width = 128;  // both views
   int image_height = 128;
-  int record_every = 1;    // of the 15 Hz control steps
-  int min_hold_frames = 3; // a relation change counts once the new relation held this long
-  int max_attempts = 0;    // give up after this many attempts; 0: 2 * episodes + 10
+  int record_every = 1;     // of the 15 Hz control steps
+  int min_hold_frames = 3;  // a relation change counts once the new relation held this long
+  int max_attempts = 0;     // give up after this many attempts; 0: 2 * episodes + 10
   TrackOptions tracks;
 };
 
 struct CollectSummary {
-  int stored_before = 0;  // demos the file already had
-  int stored = 0;         // demos in the file now
-  int attempts = 0;       // attempts merged in total (stored + failed)
-  int failed = 0;         // failed attempts in total
-  double sim_time_s = 0;  // of the demos stored by this run
-  double wall_time_s = 0; // of this run
+  int stored_before = 0;   // demos the file already had
+  int stored = 0;          // demos in the file now
+  int attempts = 0;        // attempts merged in total (stored + failed)
+  int failed = 0;          // failed attempts in total
+  double sim_time_s = 0;   // of the demos stored by this run
+  double wall_time_s = 0;  // of this run
 };
 
 // The paper's defaults: 30 robot demonstrations, 50 human videos per task family.

@@ -12,7 +12,7 @@ namespace tts::collect {
 
 const std::vector<std::string>& RelationVocabulary() {
   namespace r = scenarios::rel;
-  static const std::vector<std::string> v{r::kOn,      r::kIn,          r::kOver,  r::kApart, r::kGrasped,
+  static const std::vector<std::string> v{r::kOn,         r::kIn,    r::kOver,  r::kApart, r::kGrasped,
                                           r::kNotGrasped, r::kLower, r::kLevel, r::kHigher};
   return v;
 }

@@ -44,8 +44,9 @@ std::vector<dataset::Transition> FindTransitions(const std::vector<std::vector<i
     if (!changes.empty()) last_change = changes.back().first;
   }
   // Segments that started before an earlier-listed change are fine; keep them in frame order.
-  std::stable_sort(out.begin(), out.end(),
-                   [](const dataset::Transition& a, const dataset::Transition& b) { return a.frame_end < b.frame_end; });
+  std::stable_sort(out.begin(), out.end(), [](const dataset::Transition& a, const dataset::Transition& b) {
+    return a.frame_end < b.frame_end;
+  });
   return out;
 }
 

@@ -8,7 +8,9 @@
 namespace tts::collect {
 namespace {
 
-const dataset::ViewImages& View(const dataset::Sample& s, int view) { return view == 0 ? s.third_person : s.eye_in_hand; }
+const dataset::ViewImages& View(const dataset::Sample& s, int view) {
+  return view == 0 ? s.third_person : s.eye_in_hand;
+}
 
 const robots::Intrinsics& ViewK(const dataset::DemoSpec& spec, int view) {
   return view == 0 ? spec.third_person_K : spec.eye_in_hand_K;

@@ -18,8 +18,7 @@ ConfigNode ConfigNode::Parse(const std::string& text, const std::string& source)
   try {
     return ConfigNode(YAML::Load(text), source, "");
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source + ": not valid YAML at line " + std::to_string(e.mark.line + 1) +
-                      ": " + e.msg);
+    throw ConfigError(source + ": not valid YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
 }
 
@@ -31,20 +30,17 @@ std::string ConfigNode::Describe() const {
 }
 
 void ConfigNode::Fail(const std::string& expected) const {
-  throw ConfigError(source_ + ": key '" + (path_.empty() ? "<root>" : path_) + "': expected " +
-                    expected + ", got " + Describe());
+  throw ConfigError(source_ + ": key '" + (path_.empty() ? "<root>" : path_) + "': expected " + expected + ", got " +
+                    Describe());
 }
 
-bool ConfigNode::Has(const std::string& key) const {
-  return node_.IsMap() && node_[key].IsDefined();
-}
+bool ConfigNode::Has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
 
 ConfigNode ConfigNode::operator[](const std::string& key) const {
   const std::string child_path = path_.empty() ? key : path_ + "." + key;
   if (!node_.IsMap()) Fail("a map with key '" + key + "'");
   YAML::Node child = node_[key];
-  if (!child.IsDefined())
-    throw ConfigError(source_ + ": key '" + child_path + "' is missing");
+  if (!child.IsDefined()) throw ConfigError(source_ + ": key '" + child_path + "' is missing");
   return ConfigNode(child, source_, child_path);
 }
 
@@ -98,8 +94,7 @@ std::string ConfigNode::AsString() const {
 std::vector<double> ConfigNode::AsDoubles(int expected_size) const {
   const std::string what =
       expected_size < 0 ? "a list of numbers" : "a list of " + std::to_string(expected_size) + " numbers";
-  if (!node_.IsSequence() || (expected_size >= 0 && static_cast<int>(node_.size()) != expected_size))
-    Fail(what);
+  if (!node_.IsSequence() || (expected_size >= 0 && static_cast<int>(node_.size()) != expected_size)) Fail(what);
   std::vector<double> out;
   for (size_t i = 0; i < node_.size(); ++i) out.push_back((*this)[i].AsDouble());
   return out;
@@ -108,9 +103,7 @@ std::vector<double> ConfigNode::AsDoubles(int expected_size) const {
 double ConfigNode::Get(const std::string& key, double fallback) const {
   return Has(key) ? (*this)[key].AsDouble() : fallback;
 }
-int ConfigNode::Get(const std::string& key, int fallback) const {
-  return Has(key) ? (*this)[key].AsInt() : fallback;
-}
+int ConfigNode::Get(const std::string& key, int fallback) const { return Has(key) ? (*this)[key].AsInt() : fallback; }
 bool ConfigNode::Get(const std::string& key, bool fallback) const {
   return Has(key) ? (*this)[key].AsBool() : fallback;
 }

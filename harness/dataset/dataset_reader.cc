@@ -44,8 +44,8 @@ struct FrameSource {
   std::vector<hsize_t> frame_dims;
   size_t frame_values = 1;
 
-  void Open(hid_t parent, const std::string& name, const Loc& parent_loc, const Elem& e,
-            hsize_t T, std::vector<hsize_t> fdims) {
+  void Open(hid_t parent, const std::string& name, const Loc& parent_loc, const Elem& e, hsize_t T,
+            std::vector<hsize_t> fdims) {
     ds = h5::OpenDataset(parent, name, parent_loc);
     loc = {parent_loc.file, parent_loc.path + "/" + name};
     elem = &e;
@@ -61,8 +61,7 @@ struct FrameSource {
     const int rank = H5Sget_simple_extent_ndims(space.get());
     std::vector<hsize_t> got(rank > 0 ? static_cast<size_t>(rank) : 0);
     if (rank > 0) H5Sget_simple_extent_dims(space.get(), got.data(), nullptr);
-    if (got != want)
-      h5::Fail(loc.file, loc.path, "wrong shape: expected " + Shape(want) + ", got " + Shape(got));
+    if (got != want) h5::Fail(loc.file, loc.path, "wrong shape: expected " + Shape(want) + ", got " + Shape(got));
     for (hsize_t d : frame_dims) frame_values *= d;
   }
 
@@ -73,11 +72,10 @@ struct FrameSource {
       count.push_back(d);
     }
     Handle fspace = Check(H5Dget_space(ds.get()), H5Sclose, loc, "cannot get dataspace");
-    CheckStatus(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr,
-                                    count.data(), nullptr),
-                loc, "cannot select frame");
-    Handle mspace = Check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr),
-                          H5Sclose, loc, "cannot create memory space");
+    CheckStatus(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), loc,
+                "cannot select frame");
+    Handle mspace = Check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose, loc,
+                          "cannot create memory space");
     if (H5Dread(ds.get(), elem->mem, mspace.get(), fspace.get(), H5P_DEFAULT, out) < 0)
       h5::Fail(loc.file, loc.path, "cannot read frame " + std::to_string(t));
   }
@@ -88,8 +86,7 @@ std::vector<Transition> ReadTransitions(hid_t group, const Loc& demo_loc, int nu
   const Loc loc{demo_loc.file, demo_loc.path + "/transitions"};
   Handle ftype = Check(H5Dget_type(ds.get()), H5Tclose, loc, "cannot get type");
   if (H5Tget_class(ftype.get()) != H5T_COMPOUND) h5::Fail(loc.file, loc.path, "expected a compound");
-  const char* fields[] = {"frame_start", "frame_end", "subject", "relation_from", "relation_to",
-                          "object"};
+  const char* fields[] = {"frame_start", "frame_end", "subject", "relation_from", "relation_to", "object"};
   for (const char* f : fields) {
     if (H5Tget_member_index(ftype.get(), f) < 0) {
       H5Eclear2(H5E_DEFAULT);
@@ -114,12 +111,10 @@ std::vector<Transition> ReadTransitions(hid_t group, const Loc& demo_loc, int nu
   std::vector<Transition> out;
   if (n <= 0) return out;
   std::vector<Row> rows(static_cast<size_t>(n));
-  CheckStatus(H5Dread(ds.get(), mem.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()), loc,
-              "cannot read dataset");
+  CheckStatus(H5Dread(ds.get(), mem.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()), loc, "cannot read dataset");
   auto s = [](const char* p) { return std::string(p ? p : ""); };
   for (const Row& r : rows) {
-    out.push_back({r.frame_start, r.frame_end, s(r.subject), s(r.relation_from), s(r.relation_to),
-                   s(r.object)});
+    out.push_back({r.frame_start, r.frame_end, s(r.subject), s(r.relation_from), s(r.relation_to), s(r.object)});
   }
   H5Dvlen_reclaim(mem.get(), space.get(), H5P_DEFAULT, rows.data());
   for (const auto& t : out) {
@@ -173,8 +168,8 @@ struct DatasetReader::Impl {
     Handle obs = h5::OpenGroup(g, "obs", loc);
     {
       Handle rgb = h5::OpenDataset(obs.get(), "third_person_rgb", obs_loc);
-      Handle space = Check(H5Dget_space(rgb.get()), H5Sclose, {path, obs_loc.path + "/third_person_rgb"},
-                           "cannot get dataspace");
+      Handle space =
+          Check(H5Dget_space(rgb.get()), H5Sclose, {path, obs_loc.path + "/third_person_rgb"}, "cannot get dataspace");
       hsize_t d[4] = {0, 0, 0, 0};
       if (H5Sget_simple_extent_ndims(space.get()) != 4)
         h5::Fail(path, obs_loc.path + "/third_person_rgb", "wrong rank: expected 4 (T, H, W, 3)");
@@ -209,18 +204,15 @@ struct DatasetReader::Impl {
     Handle states = h5::OpenGroup(g, "states", loc);
     {
       Handle op = h5::OpenDataset(states.get(), "object_poses", states_loc);
-      spec.object_names =
-          h5::ReadStringArrayAttr(op.get(), "object_names", {path, states_loc.path + "/object_poses"});
+      spec.object_names = h5::ReadStringArrayAttr(op.get(), "object_names", {path, states_loc.path + "/object_poses"});
     }
-    src.object_poses.Open(states.get(), "object_poses", states_loc, kF64, T,
-                          {spec.object_names.size(), 7});
+    src.object_poses.Open(states.get(), "object_poses", states_loc, kF64, T, {spec.object_names.size(), 7});
     {
       Handle rel = h5::OpenDataset(g, "relations", loc);
       const Loc rel_loc{path, loc.path + "/relations"};
       std::vector<hsize_t> dims;
       const auto flat = h5::ReadStringArrayAttr(rel.get(), "pairs", rel_loc, &dims);
-      if (dims.size() != 2 || dims[1] != 2)
-        h5::Fail(path, rel_loc.path + "@pairs", "wrong shape: expected (P, 2)");
+      if (dims.size() != 2 || dims[1] != 2) h5::Fail(path, rel_loc.path + "@pairs", "wrong shape: expected (P, 2)");
       for (size_t i = 0; i + 1 < flat.size(); i += 2) spec.relation_pairs.push_back({flat[i], flat[i + 1]});
       spec.relation_vocabulary = h5::ReadStringArrayAttr(rel.get(), "vocabulary", rel_loc);
       const auto names = h5::ReadStringArrayAttr(rel.get(), "instances", rel_loc);
@@ -250,8 +242,8 @@ DatasetReader::DatasetReader(const std::string& path) : impl_(std::make_unique<I
   impl_->format_version = static_cast<int>(h5::ReadInt64Attr(data.get(), "format_version", dloc));
   if (impl_->format_version != kFormatVersion)
     h5::Fail(path, "/data@format_version",
-             "unsupported format version " + std::to_string(impl_->format_version) + " (reader: " +
-                 std::to_string(kFormatVersion) + ")");
+             "unsupported format version " + std::to_string(impl_->format_version) +
+                 " (reader: " + std::to_string(kFormatVersion) + ")");
   impl_->env_args = h5::ReadStringAttr(data.get(), "env_args", dloc);
   // demo_K only: a demo_K.partial is a demo whose writing never finished.
   std::vector<std::pair<int, std::string>> listed;
@@ -289,8 +281,8 @@ void DatasetReader::ReadSample(const DemoInfo& demo, int t, Sample* out) const {
   auto it = impl_->sources.find(demo.name);
   if (it == impl_->sources.end()) h5::Fail(impl_->path, "/data/" + demo.name, "no such demo");
   if (t < 0 || t >= demo.num_samples)
-    throw std::out_of_range(impl_->path + ": /data/" + demo.name + ": frame " + std::to_string(t) +
-                            " outside [0, " + std::to_string(demo.num_samples) + ")");
+    throw std::out_of_range(impl_->path + ": /data/" + demo.name + ": frame " + std::to_string(t) + " outside [0, " +
+                            std::to_string(demo.num_samples) + ")");
   const Impl::Sources& src = it->second;
   const int W = demo.spec.width, H = demo.spec.height;
   const hsize_t ht = static_cast<hsize_t>(t);

@@ -58,13 +58,13 @@ struct DemoSpec {
   std::string scenario;
   uint64_t seed = 0;
   Embodiment embodiment = Embodiment::kRobot;
-  bool annotated = false;   // the only demos whose relation labels a learner may use
-  int width = 128;          // stored image size, pixels, both views
+  bool annotated = false;  // the only demos whose relation labels a learner may use
+  int width = 128;         // stored image size, pixels, both views
   int height = 128;
-  std::vector<std::string> object_names;       // order of Sample::world_T_objects (>= 1)
-  std::vector<RelationPair> relation_pairs;    // order of Sample::relations (>= 1)
+  std::vector<std::string> object_names;         // order of Sample::world_T_objects (>= 1)
+  std::vector<RelationPair> relation_pairs;      // order of Sample::relations (>= 1)
   std::vector<std::string> relation_vocabulary;  // relation code i means vocabulary[i]
-  std::vector<Instance> instances;             // every name in relation_pairs, once
+  std::vector<Instance> instances;               // every name in relation_pairs, once
   // Pinhole intrinsics of the stored images (width/height = the stored size).
   robots::Intrinsics third_person_K, eye_in_hand_K;
 };
@@ -81,8 +81,8 @@ struct DemoInfo {
 struct ViewImages {
   Eigen::Isometry3d world_T_cam = Eigen::Isometry3d::Identity();  // OpenCV camera frame
   robots::RgbImage rgb;
-  robots::DepthImage depth_m;                // metres along the optical axis, 0 = no hit
-  robots::SegmentationImage segmentation;    // instance ids, robots::kBackgroundId = none
+  robots::DepthImage depth_m;              // metres along the optical axis, 0 = no hit
+  robots::SegmentationImage segmentation;  // instance ids, robots::kBackgroundId = none
 };
 
 // The commanded action of a robot demo at a frame.
@@ -99,9 +99,9 @@ struct Sample {
   robots::Vector7d joint_vel_radps = robots::Vector7d::Zero();
   Eigen::Isometry3d base_T_tcp = Eigen::Isometry3d::Identity();
   double gripper_width_m = 0.0;
-  std::optional<Action> action;                // present iff the demo's embodiment is robot
+  std::optional<Action> action;                    // present iff the demo's embodiment is robot
   std::vector<Eigen::Isometry3d> world_T_objects;  // DemoSpec::object_names order
-  std::vector<int> relations;                  // codes into relation_vocabulary, per pair
+  std::vector<int> relations;                      // codes into relation_vocabulary, per pair
 };
 
 // Point tracks of one transition segment in one view: Q points seeded inside the masks of the
@@ -109,8 +109,8 @@ struct Sample {
 // followed over its L = frame_end - frame_start + 1 frames. uv in pixels (u right, v down,
 // pixel centres at +0.5), flat row-major (L, Q, 2); flags (L, Q).
 struct ViewTracks {
-  int frames = 0;  // L
-  int points = 0;  // Q
+  int frames = 0;                   // L
+  int points = 0;                   // Q
   std::vector<int8_t> instance;     // (Q) 0 = subject, 1 = object
   std::vector<float> gt_uv;         // ground truth: object-fixed points projected
   std::vector<uint8_t> gt_visible;  // in the image and not occluded (depth test)

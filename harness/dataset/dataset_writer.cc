@@ -28,8 +28,8 @@ class Column {
   Column() = default;
   // image: one chunk per frame, shuffle + gzip; decimals >= 0 adds lossy scale-offset
   // (floats kept to that many decimal places).
-  Column(hid_t parent, const std::string& name, hid_t file_type, hid_t mem_type,
-         std::vector<hsize_t> frame_dims, bool image, const Loc& loc, int decimals = -1)
+  Column(hid_t parent, const std::string& name, hid_t file_type, hid_t mem_type, std::vector<hsize_t> frame_dims,
+         bool image, const Loc& loc, int decimals = -1)
       : mem_type_(mem_type), frame_dims_(std::move(frame_dims)) {
     loc_ = {loc.file, loc.path + "/" + name};
     std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{image ? 1 : kLowDimChunkRows};
@@ -39,8 +39,8 @@ class Column {
       chunk.push_back(d);
     }
     const int rank = static_cast<int>(dims.size());
-    Handle space = Check(H5Screate_simple(rank, dims.data(), maxdims.data()), H5Sclose, loc_,
-                         "cannot create dataspace");
+    Handle space =
+        Check(H5Screate_simple(rank, dims.data(), maxdims.data()), H5Sclose, loc_, "cannot create dataspace");
     Handle dcpl = Check(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, loc_, "cannot create dcpl");
     CheckStatus(H5Pset_chunk(dcpl.get(), rank, chunk.data()), loc_, "cannot set chunking");
     if (decimals >= 0)
@@ -49,8 +49,7 @@ class Column {
       CheckStatus(H5Pset_shuffle(dcpl.get()), loc_, "cannot set shuffle");
       CheckStatus(H5Pset_deflate(dcpl.get(), kImageGzipLevel), loc_, "cannot set gzip");
     }
-    ds_ = Check(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(),
-                           H5P_DEFAULT),
+    ds_ = Check(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
                 H5Dclose, loc_, "cannot create dataset");
   }
 
@@ -65,11 +64,10 @@ class Column {
     }
     CheckStatus(H5Dset_extent(ds_.get(), dims.data()), loc_, "cannot extend dataset");
     Handle fspace = Check(H5Dget_space(ds_.get()), H5Sclose, loc_, "cannot get dataspace");
-    CheckStatus(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr,
-                                    count.data(), nullptr),
-                loc_, "cannot select frame");
-    Handle mspace = Check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr),
-                          H5Sclose, loc_, "cannot create memory space");
+    CheckStatus(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), loc_,
+                "cannot select frame");
+    Handle mspace = Check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose, loc_,
+                          "cannot create memory space");
     CheckStatus(H5Dwrite(ds_.get(), mem_type_, mspace.get(), fspace.get(), H5P_DEFAULT, data), loc_,
                 "cannot write frame");
     ++rows_;
@@ -87,9 +85,8 @@ template <typename T>
 void CheckImage(const T& img, const DemoSpec& spec, const char* what) {
   if (img.width != spec.width || img.height != spec.height) {
     throw std::invalid_argument(std::string("DatasetWriter::AppendFrame: ") + what + ": expected " +
-                                std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                                ", got " + std::to_string(img.width) + "x" +
-                                std::to_string(img.height));
+                                std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", got " +
+                                std::to_string(img.width) + "x" + std::to_string(img.height));
   }
 }
 
@@ -161,18 +158,17 @@ DatasetWriter::DatasetWriter(const std::string& path, const std::string& env_arg
   const bool append = mode == Mode::kAppend && std::filesystem::exists(path);
   if (append) {
     if (H5Fis_hdf5(path.c_str()) <= 0) h5::Fail(path, "/", "not an HDF5 file");
-    impl_->file = Check(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, root,
-                        "cannot open for appending");
+    impl_->file = Check(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, root, "cannot open for appending");
   } else {
-    impl_->file = Check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-                        root, "cannot create file");
+    impl_->file =
+        Check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, root, "cannot create file");
   }
   const hid_t f = impl_->file.get();
   if (h5::LinkExists(f, "data")) {
     impl_->data = h5::OpenGroup(f, "data", {path, ""});
   } else {
-    impl_->data = Check(H5Gcreate2(f, "data", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-                        impl_->DataLoc(), "cannot create group");
+    impl_->data = Check(H5Gcreate2(f, "data", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, impl_->DataLoc(),
+                        "cannot create group");
   }
   // Find existing demos; drop partial ones left by a killed run.
   for (const auto& n : h5::ListLinks(impl_->data.get(), impl_->DataLoc())) {
@@ -222,8 +218,7 @@ int DatasetWriter::BeginDemo(const DemoSpec& spec) {
   d->partial_name = h5::DemoName(d->index, true);
   d->spec = spec;
   const Loc loc{impl_->path, "/data/" + d->partial_name};
-  d->group = Check(H5Gcreate2(impl_->data.get(), d->partial_name.c_str(), H5P_DEFAULT, H5P_DEFAULT,
-                              H5P_DEFAULT),
+  d->group = Check(H5Gcreate2(impl_->data.get(), d->partial_name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                    H5Gclose, loc, "cannot create group");
   const hid_t g = d->group.get();
   h5::WriteStringAttr(g, "scenario", spec.scenario, loc);
@@ -233,11 +228,10 @@ int DatasetWriter::BeginDemo(const DemoSpec& spec) {
   h5::WriteInt64Attr(g, "num_samples", 0, loc);
 
   const Loc obs_loc{loc.file, loc.path + "/obs"};
-  d->obs = Check(H5Gcreate2(g, "obs", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, obs_loc,
-                 "cannot create group");
+  d->obs = Check(H5Gcreate2(g, "obs", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, obs_loc, "cannot create group");
   const Loc states_loc{loc.file, loc.path + "/states"};
-  d->states = Check(H5Gcreate2(g, "states", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-                    states_loc, "cannot create group");
+  d->states = Check(H5Gcreate2(g, "states", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, states_loc,
+                    "cannot create group");
   const hsize_t H = spec.height, W = spec.width;
   const hid_t o = d->obs.get();
   d->tp_rgb = Column(o, "third_person_rgb", H5T_STD_U8LE, H5T_NATIVE_UINT8, {H, W, 3}, true, obs_loc);
@@ -249,8 +243,10 @@ int DatasetWriter::BeginDemo(const DemoSpec& spec) {
                            {loc.file, obs_loc.path + "/eye_in_hand_rgb"});
   d->tp_cam = Column(o, "third_person_camera_pose", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {7}, false, obs_loc);
   d->eih_cam = Column(o, "eye_in_hand_camera_pose", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {7}, false, obs_loc);
-  d->tp_depth = Column(o, "third_person_depth", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {H, W}, true, obs_loc, kDepthDecimals);
-  d->eih_depth = Column(o, "eye_in_hand_depth", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {H, W}, true, obs_loc, kDepthDecimals);
+  d->tp_depth =
+      Column(o, "third_person_depth", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {H, W}, true, obs_loc, kDepthDecimals);
+  d->eih_depth =
+      Column(o, "eye_in_hand_depth", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {H, W}, true, obs_loc, kDepthDecimals);
   d->tp_seg = Column(o, "third_person_seg", H5T_STD_U16LE, H5T_NATIVE_UINT16, {H, W}, true, obs_loc);
   d->eih_seg = Column(o, "eye_in_hand_seg", H5T_STD_U16LE, H5T_NATIVE_UINT16, {H, W}, true, obs_loc);
   d->joint_pos = Column(o, "joint_pos", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {7}, false, obs_loc);
@@ -262,10 +258,9 @@ int DatasetWriter::BeginDemo(const DemoSpec& spec) {
   }
   d->object_poses = Column(d->states.get(), "object_poses", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
                            {spec.object_names.size(), 7}, false, states_loc);
-  h5::WriteStringArrayAttr(d->object_poses.id(), "object_names", spec.object_names,
-                           {spec.object_names.size()}, {loc.file, states_loc.path + "/object_poses"});
-  d->relations = Column(g, "relations", H5T_STD_I32LE, H5T_NATIVE_INT32,
-                        {spec.relation_pairs.size()}, false, loc);
+  h5::WriteStringArrayAttr(d->object_poses.id(), "object_names", spec.object_names, {spec.object_names.size()},
+                           {loc.file, states_loc.path + "/object_poses"});
+  d->relations = Column(g, "relations", H5T_STD_I32LE, H5T_NATIVE_INT32, {spec.relation_pairs.size()}, false, loc);
   std::vector<std::string> pairs;
   for (const auto& p : spec.relation_pairs) {
     pairs.push_back(p.subject);
@@ -273,8 +268,8 @@ int DatasetWriter::BeginDemo(const DemoSpec& spec) {
   }
   const Loc rel_loc{loc.file, loc.path + "/relations"};
   h5::WriteStringArrayAttr(d->relations.id(), "pairs", pairs, {spec.relation_pairs.size(), 2}, rel_loc);
-  h5::WriteStringArrayAttr(d->relations.id(), "vocabulary", spec.relation_vocabulary,
-                           {spec.relation_vocabulary.size()}, rel_loc);
+  h5::WriteStringArrayAttr(d->relations.id(), "vocabulary", spec.relation_vocabulary, {spec.relation_vocabulary.size()},
+                           rel_loc);
   std::vector<std::string> instance_names;
   std::vector<int64_t> instance_ids;
   for (const Instance& i : spec.instances) {
@@ -311,8 +306,7 @@ void DatasetWriter::AppendFrame(const Sample& s) {
   for (int code : s.relations) {
     if (code < 0 || code >= static_cast<int>(spec.relation_vocabulary.size()))
       throw std::invalid_argument("DatasetWriter::AppendFrame: relation code " + std::to_string(code) +
-                                  " outside the vocabulary of " +
-                                  std::to_string(spec.relation_vocabulary.size()));
+                                  " outside the vocabulary of " + std::to_string(spec.relation_vocabulary.size()));
   }
   const bool robot = spec.embodiment == Embodiment::kRobot;
   if (s.action.has_value() != robot)
@@ -384,9 +378,9 @@ void DatasetWriter::EndDemo(const std::vector<Transition>& transitions, const st
   const Loc loc{impl_->path, "/data/" + d.partial_name};
   for (const auto& t : transitions) {
     if (t.frame_start < 0 || t.frame_end < t.frame_start || t.frame_end >= d.frames)
-      throw std::invalid_argument("DatasetWriter::EndDemo: transition frames [" +
-                                  std::to_string(t.frame_start) + ", " + std::to_string(t.frame_end) +
-                                  "] outside the demo's " + std::to_string(d.frames) + " frames");
+      throw std::invalid_argument("DatasetWriter::EndDemo: transition frames [" + std::to_string(t.frame_start) + ", " +
+                                  std::to_string(t.frame_end) + "] outside the demo's " + std::to_string(d.frames) +
+                                  " frames");
   }
   for (const SegmentTracks& st : tracks) {
     if (st.transition < 0 || st.transition >= static_cast<int>(transitions.size()))
@@ -413,15 +407,15 @@ void DatasetWriter::EndDemo(const std::vector<Transition>& transitions, const st
   H5Tinsert(row_type.get(), "object", HOFFSET(Row, object), str.get());
   std::vector<Row> rows;
   for (const auto& t : transitions) {
-    rows.push_back({t.frame_start, t.frame_end, t.subject.c_str(), t.relation_from.c_str(),
-                    t.relation_to.c_str(), t.object.c_str()});
+    rows.push_back({t.frame_start, t.frame_end, t.subject.c_str(), t.relation_from.c_str(), t.relation_to.c_str(),
+                    t.object.c_str()});
   }
   const hsize_t n = rows.size();
   const Loc tloc{loc.file, loc.path + "/transitions"};
   Handle space = Check(H5Screate_simple(1, &n, nullptr), H5Sclose, tloc, "cannot create dataspace");
-  Handle ds = Check(H5Dcreate2(d.group.get(), "transitions", row_type.get(), space.get(), H5P_DEFAULT,
-                               H5P_DEFAULT, H5P_DEFAULT),
-                    H5Dclose, tloc, "cannot create dataset");
+  Handle ds = Check(
+      H5Dcreate2(d.group.get(), "transitions", row_type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      H5Dclose, tloc, "cannot create dataset");
   if (n > 0) {
     CheckStatus(H5Dwrite(ds.get(), row_type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()), tloc,
                 "cannot write dataset");
@@ -433,8 +427,8 @@ void DatasetWriter::EndDemo(const std::vector<Transition>& transitions, const st
   for (const SegmentTracks& st : tracks) {
     const std::string name = "segment_" + std::to_string(st.transition);
     const Loc seg_loc{loc.file, tracks_loc.path + "/" + name};
-    Handle seg = Check(H5Gcreate2(tracks_group.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                       H5Gclose, seg_loc, "cannot create group");
+    Handle seg = Check(H5Gcreate2(tracks_group.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                       seg_loc, "cannot create group");
     WriteViewTracks(seg.get(), "third_person", st.third_person, seg_loc);
     WriteViewTracks(seg.get(), "eye_in_hand", st.eye_in_hand, seg_loc);
   }
@@ -464,8 +458,7 @@ int DatasetWriter::AppendDemoFrom(const std::string& source_path, const std::str
   const int index = impl_->next_index;
   const std::string partial = h5::DemoName(index, true);
   const Loc loc{impl_->path, "/data/" + partial};
-  CheckStatus(H5Ocopy(src_data.get(), demo_name.c_str(), impl_->data.get(), partial.c_str(), H5P_DEFAULT,
-                      H5P_DEFAULT),
+  CheckStatus(H5Ocopy(src_data.get(), demo_name.c_str(), impl_->data.get(), partial.c_str(), H5P_DEFAULT, H5P_DEFAULT),
               loc, ("cannot copy " + source_path + ":" + src_loc.path).c_str());
   try {
     Handle g = h5::OpenGroup(impl_->data.get(), partial, impl_->DataLoc());

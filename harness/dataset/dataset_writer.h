@@ -23,8 +23,7 @@ class DatasetWriter {
 
   // env_args_json: the resolved environment config, stored verbatim on /data. Throws
   // std::runtime_error naming the file when it cannot be created or opened.
-  DatasetWriter(const std::string& path, const std::string& env_args_json,
-                Mode mode = Mode::kTruncate);
+  DatasetWriter(const std::string& path, const std::string& env_args_json, Mode mode = Mode::kTruncate);
   ~DatasetWriter();  // Close(), swallowing errors
   DatasetWriter(const DatasetWriter&) = delete;
   DatasetWriter& operator=(const DatasetWriter&) = delete;
@@ -57,7 +56,7 @@ class DatasetWriter {
   // Aborts any open demo, writes /data's attributes and closes the file. Idempotent.
   void Close();
 
-  int num_demos() const;            // finished demos in the file
+  int num_demos() const;  // finished demos in the file
   bool demo_open() const;
   int frames_in_open_demo() const;
   const std::string& path() const;

@@ -102,8 +102,7 @@ Handle OpenGroup(hid_t parent, const std::string& name, const Loc& loc) {
 Handle OpenDataset(hid_t parent, const std::string& name, const Loc& loc) {
   const Loc here{loc.file, loc.path + "/" + name};
   if (!LinkExists(parent, name)) Fail(here.file, here.path, "missing dataset");
-  return Check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, here,
-               "cannot open dataset");
+  return Check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, here, "cannot open dataset");
 }
 
 Handle BoolType() {
@@ -129,17 +128,15 @@ void DeleteIfExists(hid_t obj, const std::string& name, const Loc& loc) {
   if (AttrExists(obj, name)) CheckStatus(H5Adelete(obj, name.c_str()), loc, "cannot replace attribute");
 }
 
-void WriteAttr(hid_t obj, const std::string& name, hid_t type, hid_t space, const void* data,
-               const Loc& loc) {
+void WriteAttr(hid_t obj, const std::string& name, hid_t type, hid_t space, const void* data, const Loc& loc) {
   const Loc here = AttrLoc(loc, name);
   DeleteIfExists(obj, name, here);
-  Handle a = Check(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
-                   here, "cannot create attribute");
+  Handle a = Check(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, here,
+                   "cannot create attribute");
   CheckStatus(H5Awrite(a.get(), type, data), here, "cannot write attribute");
 }
 
-void WriteScalarAttr(hid_t obj, const std::string& name, hid_t type, const void* data,
-                     const Loc& loc) {
+void WriteScalarAttr(hid_t obj, const std::string& name, hid_t type, const void* data, const Loc& loc) {
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   WriteAttr(obj, name, type, space.get(), data, loc);
 }
@@ -151,15 +148,13 @@ Handle OpenAttr(hid_t obj, const std::string& name, const Loc& loc) {
   return Check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, here, "cannot open attribute");
 }
 
-void ReadScalarAttr(hid_t obj, const std::string& name, H5T_class_t cls, hid_t mem_type, void* out,
-                    const Loc& loc) {
+void ReadScalarAttr(hid_t obj, const std::string& name, H5T_class_t cls, hid_t mem_type, void* out, const Loc& loc) {
   const Loc here = AttrLoc(loc, name);
   Handle a = OpenAttr(obj, name, loc);
   Handle type = Check(H5Aget_type(a.get()), H5Tclose, here, "cannot get attribute type");
   if (H5Tget_class(type.get()) != cls) Fail(here.file, here.path, "attribute has the wrong type");
   Handle space = Check(H5Aget_space(a.get()), H5Sclose, here, "cannot get attribute space");
-  if (H5Sget_simple_extent_npoints(space.get()) != 1)
-    Fail(here.file, here.path, "expected a scalar attribute");
+  if (H5Sget_simple_extent_npoints(space.get()) != 1) Fail(here.file, here.path, "expected a scalar attribute");
   CheckStatus(H5Aread(a.get(), mem_type, out), here, "cannot read attribute");
 }
 }  // namespace
@@ -295,14 +290,16 @@ Handle OpenNumericArrayAttr(hid_t obj, const std::string& name, size_t size, con
 std::vector<double> ReadDoubleArrayAttr(hid_t obj, const std::string& name, size_t size, const Loc& loc) {
   Handle a = OpenNumericArrayAttr(obj, name, size, loc);
   std::vector<double> out(size);
-  if (size > 0) CheckStatus(H5Aread(a.get(), H5T_NATIVE_DOUBLE, out.data()), AttrLoc(loc, name), "cannot read attribute");
+  if (size > 0)
+    CheckStatus(H5Aread(a.get(), H5T_NATIVE_DOUBLE, out.data()), AttrLoc(loc, name), "cannot read attribute");
   return out;
 }
 
 std::vector<int64_t> ReadInt64ArrayAttr(hid_t obj, const std::string& name, size_t size, const Loc& loc) {
   Handle a = OpenNumericArrayAttr(obj, name, size, loc);
   std::vector<int64_t> out(size);
-  if (size > 0) CheckStatus(H5Aread(a.get(), H5T_NATIVE_INT64, out.data()), AttrLoc(loc, name), "cannot read attribute");
+  if (size > 0)
+    CheckStatus(H5Aread(a.get(), H5T_NATIVE_INT64, out.data()), AttrLoc(loc, name), "cannot read attribute");
   return out;
 }
 
@@ -315,11 +312,12 @@ void WriteArray(hid_t parent, const std::string& name, hid_t file_type, hid_t me
                     H5Dclose, here, "cannot create dataset");
   hsize_t n = 1;
   for (hsize_t d : dims) n *= d;
-  if (n > 0) CheckStatus(H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), here, "cannot write dataset");
+  if (n > 0)
+    CheckStatus(H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), here, "cannot write dataset");
 }
 
-void ReadArray(hid_t parent, const std::string& name, hid_t file_type, hid_t mem_type,
-               const std::vector<hsize_t>& dims, void* data, const Loc& loc) {
+void ReadArray(hid_t parent, const std::string& name, hid_t file_type, hid_t mem_type, const std::vector<hsize_t>& dims,
+               void* data, const Loc& loc) {
   const Loc here{loc.file, loc.path + "/" + name};
   Handle ds = OpenDataset(parent, name, loc);
   Handle type = Check(H5Dget_type(ds.get()), H5Tclose, here, "cannot get type");
@@ -327,8 +325,7 @@ void ReadArray(hid_t parent, const std::string& name, hid_t file_type, hid_t mem
   const H5T_class_t got = H5Tget_class(type.get());
   // A bool is stored as an int8 enum; accept a plain int8 too.
   const bool class_ok = got == want || (want == H5T_ENUM && got == H5T_INTEGER);
-  if (!class_ok || H5Tget_size(type.get()) != H5Tget_size(file_type))
-    Fail(here.file, here.path, "wrong element type");
+  if (!class_ok || H5Tget_size(type.get()) != H5Tget_size(file_type)) Fail(here.file, here.path, "wrong element type");
   Handle space = Check(H5Dget_space(ds.get()), H5Sclose, here, "cannot get dataspace");
   const int rank = H5Sget_simple_extent_ndims(space.get());
   std::vector<hsize_t> got_dims(rank > 0 ? static_cast<size_t>(rank) : 0);

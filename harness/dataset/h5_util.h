@@ -99,8 +99,8 @@ void WriteArray(hid_t parent, const std::string& name, hid_t file_type, hid_t me
                 const std::vector<hsize_t>& dims, const void* data, const Loc& loc);
 // Reads `name` into `data` (product(dims) elements of mem_type) after checking the shape is
 // exactly `dims` and the stored type's class and size match `file_type`'s.
-void ReadArray(hid_t parent, const std::string& name, hid_t file_type, hid_t mem_type,
-               const std::vector<hsize_t>& dims, void* data, const Loc& loc);
+void ReadArray(hid_t parent, const std::string& name, hid_t file_type, hid_t mem_type, const std::vector<hsize_t>& dims,
+               void* data, const Loc& loc);
 
 // h5py's bool: an int8 enum {FALSE = 0, TRUE = 1}.
 Handle BoolType();

@@ -11,8 +11,11 @@ namespace {
 class Script {
  public:
   Script(world::World* w, robots::RobotBackend* b, const PickOptions& o)
-      : world_(w), backend_(b), options_(o),
-        steps_per_tick_(std::max(1, static_cast<int>(std::lround(1.0 / (o.control_rate_hz * w->config().physics.time_step_s))))) {}
+      : world_(w),
+        backend_(b),
+        options_(o),
+        steps_per_tick_(
+            std::max(1, static_cast<int>(std::lround(1.0 / (o.control_rate_hz * w->config().physics.time_step_s))))) {}
 
   // Advances one control period.
   void Tick() {
@@ -62,8 +65,7 @@ std::string Format(const Eigen::Vector3d& p) {
 
 }  // namespace
 
-PickReport RunPick(world::World* world, robots::RobotBackend* backend, int object,
-                   const PickOptions& options) {
+PickReport RunPick(world::World* world, robots::RobotBackend* backend, int object, const PickOptions& options) {
   Script script(world, backend, options);
   PickReport report;
   auto phase = [&](const std::string& name, const std::string& detail) {
@@ -74,8 +76,9 @@ PickReport RunPick(world::World* world, robots::RobotBackend* backend, int objec
 
   // Gripper pointing down (TCP z = world -z), fingers closing along the rotated world y.
   Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
-  grasp.linear() = (Eigen::AngleAxisd(options.yaw_rad, Eigen::Vector3d::UnitZ()) *
-                    Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  grasp.linear() =
+      (Eigen::AngleAxisd(options.yaw_rad, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   grasp.translation() = object_start;
   grasp = base_T_world * grasp;
   Eigen::Isometry3d above = grasp;
@@ -92,15 +95,15 @@ PickReport RunPick(world::World* world, robots::RobotBackend* backend, int objec
     const robots::Geometry& g = world->object_spec(object).geometry;
     width = g.type == robots::Geometry::Type::kBox ? g.box_size_m.y() : 2 * g.radius_m;
   }
-  backend->GripperGrasp(width, options.grasp_speed_mps, options.grasp_force_n,
-                        options.width_tolerance_m, options.width_tolerance_m);
+  backend->GripperGrasp(width, options.grasp_speed_mps, options.grasp_force_n, options.width_tolerance_m,
+                        options.width_tolerance_m);
   script.WaitGripper(3.0);
   script.Wait(0.3);
   const robots::RobotState closed = backend->ReadState();
   report.width_after_grasp_m = closed.gripper_width_m;
   report.grasp_detected = closed.grasp_detected;
-  phase("grasp", std::string(report.grasp_detected ? "holding" : "nothing grasped") +
-                     ", width " + std::to_string(closed.gripper_width_m * 1000).substr(0, 5) + " mm");
+  phase("grasp", std::string(report.grasp_detected ? "holding" : "nothing grasped") + ", width " +
+                     std::to_string(closed.gripper_width_m * 1000).substr(0, 5) + " mm");
 
   const int hand_link = world->robot().description().LinkIndex(world->config().hand_links.hand);
   const Eigen::Vector3d in_hand_start =

@@ -18,7 +18,7 @@ struct PickOptions {
   double approach_height_m = 0.12;  // above the grasp point
   double lift_m = 0.2;
   double hold_s = 5.0;
-  double speed_mps = 0.15;          // Cartesian speed of approach and lift
+  double speed_mps = 0.15;  // Cartesian speed of approach and lift
   double grasp_force_n = 40.0;
   double grasp_speed_mps = 0.05;
   double control_rate_hz = 15.0;
@@ -38,16 +38,15 @@ struct PickPhase {
 };
 
 struct PickReport {
-  bool grasp_detected = false;   // what the gripper reported after closing
-  bool lifted = false;           // the object rose with the hand by at least 90% of the lift
+  bool grasp_detected = false;  // what the gripper reported after closing
+  bool lifted = false;          // the object rose with the hand by at least 90% of the lift
   double width_after_grasp_m = 0;
-  double object_lift_m = 0;      // height gained by the object
-  double slip_m = 0;             // drift of the object in the hand frame during lift and hold
+  double object_lift_m = 0;  // height gained by the object
+  double slip_m = 0;         // drift of the object in the hand frame during lift and hold
   std::vector<PickPhase> phases;
 };
 
 // Runs the pick of `object` in `world` (whose pre-step hook must servo `backend`).
-PickReport RunPick(world::World* world, robots::RobotBackend* backend, int object,
-                   const PickOptions& options = {});
+PickReport RunPick(world::World* world, robots::RobotBackend* backend, int object, const PickOptions& options = {});
 
 }  // namespace tts::demo

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <cmath>
+#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -51,8 +51,13 @@ class Episode {
  public:
   Episode(const scenarios::ScenarioSpec& spec, uint64_t seed, controllers::Controller* controller,
           const RunOptions& options)
-      : spec_(spec), seed_(seed), controller_(controller), options_(options), specs_(controller->specs()),
-        task_(spec, seed), trace_(options.trace_path) {}
+      : spec_(spec),
+        seed_(seed),
+        controller_(controller),
+        options_(options),
+        specs_(controller->specs()),
+        task_(spec, seed),
+        trace_(options.trace_path) {}
 
   metrics::ResultRecord Run();
 
@@ -149,7 +154,8 @@ void Episode::ControlStep() {
   pending_action_ = controller_->Step(obs, &report);
   if (report.subgoal && report.subgoal->ToString() != current_subgoal_) {
     current_subgoal_ = report.subgoal->ToString();
-    trace_.Write(t(), "subgoal", {{"triplet", {report.subgoal->subject, report.subgoal->relation, report.subgoal->object}}});
+    trace_.Write(t(), "subgoal",
+                 {{"triplet", {report.subgoal->subject, report.subgoal->relation, report.subgoal->object}}});
   }
   for (const std::string& e : report.events) trace_.Write(t(), "controller_event", {{"event", e}});
   if (options_.on_step)
@@ -180,9 +186,14 @@ void Episode::ApplyPending() {
 
 void Episode::PerturbationStep() {
   for (const scenarios::PerturbationEvent& e : task_.Perturb(&rig_->world(), t())) {
-    trace_.Write(t(), "perturbation", {{"name", e.name}, {"trigger", e.trigger}, {"effect", e.effect},
-                                       {"what", e.description}, {"added", e.added}, {"removed", e.removed},
-                                       {"moved", e.moved}});
+    trace_.Write(t(), "perturbation",
+                 {{"name", e.name},
+                  {"trigger", e.trigger},
+                  {"effect", e.effect},
+                  {"what", e.description},
+                  {"added", e.added},
+                  {"removed", e.removed},
+                  {"moved", e.moved}});
     step_perturbations_.push_back(e.description);
   }
   queue_.Schedule(step_ + control_period_, EventKind::kPerturbation);
@@ -217,7 +228,8 @@ void Episode::ProgressCheck() {
     const std::vector<Triplet> goal = task_.goal();
     for (const Triplet& g : goal)
       if (!scenarios::Holds(world, task_.relation_scene(), g)) missing += (missing.empty() ? "" : ", ") + g.ToString();
-    Finish(metrics::kOutcomeTimeLimit, "time limit: not holding " + (missing.empty() ? std::string("for 1 s") : missing));
+    Finish(metrics::kOutcomeTimeLimit,
+           "time limit: not holding " + (missing.empty() ? std::string("for 1 s") : missing));
     return;
   }
   queue_.Schedule(step_ + control_period_, EventKind::kProgressCheck);
@@ -244,7 +256,8 @@ metrics::ResultRecord Episode::Run() {
   ordered_json config;
   config["scenario"] = {{"name", spec_.name}, {"file", spec_.source}, {"yaml", FileText(spec_.source)}};
   config["embodiment"] = rig::ToString(options_.embodiment);
-  config["controller"] = {{"name", specs_.name}, {"config_file", options_.controller_config_path},
+  config["controller"] = {{"name", specs_.name},
+                          {"config_file", options_.controller_config_path},
                           {"camera", {CameraWidth(), CameraHeight()}},
                           {"control_rate_hz", specs_.control_rate_hz}};
   record_.resolved_config = config;
@@ -254,10 +267,18 @@ metrics::ResultRecord Episode::Run() {
     while (!done_) {
       while (!done_ && !queue_.empty() && queue_.next().step <= step_) {
         switch (queue_.Pop().kind) {
-          case EventKind::kControlStep: ControlStep(); break;
-          case EventKind::kApplyAction: ApplyPending(); break;
-          case EventKind::kPerturbation: PerturbationStep(); break;
-          case EventKind::kProgressCheck: ProgressCheck(); break;
+          case EventKind::kControlStep:
+            ControlStep();
+            break;
+          case EventKind::kApplyAction:
+            ApplyPending();
+            break;
+          case EventKind::kPerturbation:
+            PerturbationStep();
+            break;
+          case EventKind::kProgressCheck:
+            ProgressCheck();
+            break;
         }
       }
       if (done_) break;
@@ -270,13 +291,17 @@ metrics::ResultRecord Episode::Run() {
   const std::vector<Triplet> goal = task_.goal();
   record_.subgoals_total = static_cast<int>(goal.size());
   if (rig_) {
-    for (const Triplet& g : goal) record_.subgoals_reached += scenarios::Holds(rig_->world(), task_.relation_scene(), g);
+    for (const Triplet& g : goal)
+      record_.subgoals_reached += scenarios::Holds(rig_->world(), task_.relation_scene(), g);
     record_.sim_time_s = t();
   }
   record_.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   trace_.Write(record_.sim_time_s, "outcome",
-               {{"outcome", record_.outcome}, {"success", record_.success}, {"reason", record_.failure_reason},
-                {"subgoals_reached", record_.subgoals_reached}, {"subgoals_total", record_.subgoals_total}});
+               {{"outcome", record_.outcome},
+                {"success", record_.success},
+                {"reason", record_.failure_reason},
+                {"subgoals_reached", record_.subgoals_reached},
+                {"subgoals_total", record_.subgoals_total}});
   return record_;
 }
 

@@ -24,7 +24,7 @@ namespace tts::episode {
 
 struct FrameOverlay {
   double t_s = 0.0;
-  std::string subgoal;  // the controller's current subgoal, as reported
+  std::string subgoal;                     // the controller's current subgoal, as reported
   std::vector<std::string> perturbations;  // those of this control step
 };
 

@@ -11,10 +11,10 @@
 namespace tts::episode {
 
 enum class EventKind {
-  kControlStep,     // capture the cameras, run the controller, apply its action
-  kPerturbation,    // let the scenario check its perturbation triggers
-  kApplyAction,     // apply an action whose modelled compute time has passed
-  kProgressCheck,   // true relations, success, health, time limit
+  kControlStep,    // capture the cameras, run the controller, apply its action
+  kPerturbation,   // let the scenario check its perturbation triggers
+  kApplyAction,    // apply an action whose modelled compute time has passed
+  kProgressCheck,  // true relations, success, health, time limit
 };
 
 struct Event {

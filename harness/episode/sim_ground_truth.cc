@@ -55,11 +55,21 @@ void ExtendAabb(const robots::Geometry& g, const Eigen::Isometry3d& frame_T_shap
                 Eigen::Vector3d* hi) {
   Eigen::Vector3d half;
   switch (g.type) {
-    case robots::Geometry::Type::kBox: half = g.box_size_m / 2; break;
-    case robots::Geometry::Type::kSphere: half.setConstant(g.radius_m); break;
-    case robots::Geometry::Type::kCylinder: half << g.radius_m, g.radius_m, g.length_m / 2; break;
-    case robots::Geometry::Type::kCapsule: half << g.radius_m, g.radius_m, g.length_m / 2 + g.radius_m; break;
-    default: half.setZero(); break;
+    case robots::Geometry::Type::kBox:
+      half = g.box_size_m / 2;
+      break;
+    case robots::Geometry::Type::kSphere:
+      half.setConstant(g.radius_m);
+      break;
+    case robots::Geometry::Type::kCylinder:
+      half << g.radius_m, g.radius_m, g.length_m / 2;
+      break;
+    case robots::Geometry::Type::kCapsule:
+      half << g.radius_m, g.radius_m, g.length_m / 2 + g.radius_m;
+      break;
+    default:
+      half.setZero();
+      break;
   }
   const Eigen::Vector3d extent = frame_T_shape.linear().cwiseAbs() * half;
   *lo = lo->cwiseMin(frame_T_shape.translation() - extent);
@@ -136,11 +146,11 @@ struct SimGroundTruth::Impl {
   robots::RobotDescription ghost_arm;
   const robots::RobotDescription* robot = nullptr;
   std::vector<std::unique_ptr<btCollisionObject>> links;  // per link, may be null
-  std::vector<int> arm_joint;   // description joint index of arm joint i
+  std::vector<int> arm_joint;                             // description joint index of arm joint i
   std::vector<int> world_joint;  // per joint of *robot: the world robot's joint it reads now, or -1
   int hand_link = -1;
-  std::vector<int> hand_side;   // hand + finger links
-  std::vector<int> base_side;   // links 0..2
+  std::vector<int> hand_side;  // hand + finger links
+  std::vector<int> base_side;  // links 0..2
   // The world robot's hand, TCP and finger joints; for the ghost, its tcp_T_hand.
   int world_hand_link = -1, world_tcp_link = -1;
   int world_left_joint = -1, world_right_joint = -1;
@@ -203,8 +213,7 @@ struct SimGroundTruth::Impl {
     for (int i = 0; i < w.num_objects(); ++i) {
       if (w.ObjectRemoved(i) || w.object_spec(i).mass_kg <= 0) continue;
       const Eigen::Vector3d p = tcp_T_world * (w.ObjectPose(i) * object_box_centre[i]);
-      if (std::abs(p.x()) < 0.03 && std::abs(p.y()) < width / 2 + 0.01 && std::abs(p.z()) < 0.05)
-        held.push_back(i);
+      if (std::abs(p.x()) < 0.03 && std::abs(p.y()) < width / 2 + 0.01 && std::abs(p.z()) < 0.05) held.push_back(i);
     }
     return held;
   }
@@ -251,8 +260,7 @@ SimGroundTruth::SimGroundTruth(const world::World* world, const scenarios::Task*
   }
   for (const std::string* name : {&arm_links.hand, &arm_links.left_finger, &arm_links.right_finger})
     m.hand_side.push_back(d.LinkIndex(*name));
-  for (const char* name : {"panda_link0", "panda_link1", "panda_link2"})
-    m.base_side.push_back(d.LinkIndex(name));
+  for (const char* name : {"panda_link0", "panda_link1", "panda_link2"}) m.base_side.push_back(d.LinkIndex(name));
   if (m.ghost) {
     const std::vector<Eigen::Isometry3d> pose = m.LinkPoses(*world_, Eigen::Matrix<double, 7, 1>::Zero());
     m.tcp_T_hand = pose[d.LinkIndex(arm_links.tcp)].inverse() * pose[m.hand_link];

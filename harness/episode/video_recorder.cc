@@ -45,8 +45,8 @@ void VideoRecorder::Add(const std::vector<robots::CameraFrame>& views, const Fra
               cv::FONT_HERSHEY_SIMPLEX, 0.6, white, 1, cv::LINE_AA);
   if (overlay.t_s <= perturbation_shown_until_s_)
     for (size_t i = 0; i < recent_perturbations_.size() && i < 1; ++i)
-      cv::putText(frame, "PERTURBATION: " + recent_perturbations_[i], {10, 46}, cv::FONT_HERSHEY_SIMPLEX, 0.55,
-                  orange, 1, cv::LINE_AA);
+      cv::putText(frame, "PERTURBATION: " + recent_perturbations_[i], {10, 46}, cv::FONT_HERSHEY_SIMPLEX, 0.55, orange,
+                  1, cv::LINE_AA);
 
   if (!impl_->writer.isOpened()) {
     impl_->writer.open(path_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps_, frame.size());

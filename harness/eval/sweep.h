@@ -24,8 +24,8 @@ struct SweepSummary {
   int total = 0;
   int already_done = 0;  // skipped because their result existed
   int ran = 0;
-  int succeeded = 0;     // of those run now
-  int crashed = 0;       // workers that died without a result (recorded as errors)
+  int succeeded = 0;  // of those run now
+  int crashed = 0;    // workers that died without a result (recorded as errors)
 };
 
 // A setting name (scenarios/settings/<name>.yaml under the data root) or a path, as a path.

@@ -141,9 +141,10 @@ void WriteInfoText(const DatasetInfo& info, std::ostream& out, int top_transitio
   row("format version", std::to_string(info.format_version));
   row("demos", std::to_string(info.demos) + " (robot " + std::to_string(info.robot_demos) + ", human " +
                    std::to_string(info.human_demos) + "; annotated " + std::to_string(info.annotated_demos) + ")");
-  row("frames", std::to_string(info.frames) + (info.demos ? ", " + Length(static_cast<double>(info.frames) / info.demos,
-                                                                          info.frame_period_s) + " per demo"
-                                                          : std::string()));
+  row("frames",
+      std::to_string(info.frames) +
+          (info.demos ? ", " + Length(static_cast<double>(info.frames) / info.demos, info.frame_period_s) + " per demo"
+                      : std::string()));
   row("image size", info.image_sizes.empty() ? "-" : Join(info.image_sizes, ", ") + " (each view)");
   row("frame period", info.record_every ? Format("%.4f s", info.frame_period_s) + " (record_every " +
                                               std::to_string(*info.record_every) + " at 15 Hz)"
@@ -168,8 +169,9 @@ void WriteInfoText(const DatasetInfo& info, std::ostream& out, int top_transitio
   row("transitions", std::to_string(info.transitions) + " (" + Format("%.2f", info.mean_transitions) + " per demo; " +
                          std::to_string(info.transition_types.size()) + " types; " +
                          std::to_string(info.demos_without_transitions) + " demos without)");
-  const size_t shown = top_transitions < 0 ? info.transition_types.size()
-                                           : std::min(info.transition_types.size(), static_cast<size_t>(top_transitions));
+  const size_t shown = top_transitions < 0
+                           ? info.transition_types.size()
+                           : std::min(info.transition_types.size(), static_cast<size_t>(top_transitions));
   for (size_t i = 0; i < shown; ++i) {
     std::snprintf(line, sizeof line, "  %6d  %s\n", info.transition_types[i].count,
                   info.transition_types[i].Label().c_str());

@@ -18,8 +18,8 @@ struct ScenarioSummary {
   int demos = 0;
   long frames = 0;
   double mean_frames = 0;
-  double mean_length_s = 0;       // mean_frames * frame period; 0 when the period is unknown
-  double mean_transitions = 0;    // per demo
+  double mean_length_s = 0;     // mean_frames * frame period; 0 when the period is unknown
+  double mean_transitions = 0;  // per demo
 };
 
 // A distinct transition type (x, r -> r', y) and how often it occurs in the file.
@@ -42,18 +42,18 @@ struct DatasetInfo {
   int format_version = 0;
   int demos = 0, robot_demos = 0, human_demos = 0, annotated_demos = 0;
   long frames = 0;
-  std::vector<std::string> image_sizes;  // distinct "WxH" over the demos (one in a normal file)
-  std::optional<int> record_every;       // from /data@env_args "collection"
-  double frame_period_s = 0;             // record_every / 15 Hz; 0 when unknown
+  std::vector<std::string> image_sizes;              // distinct "WxH" over the demos (one in a normal file)
+  std::optional<int> record_every;                   // from /data@env_args "collection"
+  double frame_period_s = 0;                         // record_every / 15 Hz; 0 when unknown
   std::optional<int64_t> attempts, failed_attempts;  // /data@attempts, @failed_attempts
   std::vector<ScenarioSummary> scenarios;            // in order of first appearance
   long transitions = 0;
-  double mean_transitions = 0;                       // per demo
+  double mean_transitions = 0;  // per demo
   int demos_without_transitions = 0;
   std::vector<TransitionTypeCount> transition_types;  // most frequent first, then by label
   int segments_with_tracks = 0;
-  std::vector<ViewTrackSummary> tracks;               // third_person, eye_in_hand
-  long frames_verified = 0;                           // frames read back whole (verify)
+  std::vector<ViewTrackSummary> tracks;  // third_person, eye_in_hand
+  long frames_verified = 0;              // frames read back whole (verify)
 };
 
 // Reads the file's metadata and every stored track; with `verify`, also every frame of every

@@ -8,8 +8,8 @@ namespace {
 
 void CheckShape(const dataset::ViewTracks& v) {
   const size_t n = static_cast<size_t>(v.frames) * static_cast<size_t>(v.points);
-  if (v.frames < 0 || v.points < 0 || v.instance.size() != static_cast<size_t>(v.points) ||
-      v.gt_uv.size() != 2 * n || v.lk_uv.size() != 2 * n || v.gt_visible.size() != n || v.lk_tracked.size() != n)
+  if (v.frames < 0 || v.points < 0 || v.instance.size() != static_cast<size_t>(v.points) || v.gt_uv.size() != 2 * n ||
+      v.lk_uv.size() != 2 * n || v.gt_visible.size() != n || v.lk_tracked.size() != n)
     throw std::invalid_argument("tracks: arrays do not match " + std::to_string(v.frames) + " frames x " +
                                 std::to_string(v.points) + " points");
 }

@@ -75,7 +75,8 @@ void DrawTracks(cv::Mat& frame, const dataset::ViewTracks& vt, int f, int x0, in
         trail.push_back(q);
       }
       if (trail.size() > 1) cv::polylines(frame, trail, false, colour, 1, cv::LINE_AA, kShift);
-      if (!trail.empty()) cv::circle(frame, trail.front(), static_cast<int>(1.0 * kOne), colour, cv::FILLED, cv::LINE_AA, kShift);
+      if (!trail.empty())
+        cv::circle(frame, trail.front(), static_cast<int>(1.0 * kOne), colour, cv::FILLED, cv::LINE_AA, kShift);
     }
     // Ground truth: a hollow circle where the point really is, if visible.
     cv::Point g;
@@ -122,8 +123,9 @@ cv::Mat ComposeBgr(const dataset::DemoInfo& demo, const std::vector<dataset::Seg
     Text(frame, "tracks: -", 10, 2, kGrey);
   } else {
     const dataset::Transition& tr = demo.transitions[m];
-    Text(frame, "transition " + std::to_string(m + 1) + "/" + std::to_string(demo.transitions.size()) + ": " +
-                    TransitionText(tr),
+    Text(frame,
+         "transition " + std::to_string(m + 1) + "/" + std::to_string(demo.transitions.size()) + ": " +
+             TransitionText(tr),
          10, 1, kWhite);
     if (st == nullptr) {
       Text(frame, "tracks: none stored for this segment", 10, 2, kGrey);
@@ -131,7 +133,8 @@ cv::Mat ComposeBgr(const dataset::DemoInfo& demo, const std::vector<dataset::Seg
       int x = Text(frame, "tracks:", 10, 2, kWhite) + 8;
       x = Text(frame, "x = " + tr.subject, x, 2, kSubjectColour) + 12;
       x = Text(frame, "y = " + tr.object, x, 2, kObjectColour) + 12;
-      Text(frame, "(trails: LK, last " + std::to_string(o.trail_frames) + " frames; circles: ground truth)", x, 2, kGrey);
+      Text(frame, "(trails: LK, last " + std::to_string(o.trail_frames) + " frames; circles: ground truth)", x, 2,
+           kGrey);
     }
   }
 
@@ -164,7 +167,8 @@ cv::Mat ComposeBgr(const dataset::DemoInfo& demo, const std::vector<dataset::Seg
 
 void CheckOptions(const VideoOptions& o) {
   if (o.scale < 1 || o.scale > 16) throw std::invalid_argument("scale: expected 1..16, got " + std::to_string(o.scale));
-  if (o.trail_frames < 1) throw std::invalid_argument("trail: expected >= 1 frames, got " + std::to_string(o.trail_frames));
+  if (o.trail_frames < 1)
+    throw std::invalid_argument("trail: expected >= 1 frames, got " + std::to_string(o.trail_frames));
   if (o.frames_every < 1)
     throw std::invalid_argument("frames every: expected >= 1, got " + std::to_string(o.frames_every));
 }

@@ -17,9 +17,9 @@
 namespace tts::inspect {
 
 struct VideoOptions {
-  int scale = 3;               // each view pixel becomes scale x scale (128 -> 384), nearest
-  int trail_frames = 10;       // length of the tracker trails, frames
-  std::string frames_dir;      // also write every frames_every-th frame here as PNG, if set
+  int scale = 3;           // each view pixel becomes scale x scale (128 -> 384), nearest
+  int trail_frames = 10;   // length of the tracker trails, frames
+  std::string frames_dir;  // also write every frames_every-th frame here as PNG, if set
   int frames_every = 10;
 };
 

@@ -29,8 +29,9 @@ void WriteDot(const TransitionGraph& graph, std::ostream& out, const DotOptions&
   for (size_t i = 0; i < graph.nodes().size(); ++i) {
     const TransitionGraph::Node& n = graph.nodes()[i];
     const Triplet& t = n.triplet;
-    out << "  n" << i << " [label=" << Quoted(t.subject + " " + t.relation + " " + t.object) << ", shape="
-        << (n.starts > 0 ? "box, style=bold" : "ellipse") << (n.ends > 0 ? ", peripheries=2" : "") << "];\n";
+    out << "  n" << i << " [label=" << Quoted(t.subject + " " + t.relation + " " + t.object)
+        << ", shape=" << (n.starts > 0 ? "box, style=bold" : "ellipse") << (n.ends > 0 ? ", peripheries=2" : "")
+        << "];\n";
   }
   const double max_count = graph.max_edge_count() > 0 ? graph.max_edge_count() : 1;
   char width[32];

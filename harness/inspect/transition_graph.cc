@@ -92,7 +92,8 @@ int TransitionGraph::max_edge_count() const {
   return m;
 }
 
-std::vector<dataset::Transition> Filtered(const std::vector<dataset::Transition>& transitions, const GraphFilter& filter) {
+std::vector<dataset::Transition> Filtered(const std::vector<dataset::Transition>& transitions,
+                                          const GraphFilter& filter) {
   std::vector<dataset::Transition> out;
   for (const dataset::Transition& t : transitions)
     if (!filter.drop_gripper || (t.subject != scenarios::kGripper && t.object != scenarios::kGripper)) out.push_back(t);

@@ -53,10 +53,10 @@ class TransitionGraph {
   int paths() const { return paths_; }              // non-empty paths added
   int empty_paths() const { return empty_paths_; }  // empty paths added (demos without transitions)
 
-  int FindNode(const Triplet& t) const;    // -1 if absent
-  int FindEdge(int from, int to) const;    // -1 if absent
-  std::vector<int> StartNodes() const;     // nodes with starts > 0
-  std::vector<int> BranchNodes() const;    // nodes with more than one successor
+  int FindNode(const Triplet& t) const;  // -1 if absent
+  int FindEdge(int from, int to) const;  // -1 if absent
+  std::vector<int> StartNodes() const;   // nodes with starts > 0
+  std::vector<int> BranchNodes() const;  // nodes with more than one successor
   int max_edge_count() const;
 
  private:
@@ -81,7 +81,8 @@ struct GraphFilter {
 };
 
 // The transitions the filter keeps, in their order.
-std::vector<dataset::Transition> Filtered(const std::vector<dataset::Transition>& transitions, const GraphFilter& filter);
+std::vector<dataset::Transition> Filtered(const std::vector<dataset::Transition>& transitions,
+                                          const GraphFilter& filter);
 
 // One path per demo, in the order given; demo ids are DemoInfo::index.
 TransitionGraph BuildTransitionGraph(const std::vector<dataset::DemoInfo>& demos, const GraphFilter& filter = {});

@@ -7,8 +7,7 @@
 
 namespace tts::process {
 
-Progress::Progress(int total)
-    : total_(total), tty_(isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now()) {}
+Progress::Progress(int total) : total_(total), tty_(isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now()) {}
 
 void Progress::Done(const std::string& label, const std::string& what) {
   ++done_;

@@ -9,13 +9,12 @@ namespace tts::render {
 Eigen::Matrix4d ClipFromCamera(const robots::Intrinsics& K, double near_m, double far_m) {
   if (!(K.fx > 0 && K.fy > 0) || K.width <= 0 || K.height <= 0) {
     throw std::invalid_argument(
-        "ClipFromCamera: expected fx, fy > 0 and a positive image size, got fx=" +
-        std::to_string(K.fx) + " fy=" + std::to_string(K.fy) + " size " + std::to_string(K.width) +
-        "x" + std::to_string(K.height));
+        "ClipFromCamera: expected fx, fy > 0 and a positive image size, got fx=" + std::to_string(K.fx) +
+        " fy=" + std::to_string(K.fy) + " size " + std::to_string(K.width) + "x" + std::to_string(K.height));
   }
   if (!(near_m > 0 && far_m > near_m)) {
-    throw std::invalid_argument("ClipFromCamera: expected 0 < near < far, got near=" +
-                                std::to_string(near_m) + " far=" + std::to_string(far_m));
+    throw std::invalid_argument("ClipFromCamera: expected 0 < near < far, got near=" + std::to_string(near_m) +
+                                " far=" + std::to_string(far_m));
   }
   const double w = K.width, h = K.height;
   // x_ndc = 2u/w - 1 with u = fx x/z + cx, and clip w = z; likewise for y with v.
@@ -43,10 +42,9 @@ double Depth(const Eigen::Isometry3d& world_T_cam, const Eigen::Vector3d& p_worl
   return (world_T_cam.inverse() * p_world).z();
 }
 
-Eigen::Vector3d Unproject(const robots::Intrinsics& K, const Eigen::Isometry3d& world_T_cam,
-                          const Eigen::Vector2d& uv, double depth_m) {
-  const Eigen::Vector3d p_cam((uv.x() - K.cx) / K.fx * depth_m, (uv.y() - K.cy) / K.fy * depth_m,
-                              depth_m);
+Eigen::Vector3d Unproject(const robots::Intrinsics& K, const Eigen::Isometry3d& world_T_cam, const Eigen::Vector2d& uv,
+                          double depth_m) {
+  const Eigen::Vector3d p_cam((uv.x() - K.cx) / K.fx * depth_m, (uv.y() - K.cy) / K.fy * depth_m, depth_m);
   return world_T_cam * p_cam;
 }
 

@@ -30,8 +30,8 @@ Eigen::Vector2d Project(const robots::Intrinsics& K, const Eigen::Isometry3d& wo
 double Depth(const Eigen::Isometry3d& world_T_cam, const Eigen::Vector3d& p_world);
 
 // The world point at pixel coordinates (u, v) with camera-frame depth z = depth_m.
-Eigen::Vector3d Unproject(const robots::Intrinsics& K, const Eigen::Isometry3d& world_T_cam,
-                          const Eigen::Vector2d& uv, double depth_m);
+Eigen::Vector3d Unproject(const robots::Intrinsics& K, const Eigen::Isometry3d& world_T_cam, const Eigen::Vector2d& uv,
+                          double depth_m);
 
 // The pixel (column, row) that contains (u, v), or nullopt if it lies outside the image.
 std::optional<Eigen::Vector2i> PixelOf(const robots::Intrinsics& K, const Eigen::Vector2d& uv);

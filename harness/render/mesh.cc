@@ -32,8 +32,8 @@ void Lathe(const std::vector<Ring>& rings, int slices, TriangleMesh& mesh) {
     for (int s = 0; s <= slices; ++s) {  // the seam vertex is repeated so every slice is alike
       const double phi = 2.0 * M_PI * s / slices;
       const double c = std::cos(phi), sn = std::sin(phi);
-      AddVertex(mesh, rings[r].radius * c, rings[r].radius * sn, rings[r].z,
-                rings[r].normal_radial * c, rings[r].normal_radial * sn, rings[r].normal_z);
+      AddVertex(mesh, rings[r].radius * c, rings[r].radius * sn, rings[r].z, rings[r].normal_radial * c,
+                rings[r].normal_radial * sn, rings[r].normal_z);
     }
   }
   for (size_t r = 1; r < rings.size(); ++r) {
@@ -94,8 +94,8 @@ void AddBox(const Eigen::Vector3d& size, TriangleMesh& mesh) {
 
 void RequirePositive(double value, const char* what, const char* shape) {
   if (!(value > 0) || !std::isfinite(value)) {
-    throw std::invalid_argument(std::string("MakeMesh: expected a positive ") + what + " for a " +
-                                shape + ", got " + std::to_string(value));
+    throw std::invalid_argument(std::string("MakeMesh: expected a positive ") + what + " for a " + shape + ", got " +
+                                std::to_string(value));
   }
 }
 
@@ -104,8 +104,7 @@ void RequirePositive(double value, const char* what, const char* shape) {
 TriangleMesh MakeMesh(const Geometry& geometry, const MeshResolution& resolution) {
   if (resolution.slices < 3 || resolution.stacks < 2 || resolution.stacks % 2 != 0) {
     throw std::invalid_argument("MakeMesh: expected slices >= 3 and an even stacks >= 2, got " +
-                                std::to_string(resolution.slices) + " and " +
-                                std::to_string(resolution.stacks));
+                                std::to_string(resolution.slices) + " and " + std::to_string(resolution.stacks));
   }
   TriangleMesh mesh;
   switch (geometry.type) {
@@ -136,8 +135,7 @@ TriangleMesh MakeMesh(const Geometry& geometry, const MeshResolution& resolution
         throw std::invalid_argument("MakeMesh: expected a capsule length >= 0, got " +
                                     std::to_string(geometry.length_m));
       }
-      Lathe(RoundedRings(geometry.radius_m, geometry.length_m, resolution.stacks),
-            resolution.slices, mesh);
+      Lathe(RoundedRings(geometry.radius_m, geometry.length_m, resolution.stacks), resolution.slices, mesh);
       break;
     case Geometry::Type::kMesh:
       throw std::invalid_argument("MakeMesh: mesh geometry ('" + geometry.mesh_file +
@@ -197,16 +195,14 @@ GpuMeshCache::Handle GpuMeshCache::Get(const Geometry& geometry, const MeshResol
   gl.glGenBuffers(1, &entry.index_buffer);
   gl.glBindVertexArray(entry.handle.vertex_array);
   gl.glBindBuffer(GL_ARRAY_BUFFER, entry.vertex_buffer);
-  gl.glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)),
-                  mesh.vertices.data(), GL_STATIC_DRAW);
+  gl.glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)), mesh.vertices.data(),
+                  GL_STATIC_DRAW);
   gl.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, entry.index_buffer);  // recorded in the VAO
-  gl.glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                  static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(uint32_t)),
+  gl.glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(uint32_t)),
                   mesh.indices.data(), GL_STATIC_DRAW);
   constexpr GLsizei kStride = TriangleMesh::kFloatsPerVertex * sizeof(float);
   gl.glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride, nullptr);
-  gl.glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride,
-                           reinterpret_cast<const void*>(3 * sizeof(float)));
+  gl.glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride, reinterpret_cast<const void*>(3 * sizeof(float)));
   gl.glEnableVertexAttribArray(0);
   gl.glEnableVertexAttribArray(1);
   gl.glBindVertexArray(0);

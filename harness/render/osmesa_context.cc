@@ -19,8 +19,8 @@ struct OsmesaContext::Impl {
 
 OsmesaContext::OsmesaContext(int width, int height) : impl_(std::make_unique<Impl>()) {
   if (width <= 0 || height <= 0) {
-    throw std::runtime_error("OsmesaContext: expected a positive buffer size, got " +
-                             std::to_string(width) + "x" + std::to_string(height));
+    throw std::runtime_error("OsmesaContext: expected a positive buffer size, got " + std::to_string(width) + "x" +
+                             std::to_string(height));
   }
   impl_->width = width;
   impl_->height = height;
@@ -42,8 +42,8 @@ OsmesaContext::OsmesaContext(int width, int height) : impl_(std::make_unique<Imp
     impl_->gl_version = version ? version : "?";
     impl_->gl_renderer = renderer ? renderer : "?";
     if (major * 10 + minor < 42) {
-      throw std::runtime_error("OSMesa context offers OpenGL " + impl_->gl_version + " (" +
-                               impl_->gl_renderer + "); the renderer needs OpenGL 4.2 or newer");
+      throw std::runtime_error("OSMesa context offers OpenGL " + impl_->gl_version + " (" + impl_->gl_renderer +
+                               "); the renderer needs OpenGL 4.2 or newer");
     }
   } catch (...) {
     OSMesaDestroyContext(impl_->context);
@@ -60,10 +60,9 @@ OsmesaContext::~OsmesaContext() {
 
 void OsmesaContext::MakeCurrent() {
   if (IsCurrent()) return;
-  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, impl_->width,
-                         impl_->height)) {
-    throw std::runtime_error("OSMesaMakeCurrent failed for a " + std::to_string(impl_->width) +
-                             "x" + std::to_string(impl_->height) + " RGBA buffer");
+  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, impl_->width, impl_->height)) {
+    throw std::runtime_error("OSMesaMakeCurrent failed for a " + std::to_string(impl_->width) + "x" +
+                             std::to_string(impl_->height) + " RGBA buffer");
   }
 }
 

@@ -123,8 +123,7 @@ GLuint CompileShader(const GlApi& gl, GLenum type, const char* source) {
     char log[2048] = {};
     gl.glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
     gl.glDeleteShader(shader);
-    throw std::runtime_error(std::string("Renderer: ") +
-                             (type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+    throw std::runtime_error(std::string("Renderer: ") + (type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
                              " shader failed to compile: " + log);
   }
   return shader;
@@ -177,8 +176,8 @@ struct Renderer::Impl {
   GLuint color_rb = 0, depth_m_rb = 0, id_rb = 0, zbuffer_rb = 0;
   GLuint program = 0;
   GLuint instance_buffer = 0;
-  GLint u_clip_T_cam = -1, u_to_light_cam = -1, u_half_cam = -1, u_light_intensity = -1,
-        u_ambient = -1, u_specular = -1, u_texture_amplitude = -1, u_texture_inv_cell = -1;
+  GLint u_clip_T_cam = -1, u_to_light_cam = -1, u_half_cam = -1, u_light_intensity = -1, u_ambient = -1,
+        u_specular = -1, u_texture_amplitude = -1, u_texture_inv_cell = -1;
   std::set<GLuint> vertex_arrays_with_instances;  // mesh VAOs already wired to instance_buffer
   // Per-frame scratch, kept to avoid allocations.
   std::vector<std::pair<GpuMeshCache::Handle, size_t>> draws;  // mesh, index into shapes
@@ -227,8 +226,7 @@ struct Renderer::Impl {
     gl.glUniform1fv(u_light_intensity, 2, intensity);
     if (const GLenum error = gl.glGetError(); error != GL_NO_ERROR) {
       DeleteGlObjects(gl);
-      throw std::runtime_error("Renderer: OpenGL error " + Hex(error) +
-                               " while setting up the context");
+      throw std::runtime_error("Renderer: OpenGL error " + Hex(error) + " while setting up the context");
     }
   }
 
@@ -252,9 +250,8 @@ struct Renderer::Impl {
     attach(zbuffer_rb, GL_DEPTH_COMPONENT24, GL_DEPTH_ATTACHMENT);
     const GLenum status = gl.glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
-      throw std::runtime_error(
-          "Renderer: framebuffer of " + std::to_string(width) + "x" + std::to_string(height) +
-          " (RGBA8, R32F, R16UI, DEPTH24) is incomplete, status " + Hex(status));
+      throw std::runtime_error("Renderer: framebuffer of " + std::to_string(width) + "x" + std::to_string(height) +
+                               " (RGBA8, R32F, R16UI, DEPTH24) is incomplete, status " + Hex(status));
     }
   }
 
@@ -293,8 +290,7 @@ struct Renderer::Impl {
     }
     gl.glVertexAttribPointer(5, 3, GL_FLOAT, GL_FALSE, kStride,
                              reinterpret_cast<const void*>(offsetof(Instance, albedo)));
-    gl.glVertexAttribIPointer(6, 1, GL_UNSIGNED_INT, kStride,
-                              reinterpret_cast<const void*>(offsetof(Instance, id)));
+    gl.glVertexAttribIPointer(6, 1, GL_UNSIGNED_INT, kStride, reinterpret_cast<const void*>(offsetof(Instance, id)));
     for (GLuint location = 2; location <= 6; ++location) {
       gl.glEnableVertexAttribArray(location);
       gl.glVertexAttribDivisor(location, 1);
@@ -314,9 +310,8 @@ struct Renderer::Impl {
       const Geometry& g = shapes[i].geometry;
       draws.emplace_back(meshes.Get(g, Resolution(camera, cam_T_world, shapes[i])), i);
     }
-    std::stable_sort(draws.begin(), draws.end(), [](const auto& a, const auto& b) {
-      return a.first.vertex_array < b.first.vertex_array;
-    });
+    std::stable_sort(draws.begin(), draws.end(),
+                     [](const auto& a, const auto& b) { return a.first.vertex_array < b.first.vertex_array; });
     instances.resize(draws.size());
     for (size_t k = 0; k < draws.size(); ++k) {
       const RenderShape& shape = shapes[draws[k].second];
@@ -324,26 +319,23 @@ struct Renderer::Impl {
       const Eigen::Matrix4d cam_T_shape = (cam_T_world * shape.world_T_shape).matrix();
       Instance& instance = instances[k];
       for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 4; ++c)
-          instance.cam_T_shape_rows[r][c] = static_cast<float>(cam_T_shape(r, c));
+        for (int c = 0; c < 4; ++c) instance.cam_T_shape_rows[r][c] = static_cast<float>(cam_T_shape(r, c));
       }
       for (int c = 0; c < 3; ++c) instance.albedo[c] = static_cast<float>(shape.rgba[c]);
       instance.id = shape.id;
     }
     if (instances.empty()) return;
     gl.glBindBuffer(GL_ARRAY_BUFFER, instance_buffer);
-    gl.glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(Instance)),
-                    instances.data(), GL_STREAM_DRAW);
+    gl.glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(Instance)), instances.data(),
+                    GL_STREAM_DRAW);
     for (size_t first = 0; first < draws.size();) {
       size_t end = first + 1;
-      while (end < draws.size() && draws[end].first.vertex_array == draws[first].first.vertex_array)
-        ++end;
+      while (end < draws.size() && draws[end].first.vertex_array == draws[first].first.vertex_array) ++end;
       const GpuMeshCache::Handle mesh = draws[first].first;
       WireInstances(gl, mesh.vertex_array);
       gl.glBindVertexArray(mesh.vertex_array);
-      gl.glDrawElementsInstancedBaseInstance(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT,
-                                             nullptr, static_cast<GLsizei>(end - first),
-                                             static_cast<GLuint>(first));
+      gl.glDrawElementsInstancedBaseInstance(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr,
+                                             static_cast<GLsizei>(end - first), static_cast<GLuint>(first));
       first = end;
     }
   }
@@ -351,21 +343,18 @@ struct Renderer::Impl {
   void Render(const Camera& camera, const std::vector<RenderShape>& shapes, bool with_segmentation,
               robots::CameraFrame& frame) {
     if (camera.K.width != width || camera.K.height != height) {
-      throw std::invalid_argument("Renderer::Render: expected intrinsics for " +
-                                  std::to_string(width) + "x" + std::to_string(height) + ", got " +
-                                  std::to_string(camera.K.width) + "x" +
+      throw std::invalid_argument("Renderer::Render: expected intrinsics for " + std::to_string(width) + "x" +
+                                  std::to_string(height) + ", got " + std::to_string(camera.K.width) + "x" +
                                   std::to_string(camera.K.height));
     }
-    const Eigen::Matrix4f clip_T_cam =
-        ToFloat(ClipFromCamera(camera.K, camera.near_m, camera.far_m));
+    const Eigen::Matrix4f clip_T_cam = ToFloat(ClipFromCamera(camera.K, camera.near_m, camera.far_m));
     const Eigen::Isometry3d cam_T_world = camera.world_T_cam.inverse();
 
     context.MakeCurrent();
     const GlApi& gl = Gl();
     gl.glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     // The id target is left out when nobody reads it, which saves its writes.
-    const GLenum all_targets[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1,
-                                   GL_COLOR_ATTACHMENT2};
+    const GLenum all_targets[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
     const GLenum no_ids[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_NONE};
     gl.glDrawBuffers(3, with_segmentation ? all_targets : no_ids);
     const float background[4] = {static_cast<float>(config.background_rgb.x()),
@@ -383,8 +372,7 @@ struct Renderer::Impl {
     float to_light[6], half[6];
     for (int i = 0; i < 2; ++i) {
       const Eigen::Vector3d& d = config.lights[i].to_light_world;
-      const Eigen::Vector3d l =
-          d.norm() > 0 ? (cam_T_world.linear() * d.normalized()).eval() : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d l = d.norm() > 0 ? (cam_T_world.linear() * d.normalized()).eval() : Eigen::Vector3d::Zero();
       const Eigen::Vector3d h = (l - Eigen::Vector3d::UnitZ()).normalized();  // eye along -z
       for (int k = 0; k < 3; ++k) {
         to_light[3 * i + k] = static_cast<float>(l[k]);
@@ -417,8 +405,7 @@ struct Renderer::Impl {
     if (with_segmentation) {
       Resize(frame.segmentation);
       gl.glReadBuffer(GL_COLOR_ATTACHMENT2);
-      gl.glReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_SHORT,
-                      frame.segmentation.data.data());
+      gl.glReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_SHORT, frame.segmentation.data.data());
     } else {
       frame.segmentation.width = frame.segmentation.height = 0;
       frame.segmentation.data.clear();
@@ -440,8 +427,8 @@ struct Renderer::Impl {
 
 Renderer::Renderer(int width, int height, RendererConfig config) {
   if (width <= 0 || height <= 0) {
-    throw std::invalid_argument("Renderer: expected a positive size, got " + std::to_string(width) +
-                                "x" + std::to_string(height));
+    throw std::invalid_argument("Renderer: expected a positive size, got " + std::to_string(width) + "x" +
+                                std::to_string(height));
   }
   if (!(config.surface_texture_cell_m > 0) || !(config.surface_texture_amplitude >= 0))
     throw std::invalid_argument("Renderer: surface_texture_cell_m must be > 0 and surface_texture_amplitude >= 0");
@@ -459,8 +446,8 @@ robots::CameraFrame Renderer::Render(const Camera& camera, const std::vector<Ren
   return frame;
 }
 
-void Renderer::RenderInto(const Camera& camera, const std::vector<RenderShape>& shapes,
-                          bool with_segmentation, robots::CameraFrame& frame) {
+void Renderer::RenderInto(const Camera& camera, const std::vector<RenderShape>& shapes, bool with_segmentation,
+                          robots::CameraFrame& frame) {
   impl_->Render(camera, shapes, with_segmentation, frame);
 }
 

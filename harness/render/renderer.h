@@ -15,9 +15,9 @@
 namespace tts::render {
 
 struct Camera {
-  robots::Intrinsics K;  // K.width x K.height must equal the renderer's size
+  robots::Intrinsics K;                                           // K.width x K.height must equal the renderer's size
   Eigen::Isometry3d world_T_cam = Eigen::Isometry3d::Identity();  // OpenCV camera frame
-  double near_m = 0.01;  // clip planes, along the optical axis
+  double near_m = 0.01;                                           // clip planes, along the optical axis
   double far_m = 10.0;
 };
 
@@ -79,8 +79,8 @@ class Renderer {
   // frame.name alone and empties frame.segmentation when it isn't asked for. Keep the frame
   // between calls at large sizes: fresh image memory costs page faults, measured here at about
   // 20 ms per 1280x720 frame, twice the rendering.
-  void RenderInto(const Camera& camera, const std::vector<RenderShape>& shapes,
-                  bool with_segmentation, robots::CameraFrame& frame);
+  void RenderInto(const Camera& camera, const std::vector<RenderShape>& shapes, bool with_segmentation,
+                  robots::CameraFrame& frame);
 
   int width() const;
   int height() const;

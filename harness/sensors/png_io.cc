@@ -37,8 +37,8 @@ void Write(const std::string& path, int width, int height, int bit_depth, int co
   }
   png_init_io(png, f.get());
   png_set_compression_level(png, 3);  // fast; the images are small or many
-  png_set_IHDR(png, info, width, height, bit_depth, color_type, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, width, height, bit_depth, color_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   if (bit_depth == 16) png_set_swap(png);  // our uint16 are little-endian, PNG is big-endian
   png_write_image(png, const_cast<png_bytepp>(rows.data()));
@@ -47,8 +47,8 @@ void Write(const std::string& path, int width, int height, int bit_depth, int co
 }
 
 // Reads a PNG into rows of `expected_bit_depth` and colour type; throws when it differs.
-std::vector<uint8_t> Read(const std::string& path, int expected_bit_depth, int expected_color,
-                          int* width, int* height) {
+std::vector<uint8_t> Read(const std::string& path, int expected_bit_depth, int expected_color, int* width,
+                          int* height) {
   File f = Open(path, "rb");
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -68,9 +68,9 @@ std::vector<uint8_t> Read(const std::string& path, int expected_bit_depth, int e
   const int color = png_get_color_type(png, info);
   if (depth != expected_bit_depth || color != expected_color) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw std::runtime_error(path + ": expected a " + std::to_string(expected_bit_depth) +
-                             "-bit " + (expected_color == PNG_COLOR_TYPE_RGB ? "RGB" : "grey") +
-                             " PNG, got bit depth " + std::to_string(depth));
+    throw std::runtime_error(path + ": expected a " + std::to_string(expected_bit_depth) + "-bit " +
+                             (expected_color == PNG_COLOR_TYPE_RGB ? "RGB" : "grey") + " PNG, got bit depth " +
+                             std::to_string(depth));
   }
   if (depth == 16) png_set_swap(png);
   const size_t row_bytes = png_get_rowbytes(png, info);

@@ -30,7 +30,7 @@ class SimCameras final : public robots::CameraSource {
  private:
   const world::World* world_;
   std::vector<CameraSpec> cameras_;
-  std::vector<int> mount_link_;  // -1 for fixed cameras
+  std::vector<int> mount_link_;                               // -1 for fixed cameras
   std::vector<std::unique_ptr<render::Renderer>> renderers_;  // one per camera
   std::vector<robots::CameraFrame> frames_;                   // reused by every Capture
 };

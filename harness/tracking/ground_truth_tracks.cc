@@ -16,10 +16,10 @@ void CheckFrame(const GtFrame& f, size_t index) {
   if (f.depth == nullptr) throw std::invalid_argument(where + ": expected a depth image, got none");
   if (f.depth->width != f.K.width || f.depth->height != f.K.height ||
       f.depth->data.size() != static_cast<size_t>(f.depth->width) * f.depth->height)
-    throw std::invalid_argument(where + ": expected a " + std::to_string(f.K.width) + "x" +
-                                std::to_string(f.K.height) + " depth image (K), got " +
-                                std::to_string(f.depth->width) + "x" + std::to_string(f.depth->height) +
-                                " with " + std::to_string(f.depth->data.size()) + " values");
+    throw std::invalid_argument(where + ": expected a " + std::to_string(f.K.width) + "x" + std::to_string(f.K.height) +
+                                " depth image (K), got " + std::to_string(f.depth->width) + "x" +
+                                std::to_string(f.depth->height) + " with " + std::to_string(f.depth->data.size()) +
+                                " values");
 }
 
 }  // namespace
@@ -32,8 +32,7 @@ Tracks GroundTruthTracks(const std::vector<SeedPoint>& seeds, const std::vector<
   for (int p = 0; p < n; ++p) {
     if (seeds[p].instance != 0 && seeds[p].instance != 1)
       throw std::invalid_argument("GroundTruthTracks: seed " + std::to_string(p) +
-                                  ": expected instance 0 (x) or 1 (y), got " +
-                                  std::to_string(seeds[p].instance));
+                                  ": expected instance 0 (x) or 1 (y), got " + std::to_string(seeds[p].instance));
     tracks.instance[p] = static_cast<int8_t>(seeds[p].instance);
   }
   if (frames.empty()) return tracks;

@@ -15,8 +15,8 @@ namespace tts::tracking {
 
 // One frame of a segment in one view. The depth image is borrowed, not owned.
 struct GtFrame {
-  const robots::DepthImage* depth = nullptr;  // metres along the optical axis, 0 = no hit
-  robots::Intrinsics K;                       // of the depth image (same size)
+  const robots::DepthImage* depth = nullptr;                      // metres along the optical axis, 0 = no hit
+  robots::Intrinsics K;                                           // of the depth image (same size)
   Eigen::Isometry3d world_T_cam = Eigen::Isometry3d::Identity();  // OpenCV camera frame
   Eigen::Isometry3d world_T_x = Eigen::Isometry3d::Identity();    // the transition's x
   Eigen::Isometry3d world_T_y = Eigen::Isometry3d::Identity();    // and y

@@ -16,14 +16,13 @@ constexpr float kToCv = -0.5f;
 
 void CheckOptions(const LkOptions& o) {
   if (o.window_px < 3 || o.window_px % 2 == 0 || o.pyramid_levels < 0 || !(o.fb_threshold_px > 0) ||
-      o.max_iterations < 1 || !(o.epsilon_px >= 0) || !(o.min_eigen_threshold >= 0) ||
-      !(o.max_patch_error >= 0))
+      o.max_iterations < 1 || !(o.epsilon_px >= 0) || !(o.min_eigen_threshold >= 0) || !(o.max_patch_error >= 0))
     throw std::invalid_argument(
         "TrackLucasKanade: expected an odd window_px >= 3, pyramid_levels >= 0, fb_threshold_px > 0, "
         "max_iterations >= 1 and epsilon_px, min_eigen_threshold, max_patch_error >= 0, got window_px=" +
         std::to_string(o.window_px) + " pyramid_levels=" + std::to_string(o.pyramid_levels) +
-        " fb_threshold_px=" + std::to_string(o.fb_threshold_px) + " max_iterations=" +
-        std::to_string(o.max_iterations) + " epsilon_px=" + std::to_string(o.epsilon_px) +
+        " fb_threshold_px=" + std::to_string(o.fb_threshold_px) +
+        " max_iterations=" + std::to_string(o.max_iterations) + " epsilon_px=" + std::to_string(o.epsilon_px) +
         " min_eigen_threshold=" + std::to_string(o.min_eigen_threshold) +
         " max_patch_error=" + std::to_string(o.max_patch_error));
 }
@@ -31,12 +30,10 @@ void CheckOptions(const LkOptions& o) {
 cv::Mat Grey(const robots::RgbImage* img, size_t index, int width, int height) {
   const std::string where = "TrackLucasKanade: frame " + std::to_string(index);
   if (img == nullptr || img->empty()) throw std::invalid_argument(where + ": expected an image, got none");
-  if (img->width != width || img->height != height ||
-      img->data.size() != static_cast<size_t>(width) * height * 3)
+  if (img->width != width || img->height != height || img->data.size() != static_cast<size_t>(width) * height * 3)
     throw std::invalid_argument(where + ": expected " + std::to_string(width) + "x" + std::to_string(height) +
                                 " RGB like frame 0, got " + std::to_string(img->width) + "x" +
-                                std::to_string(img->height) + " with " + std::to_string(img->data.size()) +
-                                " values");
+                                std::to_string(img->height) + " with " + std::to_string(img->data.size()) + " values");
   const cv::Mat rgb(height, width, CV_8UC3, const_cast<uint8_t*>(img->data.data()));
   cv::Mat grey;
   cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
@@ -49,8 +46,8 @@ bool Inside(float u, float v, int width, int height) {
 
 }  // namespace
 
-Tracks TrackLucasKanade(const std::vector<const robots::RgbImage*>& frames,
-                        const std::vector<SeedPoint>& seeds, const LkOptions& options) {
+Tracks TrackLucasKanade(const std::vector<const robots::RgbImage*>& frames, const std::vector<SeedPoint>& seeds,
+                        const LkOptions& options) {
   CheckOptions(options);
   const int n = static_cast<int>(seeds.size());
   Tracks tracks(static_cast<int>(frames.size()), n);
@@ -82,10 +79,10 @@ Tracks TrackLucasKanade(const std::vector<const robots::RgbImage*>& frames,
       std::vector<cv::Point2f> to, back;
       std::vector<uint8_t> status_fwd, status_bwd;
       std::vector<float> patch_error, unused;
-      cv::calcOpticalFlowPyrLK(prev, next, from, to, status_fwd, patch_error, window, options.pyramid_levels,
-                               criteria, 0, options.min_eigen_threshold);
-      cv::calcOpticalFlowPyrLK(next, prev, to, back, status_bwd, unused, window, options.pyramid_levels,
-                               criteria, 0, options.min_eigen_threshold);
+      cv::calcOpticalFlowPyrLK(prev, next, from, to, status_fwd, patch_error, window, options.pyramid_levels, criteria,
+                               0, options.min_eigen_threshold);
+      cv::calcOpticalFlowPyrLK(next, prev, to, back, status_bwd, unused, window, options.pyramid_levels, criteria, 0,
+                               options.min_eigen_threshold);
       for (size_t i = 0; i < active.size(); ++i) {
         const float u = to[i].x - kToCv, v = to[i].y - kToCv;
         const double round_trip_px = std::hypot(back[i].x - from[i].x, back[i].y - from[i].y);

@@ -33,8 +33,8 @@ namespace tts::tracking {
 //    changed under them have 12-34; a threshold of ~8 drops those. Off by default because
 //    real footage (noise, blur, lighting) needs its own calibration.
 struct LkOptions {
-  int window_px = 11;       // side of the square window, odd, >= 3
-  int pyramid_levels = 2;   // 0 = no pyramid
+  int window_px = 11;      // side of the square window, odd, >= 3
+  int pyramid_levels = 2;  // 0 = no pyramid
   double fb_threshold_px = 1.0;
   int max_iterations = 30;
   double epsilon_px = 0.01;
@@ -56,7 +56,7 @@ struct LkOptions {
 // Colour is reduced to grey (OpenCV's RGB -> grey weights) before tracking.
 // Throws std::invalid_argument on a null or empty frame, frames of different sizes, or bad
 // options.
-Tracks TrackLucasKanade(const std::vector<const robots::RgbImage*>& frames,
-                        const std::vector<SeedPoint>& seeds, const LkOptions& options = {});
+Tracks TrackLucasKanade(const std::vector<const robots::RgbImage*>& frames, const std::vector<SeedPoint>& seeds,
+                        const LkOptions& options = {});
 
 }  // namespace tts::tracking

@@ -41,8 +41,7 @@ struct Pixel {
   int u, v;
 };
 
-std::vector<Pixel> GridHits(const std::vector<int>& d, int w, int min_d, int u0, int u1, int v0, int v1,
-                            int step) {
+std::vector<Pixel> GridHits(const std::vector<int>& d, int w, int min_d, int u0, int u1, int v0, int v1, int step) {
   // Centre the grid in the box so that both sides lose the same amount.
   const int ou = u0 + ((u1 - u0) % step) / 2, ov = v0 + ((v1 - v0) % step) / 2;
   std::vector<Pixel> hits;
@@ -52,12 +51,11 @@ std::vector<Pixel> GridHits(const std::vector<int>& d, int w, int min_d, int u0,
   return hits;
 }
 
-void SeedOne(const Mask& m, int instance, int per_instance, int preferred_margin_px,
-             std::vector<SeedPoint>& out) {
+void SeedOne(const Mask& m, int instance, int per_instance, int preferred_margin_px, std::vector<SeedPoint>& out) {
   if (m.data.size() != static_cast<size_t>(m.width) * m.height || m.width < 0 || m.height < 0)
     throw std::invalid_argument("SeedPoints: mask " + std::to_string(instance) + " has " +
-                                std::to_string(m.data.size()) + " values for a " + std::to_string(m.width) +
-                                "x" + std::to_string(m.height) + " image");
+                                std::to_string(m.data.size()) + " values for a " + std::to_string(m.width) + "x" +
+                                std::to_string(m.height) + " image");
   if (per_instance == 0 || m.empty()) return;
   const std::vector<int> d = BorderDistance(m);
   // The largest margin that still leaves per_instance pixels (d > margin).
@@ -93,8 +91,7 @@ void SeedOne(const Mask& m, int instance, int per_instance, int preferred_margin
 
 }  // namespace
 
-std::vector<SeedPoint> SeedPoints(const Mask& mask_x, const Mask& mask_y, int per_instance,
-                                  int preferred_margin_px) {
+std::vector<SeedPoint> SeedPoints(const Mask& mask_x, const Mask& mask_y, int per_instance, int preferred_margin_px) {
   if (per_instance < 0 || preferred_margin_px < 0)
     throw std::invalid_argument("SeedPoints: expected per_instance >= 0 and preferred_margin_px >= 0, got " +
                                 std::to_string(per_instance) + " and " + std::to_string(preferred_margin_px));

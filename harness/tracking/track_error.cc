@@ -14,11 +14,10 @@ void CheckShape(const Tracks& t, const char* which) {
   if (t.frames < 0 || t.points < 0 || t.uv.size() != 2 * n || t.flag.size() != n ||
       t.instance.size() != static_cast<size_t>(t.points))
     throw std::invalid_argument(std::string("CompareTracks: ") + which + " tracks: expected arrays of " +
-                                std::to_string(2 * n) + ", " + std::to_string(n) + " and " +
-                                std::to_string(t.points) + " values for " + std::to_string(t.frames) +
-                                " frames x " + std::to_string(t.points) + " points, got " +
-                                std::to_string(t.uv.size()) + ", " + std::to_string(t.flag.size()) + " and " +
-                                std::to_string(t.instance.size()));
+                                std::to_string(2 * n) + ", " + std::to_string(n) + " and " + std::to_string(t.points) +
+                                " values for " + std::to_string(t.frames) + " frames x " + std::to_string(t.points) +
+                                " points, got " + std::to_string(t.uv.size()) + ", " + std::to_string(t.flag.size()) +
+                                " and " + std::to_string(t.instance.size()));
 }
 
 }  // namespace
@@ -29,8 +28,8 @@ void TrackErrorAccumulator::Add(const Tracks& gt, const Tracks& tracked) {
   if (gt.frames != tracked.frames || gt.points != tracked.points || gt.instance != tracked.instance)
     throw std::invalid_argument("CompareTracks: expected the same frames, points and instances, got " +
                                 std::to_string(gt.frames) + "x" + std::to_string(gt.points) + " (ground truth) and " +
-                                std::to_string(tracked.frames) + "x" + std::to_string(tracked.points) +
-                                " (tracker)" + (gt.instance != tracked.instance ? " with other instances" : ""));
+                                std::to_string(tracked.frames) + "x" + std::to_string(tracked.points) + " (tracker)" +
+                                (gt.instance != tracked.instance ? " with other instances" : ""));
   for (int p = 0; p < gt.points; ++p) {
     const bool seeded = gt.frames > 0 && gt.Flag(0, p) && tracked.Flag(0, p);
     bool seen_later = false, lost = false;

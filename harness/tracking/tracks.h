@@ -27,8 +27,8 @@ struct Tracks {
         flag(static_cast<size_t>(num_frames) * num_points, 0),
         instance(static_cast<size_t>(num_points), 0) {
     if (num_frames < 0 || num_points < 0)
-      throw std::invalid_argument("Tracks: expected frames, points >= 0, got " +
-                                  std::to_string(num_frames) + ", " + std::to_string(num_points));
+      throw std::invalid_argument("Tracks: expected frames, points >= 0, got " + std::to_string(num_frames) + ", " +
+                                  std::to_string(num_points));
   }
 
   size_t Index(int f, int p) const { return static_cast<size_t>(f) * points + p; }

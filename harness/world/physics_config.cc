@@ -6,9 +6,8 @@ namespace tts::world {
 namespace {
 
 ContactMaterial ReadMaterial(const config::ConfigNode& node, ContactMaterial m) {
-  node.RequireOnlyKeys({"lateral_friction", "spinning_friction", "rolling_friction",
-                        "restitution", "contact_stiffness", "contact_damping",
-                        "friction_anchor"});
+  node.RequireOnlyKeys({"lateral_friction", "spinning_friction", "rolling_friction", "restitution", "contact_stiffness",
+                        "contact_damping", "friction_anchor"});
   m.lateral_friction = node.Get("lateral_friction", m.lateral_friction);
   m.spinning_friction = node.Get("spinning_friction", m.spinning_friction);
   m.rolling_friction = node.Get("rolling_friction", m.rolling_friction);
@@ -23,8 +22,8 @@ ContactMaterial ReadMaterial(const config::ConfigNode& node, ContactMaterial m) 
 
 PhysicsConfig LoadPhysicsConfig(const std::string& path) {
   const config::ConfigNode root = config::ConfigNode::LoadFile(path);
-  root.RequireOnlyKeys({"time_step_s", "gravity_mps2", "solver_iterations", "solver_residual_threshold", "allow_sleeping", "erp",
-                        "contact_erp", "friction_erp", "split_impulse",
+  root.RequireOnlyKeys({"time_step_s", "gravity_mps2", "solver_iterations", "solver_residual_threshold",
+                        "allow_sleeping", "erp", "contact_erp", "friction_erp", "split_impulse",
                         "split_impulse_threshold_m", "materials", "arm", "gripper"});
   PhysicsConfig c;
   c.time_step_s = root.Get("time_step_s", c.time_step_s);
@@ -45,8 +44,7 @@ PhysicsConfig LoadPhysicsConfig(const std::string& path) {
     if (m.Has("finger_pads")) c.finger_pads = ReadMaterial(m["finger_pads"], c.finger_pads);
     if (m.Has("robot_links")) c.robot_links = ReadMaterial(m["robot_links"], c.robot_links);
     if (m.Has("table")) c.table = ReadMaterial(m["table"], c.table);
-    if (m.Has("object_default"))
-      c.object_default = ReadMaterial(m["object_default"], c.object_default);
+    if (m.Has("object_default")) c.object_default = ReadMaterial(m["object_default"], c.object_default);
   }
   if (root.Has("arm")) {
     const config::ConfigNode a = root["arm"];

@@ -13,10 +13,10 @@ Eigen::Isometry3d ReadPose(const ConfigNode& node) {
   pose.translation() = node["position"].AsVector<3>();
   if (node.Has("rpy")) {
     const Eigen::Vector3d rpy = node["rpy"].AsVector<3>();
-    pose.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                     Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                     Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                        .toRotationMatrix();
+    pose.linear() =
+        (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+            .toRotationMatrix();
   }
   return pose;
 }
@@ -68,7 +68,8 @@ SceneConfig LoadSceneConfig(const std::string& path) {
   root.RequireOnlyKeys({"physics", "robot", "table", "cameras", "objects"});
   SceneConfig scene;
   WorldConfig& w = scene.world;
-  w.physics = LoadPhysicsConfig(config::ResolveDataPath(root.Get("physics", std::string("harness/config/physics.yaml"))));
+  w.physics =
+      LoadPhysicsConfig(config::ResolveDataPath(root.Get("physics", std::string("harness/config/physics.yaml"))));
 
   const ConfigNode robot = root["robot"];
   robot.RequireOnlyKeys({"urdf", "base", "joints", "gripper_width"});
@@ -96,8 +97,7 @@ SceneConfig LoadSceneConfig(const std::string& path) {
     if (!objects.IsSequence()) objects.Fail("a list of objects");
     for (size_t i = 0; i < objects.size(); ++i) {
       const ConfigNode o = objects[i];
-      o.RequireOnlyKeys({"name", "shape", "size", "radius", "length", "mass", "rgba", "position",
-                         "rpy", "friction"});
+      o.RequireOnlyKeys({"name", "shape", "size", "radius", "length", "mass", "rgba", "position", "rpy", "friction"});
       ObjectSpec spec;
       spec.name = o["name"].AsString();
       for (const ObjectSpec& other : scene.objects)

@@ -106,29 +106,26 @@ World::World(const WorldConfig& config) : config_(config), impl_(std::make_uniqu
   info.m_splitImpulsePenetrationThreshold = p.split_impulse_threshold_m;
   info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
 
-  const Eigen::Vector3d table_size(config_.table_size_m.x(), config_.table_size_m.y(),
-                                   config_.table_thickness_m);
+  const Eigen::Vector3d table_size(config_.table_size_m.x(), config_.table_size_m.y(), config_.table_thickness_m);
   impl_->table = impl_->AddStaticBox(
-      table_size, Eigen::Vector3d(config_.table_centre_m.x(), config_.table_centre_m.y(),
-                                  -config_.table_thickness_m / 2),
-      p.table);
-  impl_->floor = impl_->AddStaticBox(Eigen::Vector3d(6, 6, 0.1),
-                                     Eigen::Vector3d(0, 0, config_.floor_z_m - 0.05), p.table);
+      table_size,
+      Eigen::Vector3d(config_.table_centre_m.x(), config_.table_centre_m.y(), -config_.table_thickness_m / 2), p.table);
+  impl_->floor =
+      impl_->AddStaticBox(Eigen::Vector3d(6, 6, 0.1), Eigen::Vector3d(0, 0, config_.floor_z_m - 0.05), p.table);
   entities_.push_back({1, "table", EntityKind::kTable, 0});
 
   robots::BulletRobotOptions options;
   options.world_T_base = config_.world_T_robot_base;
   options.time_step_s = p.time_step_s;
-  robot_ = std::make_unique<robots::BulletRobot>(robots::LoadUrdfFile(config_.robot_urdf), &dyn,
-                                                 options);
+  robot_ = std::make_unique<robots::BulletRobot>(robots::LoadUrdfFile(config_.robot_urdf), &dyn, options);
   const robots::RobotDescription& robot = robot_->description();
   for (size_t l = 0; l < robot.links.size(); ++l) {
-    entities_.push_back({static_cast<uint16_t>(entities_.size() + 1), robot.links[l].name,
-                         EntityKind::kRobotLink, static_cast<int>(l)});
+    entities_.push_back({static_cast<uint16_t>(entities_.size() + 1), robot.links[l].name, EntityKind::kRobotLink,
+                         static_cast<int>(l)});
     btMultiBodyLinkCollider* collider = robot_->Collider(static_cast<int>(l));
     if (!collider) continue;
-    const bool finger = robot.links[l].name == config_.hand_links.left_finger ||
-                        robot.links[l].name == config_.hand_links.right_finger;
+    const bool finger =
+        robot.links[l].name == config_.hand_links.left_finger || robot.links[l].name == config_.hand_links.right_finger;
     ApplyMaterial(collider, finger ? p.finger_pads : p.robot_links);
   }
 }
@@ -143,7 +140,8 @@ int World::AddObject(const ObjectSpec& spec) {
     if (o.name == spec.name) throw std::invalid_argument("object name '" + spec.name + "' is used twice");
   if (!spec.part_segments.empty() && spec.part_segments.size() != spec.parts.size())
     throw std::invalid_argument("object '" + spec.name + "': part_segments must name every part (" +
-                                std::to_string(spec.parts.size()) + "), got " + std::to_string(spec.part_segments.size()));
+                                std::to_string(spec.parts.size()) + "), got " +
+                                std::to_string(spec.part_segments.size()));
   // Bullet's body frame is the centre of mass; shapes sit in it at com_T_object · object_T_part.
   Eigen::Isometry3d object_T_com = Eigen::Isometry3d::Identity();
   if (spec.com_m) {
@@ -307,7 +305,8 @@ std::vector<VisualShape> World::VisualShapes() const {
     if (removed_[o]) continue;
     const ObjectSpec& spec = objects_[o];
     const Eigen::Isometry3d world_T_object = ObjectPose(static_cast<int>(o));
-    if (spec.parts.empty()) out.push_back({spec.geometry, world_T_object, spec.rgba, ObjectEntityId(static_cast<int>(o))});
+    if (spec.parts.empty())
+      out.push_back({spec.geometry, world_T_object, spec.rgba, ObjectEntityId(static_cast<int>(o))});
     for (size_t p = 0; p < spec.parts.size(); ++p) {
       const robots::Shape& part = spec.parts[p];
       out.push_back({part.geometry, world_T_object * part.link_T_shape, part.rgba, part_entity_id_[o][p]});

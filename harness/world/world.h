@@ -156,7 +156,7 @@ class World {
   std::vector<ObjectSpec> objects_;
   std::vector<Eigen::Isometry3d> object_T_com_;  // per object: Bullet's body frame is the COM
   std::vector<bool> removed_;
-  std::vector<uint16_t> object_entity_id_;  // per object: its entity id (rendered every frame)
+  std::vector<uint16_t> object_entity_id_;             // per object: its entity id (rendered every frame)
   std::vector<std::vector<uint16_t>> part_entity_id_;  // per object, per part: the id it renders with
   std::vector<Entity> entities_;
   std::vector<std::function<void(double)>> pre_step_hooks_;

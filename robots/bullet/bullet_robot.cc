@@ -50,16 +50,14 @@ struct BulletRobot::Impl {
   BulletRobotOptions options;
   std::unique_ptr<btMultiBody> body;
   ShapeStore shapes;
-  std::vector<InertialFrame> frames;                          // per description link
+  std::vector<InertialFrame> frames;                                // per description link
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per link, may be null
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;       // per joint, may be null
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;  // limits, gears
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
 
-  int BulletLink(const RobotDescription& robot, int joint) const {
-    return robot.joints[joint].child_link - 1;
-  }
+  int BulletLink(const RobotDescription& robot, int joint) const { return robot.joints[joint].child_link - 1; }
 };
 
 BulletRobot::BulletRobot(const RobotDescription& robot, btMultiBodyDynamicsWorld* world,
@@ -70,8 +68,7 @@ BulletRobot::BulletRobot(const RobotDescription& robot, btMultiBodyDynamicsWorld
   m.options = options;
   const int n_links = static_cast<int>(robot_.links.size());
   if (n_links == 0) throw std::invalid_argument(robot_.source + ": the robot has no links");
-  for (const Link& link : robot_.links)
-    m.frames.push_back(PrincipalFrame(link, options.frame_link_mass_kg));
+  for (const Link& link : robot_.links) m.frames.push_back(PrincipalFrame(link, options.frame_link_mass_kg));
 
   const InertialFrame& root = m.frames[0];
   m.body = std::make_unique<btMultiBody>(n_links - 1, root.mass, ToBt(root.principal_inertia),
@@ -84,8 +81,7 @@ BulletRobot::BulletRobot(const RobotDescription& robot, btMultiBodyDynamicsWorld
     const InertialFrame& parent = m.frames[joint.parent_link];
     const btTransform offset_in_a = ToBt(parent.link_T_inertial.inverse() * joint.parent_T_joint);
     const btTransform offset_in_b = ToBt(child.link_T_inertial.inverse());
-    const btQuaternion rot_parent_to_this =
-        offset_in_b.getRotation() * offset_in_a.inverse().getRotation();
+    const btQuaternion rot_parent_to_this = offset_in_b.getRotation() * offset_in_a.inverse().getRotation();
     const btVector3 axis = quatRotate(offset_in_b.getRotation(), ToBt(joint.axis));
     const int parent_index = joint.parent_link - 1;
     const btVector3 inertia = ToBt(child.principal_inertia);
@@ -102,8 +98,8 @@ BulletRobot::BulletRobot(const RobotDescription& robot, btMultiBodyDynamicsWorld
                                /*disableParentCollision=*/true);
         break;
       case JointType::kFixed:
-        m.body->setupFixed(l - 1, child.mass, inertia, parent_index, rot_parent_to_this,
-                           offset_in_a.getOrigin(), -offset_in_b.getOrigin());
+        m.body->setupFixed(l - 1, child.mass, inertia, parent_index, rot_parent_to_this, offset_in_a.getOrigin(),
+                           -offset_in_b.getOrigin());
         break;
     }
   }
@@ -146,8 +142,7 @@ BulletRobot::BulletRobot(const RobotDescription& robot, btMultiBodyDynamicsWorld
     if (!joint.movable()) continue;
     const int bl = m.BulletLink(robot_, static_cast<int>(j));
     if (joint.type != JointType::kContinuous) {
-      auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(m.body.get(), bl,
-                                                                     joint.lower, joint.upper);
+      auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(m.body.get(), bl, joint.lower, joint.upper);
       world->addMultiBodyConstraint(limit.get());
       m.constraints.push_back(std::move(limit));
     }
@@ -155,8 +150,7 @@ BulletRobot::BulletRobot(const RobotDescription& robot, btMultiBodyDynamicsWorld
       const int leader = m.BulletLink(robot_, joint.mimic->joint);
       const btMatrix3x3 identity = btMatrix3x3::getIdentity();
       auto gear = std::make_unique<btMultiBodyGearConstraint>(
-          m.body.get(), bl, m.body.get(), leader, btVector3(0, 0, 0), btVector3(0, 0, 0),
-          identity, identity);
+          m.body.get(), bl, m.body.get(), leader, btVector3(0, 0, 0), btVector3(0, 0, 0), identity, identity);
       // Bullet's gear row holds q_this + ratio · q_leader at the relative target.
       gear->setGearRatio(-joint.mimic->multiplier);
       gear->setRelativePositionTarget(joint.mimic->offset);
@@ -213,8 +207,7 @@ void BulletRobot::ResetJoint(int joint, double position) {
   RefreshPoses();
 }
 
-void BulletRobot::SetMotor(int joint, double position, double velocity, double kp, double kd,
-                           double max_effort) {
+void BulletRobot::SetMotor(int joint, double position, double velocity, double kp, double kd, double max_effort) {
   btMultiBodyJointMotor* motor = impl_->motors.at(joint).get();
   if (!motor)
     throw std::invalid_argument("joint '" + robot_.joints[joint].name +

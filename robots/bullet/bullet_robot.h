@@ -34,8 +34,7 @@ class BulletRobot {
  public:
   // Adds the robot to `world`, at rest at q = 0 (clamped into the limits).
   // Throws std::invalid_argument if the description cannot be built (names the link/joint).
-  BulletRobot(const RobotDescription& robot, btMultiBodyDynamicsWorld* world,
-              const BulletRobotOptions& options = {});
+  BulletRobot(const RobotDescription& robot, btMultiBodyDynamicsWorld* world, const BulletRobotOptions& options = {});
   ~BulletRobot();
   BulletRobot(const BulletRobot&) = delete;
   BulletRobot& operator=(const BulletRobot&) = delete;
@@ -51,8 +50,7 @@ class BulletRobot {
   // Motor of a movable joint, per physics step: drive toward position with velocity
   // feed-forward, `kp` and `kd` being Bullet's motor gains (kp = 0: pure velocity control),
   // within ±max_effort (N·m or N).
-  void SetMotor(int joint, double position, double velocity, double kp, double kd,
-                double max_effort);
+  void SetMotor(int joint, double position, double velocity, double kp, double kd, double max_effort);
   void DisableMotor(int joint);
 
   // Pose of a URDF link frame (not its centre of mass) in the world, as of the last

@@ -33,17 +33,14 @@ btCollisionShape* ShapeStore::Make(const Geometry& g) {
   }
   // Boxes and cylinders keep their margin inside their true extents; Bullet's default 4 cm
   // would swallow a 4 cm cube. Spheres and capsules are all margin and keep their radius.
-  if (g.type == Geometry::Type::kBox || g.type == Geometry::Type::kCylinder)
-    shape->setMargin(0.001);
+  if (g.type == Geometry::Type::kBox || g.type == Geometry::Type::kCylinder) shape->setMargin(0.001);
   shapes_.push_back(std::move(shape));
   return shapes_.back().get();
 }
 
-btCompoundShape* ShapeStore::MakeCompound(const std::vector<Shape>& shapes,
-                                          const Eigen::Isometry3d& frame_T_link) {
+btCompoundShape* ShapeStore::MakeCompound(const std::vector<Shape>& shapes, const Eigen::Isometry3d& frame_T_link) {
   auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false);
-  for (const Shape& s : shapes)
-    compound->addChildShape(ToBt(frame_T_link * s.link_T_shape), Make(s.geometry));
+  for (const Shape& s : shapes) compound->addChildShape(ToBt(frame_T_link * s.link_T_shape), Make(s.geometry));
   btCompoundShape* out = compound.get();
   shapes_.push_back(std::move(compound));
   return out;

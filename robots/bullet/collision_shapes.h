@@ -18,8 +18,7 @@ class ShapeStore {
  public:
   btCollisionShape* Make(const Geometry& geometry);  // throws std::invalid_argument for meshes
   // A compound of `shapes` placed at frame_T_link · link_T_shape.
-  btCompoundShape* MakeCompound(const std::vector<Shape>& shapes,
-                                const Eigen::Isometry3d& frame_T_link);
+  btCompoundShape* MakeCompound(const std::vector<Shape>& shapes, const Eigen::Isometry3d& frame_T_link);
 
  private:
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;

@@ -104,8 +104,7 @@ class Solver {
     // singular direction is e·σ/(σ² + λ²) <= |e|/(2λ) = 1/(2·sqrt(error_damping)) whatever σ,
     // so near singularities the step stays bounded while the error is large, and the damping
     // vanishes as the error does, which keeps the last iterations quadratic.
-    const double lambda_sq =
-        options_.min_damping * options_.min_damping + options_.error_damping * e.squaredNorm();
+    const double lambda_sq = options_.min_damping * options_.min_damping + options_.error_damping * e.squaredNorm();
     const Eigen::VectorXd& q = ws_.q;
     ws_.pull = options_.nullspace_gain * (options_.rest_q - q);
     ws_.free.setConstant(true);
@@ -124,11 +123,9 @@ class Solver {
       // The task through the damped pseudo-inverse J⁺ = Jᵀ(JJᵀ + λ²)⁻¹; the pull through an
       // (almost) undamped one, so that (I − J⁺J)·pull stays in the nullspace: with the
       // damped one it leaks into the task and holds the error above tolerance.
-      const Vector6d task_weights =
-          Eigen::LLT<Matrix6d>(jjt + lambda_sq * Matrix6d::Identity()).solve(task);
-      const Vector6d pull_weights =
-          Eigen::LLT<Matrix6d>(jjt + kProjectionRegularization * Matrix6d::Identity())
-              .solve(ws_.free_jacobian * ws_.pull);
+      const Vector6d task_weights = Eigen::LLT<Matrix6d>(jjt + lambda_sq * Matrix6d::Identity()).solve(task);
+      const Vector6d pull_weights = Eigen::LLT<Matrix6d>(jjt + kProjectionRegularization * Matrix6d::Identity())
+                                        .solve(ws_.free_jacobian * ws_.pull);
       bool clamped_more = false;
       for (int i = 0; i < n; ++i) {
         if (!ws_.free[i]) continue;
@@ -171,28 +168,24 @@ Eigen::VectorXd PandaReadyPose() {
 InverseKinematics::InverseKinematics(KinematicChain chain, IkOptions options)
     : chain_(std::move(chain)), options_(std::move(options)) {
   const int n = chain_.num_joints();
-  Require(options_.rest_q.size() == n,
-          "IkOptions::rest_q has " + std::to_string(options_.rest_q.size()) + " values, expected " +
-              std::to_string(n) + " for the chain '" + chain_.base_link() + "' -> '" +
-              chain_.tip_link() + "' (the default is the Panda's ready pose)");
+  Require(options_.rest_q.size() == n, "IkOptions::rest_q has " + std::to_string(options_.rest_q.size()) +
+                                           " values, expected " + std::to_string(n) + " for the chain '" +
+                                           chain_.base_link() + "' -> '" + chain_.tip_link() +
+                                           "' (the default is the Panda's ready pose)");
   Require(options_.rest_q.allFinite(), "IkOptions::rest_q must be finite");
-  Require(options_.position_tolerance_m > 0 && options_.orientation_tolerance_rad > 0,
-          "tolerances must be positive");
-  Require(
-      options_.max_iterations > 0 && options_.max_restarts >= 0 && options_.stall_iterations > 0,
-      "max_iterations and stall_iterations must be positive, max_restarts non-negative");
+  Require(options_.position_tolerance_m > 0 && options_.orientation_tolerance_rad > 0, "tolerances must be positive");
+  Require(options_.max_iterations > 0 && options_.max_restarts >= 0 && options_.stall_iterations > 0,
+          "max_iterations and stall_iterations must be positive, max_restarts non-negative");
   Require(options_.min_damping >= 0 && options_.error_damping >= 0 && options_.nullspace_gain >= 0,
           "damping and nullspace gain must be non-negative");
   Require(options_.max_step > 0, "max_step must be positive");
-  Require((chain_.lower_limits().array() <= chain_.upper_limits().array()).all(),
-          "every joint needs lower <= upper");
+  Require((chain_.lower_limits().array() <= chain_.upper_limits().array()).all(), "every joint needs lower <= upper");
 }
 
-IkResult InverseKinematics::Solve(const Eigen::Isometry3d& base_T_target,
-                                  const Eigen::VectorXd& q_seed, std::uint64_t seed) const {
+IkResult InverseKinematics::Solve(const Eigen::Isometry3d& base_T_target, const Eigen::VectorXd& q_seed,
+                                  std::uint64_t seed) const {
   const int n = chain_.num_joints();
-  Require(q_seed.size() == n,
-          "q_seed has " + std::to_string(q_seed.size()) + " values, expected " + std::to_string(n));
+  Require(q_seed.size() == n, "q_seed has " + std::to_string(q_seed.size()) + " values, expected " + std::to_string(n));
   const Eigen::VectorXd& lower = chain_.lower_limits();
   const Eigen::VectorXd& upper = chain_.upper_limits();
 
@@ -206,9 +199,8 @@ IkResult InverseKinematics::Solve(const Eigen::Isometry3d& base_T_target,
       for (int i = 0; i < n; ++i) {
         const double u = Uniform01(&rng);
         // Continuous joints (infinite limits) draw one turn around zero.
-        q[i] = std::isfinite(lower[i]) && std::isfinite(upper[i])
-                   ? lower[i] + u * (upper[i] - lower[i])
-                   : -kPi + u * 2 * kPi;
+        q[i] = std::isfinite(lower[i]) && std::isfinite(upper[i]) ? lower[i] + u * (upper[i] - lower[i])
+                                                                  : -kPi + u * 2 * kPi;
       }
     }
     const Attempt a = solver.Run(&q);

@@ -45,7 +45,7 @@ struct IkOptions {
 
 struct IkResult {
   bool success = false;
-  Eigen::VectorXd q;  // the solution, or the best attempt's end point; always within limits
+  Eigen::VectorXd q;                   // the solution, or the best attempt's end point; always within limits
   double position_error_m = 0.0;       // |p_target − p(q)|
   double orientation_error_rad = 0.0;  // angle of R_target · R(q)ᵀ
   int iterations = 0;                  // over all attempts
@@ -64,8 +64,7 @@ class InverseKinematics final {
   // Joint values that put the tip at base_T_target. The first attempt starts at q_seed
   // (clamped to the limits); restarts draw from std::mt19937_64(seed). Throws
   // std::invalid_argument if q_seed.size() != chain().num_joints().
-  IkResult Solve(const Eigen::Isometry3d& base_T_target, const Eigen::VectorXd& q_seed,
-                 std::uint64_t seed) const;
+  IkResult Solve(const Eigen::Isometry3d& base_T_target, const Eigen::VectorXd& q_seed, std::uint64_t seed) const;
   // Same, seeded from the rest posture.
   IkResult Solve(const Eigen::Isometry3d& base_T_target, std::uint64_t seed) const {
     return Solve(base_T_target, options_.rest_q, seed);

@@ -13,15 +13,13 @@ int FindLink(const RobotDescription& robot, const std::string& name, const char*
     return robot.LinkIndex(name);
   } catch (const std::out_of_range& e) {
     // LinkIndex's message names the link and lists the robot's links.
-    throw std::invalid_argument(std::string("KinematicChain: unknown ") + role +
-                                " link: " + e.what());
+    throw std::invalid_argument(std::string("KinematicChain: unknown ") + role + " link: " + e.what());
   }
 }
 
 }  // namespace
 
-KinematicChain::KinematicChain(const RobotDescription& robot, const std::string& base_link,
-                               const std::string& tip_link)
+KinematicChain::KinematicChain(const RobotDescription& robot, const std::string& base_link, const std::string& tip_link)
     : base_link_(base_link), tip_link_(tip_link) {
   const int base = FindLink(robot, base_link, "base");
   const int tip = FindLink(robot, tip_link, "tip");
@@ -31,9 +29,8 @@ KinematicChain::KinematicChain(const RobotDescription& robot, const std::string&
   for (int link = tip; link != base;) {
     const int joint = robot.links[link].parent_joint;
     if (joint < 0)
-      throw std::invalid_argument("KinematicChain: base link '" + base_link +
-                                  "' is not an ancestor of tip link '" + tip_link + "' in robot '" +
-                                  robot.name + "' (going up from the tip ends at '" +
+      throw std::invalid_argument("KinematicChain: base link '" + base_link + "' is not an ancestor of tip link '" +
+                                  tip_link + "' in robot '" + robot.name + "' (going up from the tip ends at '" +
                                   robot.links[link].name + "')");
     path.push_back(joint);
     link = robot.joints[joint].parent_link;
@@ -47,9 +44,8 @@ KinematicChain::KinematicChain(const RobotDescription& robot, const std::string&
     pending = pending * joint.parent_T_joint;
     if (!joint.movable()) continue;
     if (joint.mimic)
-      throw std::invalid_argument("KinematicChain: joint '" + joint.name + "' on the path '" +
-                                  base_link + "' -> '" + tip_link +
-                                  "' mimics another joint; a chain needs independent joints");
+      throw std::invalid_argument("KinematicChain: joint '" + joint.name + "' on the path '" + base_link + "' -> '" +
+                                  tip_link + "' mimics another joint; a chain needs independent joints");
     Segment segment;
     segment.prev_T_joint = pending;
     segment.axis = joint.axis.normalized();
@@ -70,19 +66,16 @@ KinematicChain::KinematicChain(const RobotDescription& robot, const std::string&
   max_velocity_ = Eigen::Map<const Eigen::VectorXd>(max_velocity.data(), n);
 }
 
-bool KinematicChain::WithinLimits(const Eigen::Ref<const Eigen::VectorXd>& q,
-                                  double tolerance) const {
+bool KinematicChain::WithinLimits(const Eigen::Ref<const Eigen::VectorXd>& q, double tolerance) const {
   CheckSize(q, "WithinLimits");
   return ((q - lower_).array() >= -tolerance).all() && ((upper_ - q).array() >= -tolerance).all();
 }
 
-void KinematicChain::CheckSize(const Eigen::Ref<const Eigen::VectorXd>& q,
-                               const char* function) const {
+void KinematicChain::CheckSize(const Eigen::Ref<const Eigen::VectorXd>& q, const char* function) const {
   if (q.size() != num_joints())
-    throw std::invalid_argument("KinematicChain::" + std::string(function) + ": q has " +
-                                std::to_string(q.size()) + " values, expected " +
-                                std::to_string(num_joints()) + " (the joints from '" + base_link_ +
-                                "' to '" + tip_link_ + "')");
+    throw std::invalid_argument("KinematicChain::" + std::string(function) + ": q has " + std::to_string(q.size()) +
+                                " values, expected " + std::to_string(num_joints()) + " (the joints from '" +
+                                base_link_ + "' to '" + tip_link_ + "')");
 }
 
 void KinematicChain::Advance(int i, double qi, Eigen::Isometry3d* t) const {
@@ -120,14 +113,13 @@ void KinematicChain::JointFrames(const Eigen::Ref<const Eigen::VectorXd>& q,
   }
 }
 
-void KinematicChain::Jacobian(const Eigen::Ref<const Eigen::VectorXd>& q,
-                              Matrix6Xd* jacobian) const {
+void KinematicChain::Jacobian(const Eigen::Ref<const Eigen::VectorXd>& q, Matrix6Xd* jacobian) const {
   Eigen::Isometry3d base_T_tip;
   FKAndJacobian(q, &base_T_tip, jacobian);
 }
 
-void KinematicChain::FKAndJacobian(const Eigen::Ref<const Eigen::VectorXd>& q,
-                                   Eigen::Isometry3d* base_T_tip, Matrix6Xd* jacobian) const {
+void KinematicChain::FKAndJacobian(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Isometry3d* base_T_tip,
+                                   Matrix6Xd* jacobian) const {
   CheckSize(q, "FKAndJacobian");
   if (jacobian->cols() != num_joints()) jacobian->resize(6, num_joints());
   // First pass fills each column with the joint's origin (top) and axis (bottom) in the
@@ -137,8 +129,7 @@ void KinematicChain::FKAndJacobian(const Eigen::Ref<const Eigen::VectorXd>& q,
     Advance(i, q[i], &t);
     const Segment& segment = segments_[static_cast<size_t>(i)];
     jacobian->col(i).head<3>() = t.translation();
-    jacobian->col(i).tail<3>() =
-        segment.axis_is_z ? Eigen::Vector3d(t.linear().col(2)) : t.linear() * segment.axis;
+    jacobian->col(i).tail<3>() = segment.axis_is_z ? Eigen::Vector3d(t.linear().col(2)) : t.linear() * segment.axis;
   }
   *base_T_tip = t * last_T_tip_;
   const Eigen::Vector3d tip = base_T_tip->translation();

@@ -27,8 +27,7 @@ class KinematicChain final {
   // tip; fixed joints are folded into constant transforms. Throws std::invalid_argument if
   // a name is unknown (listing the robot's links), if the base is not an ancestor of the tip,
   // or if a joint on the path mimics another (its value would not be free).
-  KinematicChain(const RobotDescription& robot, const std::string& base_link,
-                 const std::string& tip_link);
+  KinematicChain(const RobotDescription& robot, const std::string& base_link, const std::string& tip_link);
 
   int num_joints() const { return static_cast<int>(segments_.size()); }
   const std::string& base_link() const { return base_link_; }
@@ -49,8 +48,7 @@ class KinematicChain final {
 
   // base_T_joint of every movable joint at q, base to tip: the frame of the joint's child
   // link (for the Panda, panda_link1 … panda_link7). Resizes *base_T_joint to n.
-  void JointFrames(const Eigen::Ref<const Eigen::VectorXd>& q,
-                   std::vector<Eigen::Isometry3d>* base_T_joint) const;
+  void JointFrames(const Eigen::Ref<const Eigen::VectorXd>& q, std::vector<Eigen::Isometry3d>* base_T_joint) const;
 
   // Geometric Jacobian of the tip point, in the base frame: the twist [v; ω] of the tip is
   // J · dq, with v the velocity of the tip frame's origin. Resizes *jacobian to 6×n.

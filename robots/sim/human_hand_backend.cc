@@ -27,7 +27,7 @@ Eigen::Isometry3d HumanHandBackend::VirtualPose(const Vector6d& v) {
 }
 
 Vector6d HumanHandBackend::VirtualJoints(const Eigen::Isometry3d& base_T_tcp, const Vector6d& near) {
-  const Eigen::Matrix3d r = base_T_tcp.linear() * kFlip.transpose();  // Rz(yaw) Ry(pitch) Rx(roll)
+  const Eigen::Matrix3d r = base_T_tcp.linear() * kFlip.transpose();        // Rz(yaw) Ry(pitch) Rx(roll)
   const double pitch = std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0)));  // in [-π/2, π/2]
   // At the gimbal lock (pitch ±π/2) only yaw ∓ roll is defined: keep the yaw.
   const double yaw = std::hypot(r(0, 0), r(1, 0)) > 1e-9 ? std::atan2(r(1, 0), r(0, 0)) : near[3];
@@ -43,7 +43,8 @@ Vector6d HumanHandBackend::VirtualJoints(const Eigen::Isometry3d& base_T_tcp, co
   return v;
 }
 
-HumanHandBackend::HumanHandBackend(BulletRobot* hand, const RobotDescription& ghost_arm, const HumanHandOptions& options)
+HumanHandBackend::HumanHandBackend(BulletRobot* hand, const RobotDescription& ghost_arm,
+                                   const HumanHandOptions& options)
     : hand_(hand),
       options_(options),
       hand_chain_(hand->description(), options.base_link, options.tcp_link),
@@ -103,7 +104,8 @@ void HumanHandBackend::SetTarget(const Eigen::Isometry3d& base_T_tcp) {
   // same tick keeps the end time of the one it replaces.
   double period = options_.max_command_period_s;
   if (last_command_s_ >= 0 && now > last_command_s_) period = std::min(period, now - last_command_s_);
-  if (last_command_s_ >= 0 && now == last_command_s_) period = std::max(0.0, segment_start_s_ + segment_duration_s_ - now);
+  if (last_command_s_ >= 0 && now == last_command_s_)
+    period = std::max(0.0, segment_start_s_ + segment_duration_s_ - now);
   const double distance = (goal.head<3>() - start.head<3>()).norm();
   const double turn = (goal.tail<3>() - start.tail<3>()).cwiseAbs().maxCoeff();
   from_ = start;
@@ -125,8 +127,8 @@ RobotState HumanHandBackend::ReadState() const {
   hand_chain_.Jacobian(v, &hand_jacobian);
   ik_.chain().Jacobian(ghost_q_, &ghost_jacobian);
   const Vector6d twist = hand_jacobian * dv;
-  const Eigen::Matrix<double, 6, 6> jjt = ghost_jacobian * ghost_jacobian.transpose() +
-                                          1e-6 * Eigen::Matrix<double, 6, 6>::Identity();
+  const Eigen::Matrix<double, 6, 6> jjt =
+      ghost_jacobian * ghost_jacobian.transpose() + 1e-6 * Eigen::Matrix<double, 6, 6>::Identity();
   s.dq = ghost_jacobian.transpose() * jjt.ldlt().solve(twist);
   gripper_.ReportTo(&s);
   return s;

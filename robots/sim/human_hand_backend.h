@@ -100,7 +100,7 @@ class HumanHandBackend final : public SimBackend {
   InverseKinematics ik_;       // the ghost Panda
   SimGripper gripper_;
   int virtual_joint_[6];
-  Vector7d lower_, upper_;     // the ghost's limits
+  Vector7d lower_, upper_;  // the ghost's limits
   Vector7d ghost_q_ = Vector7d::Zero();
   // The current segment: from `from_` at t0 to `to_` at t0 + duration.
   Vector6d from_ = Vector6d::Zero(), to_ = Vector6d::Zero();

@@ -77,7 +77,8 @@ void SimGripper::Servo(double dt) {
   const bool stalled = mode_time_s_ > options_.stall_time_s && stalled_for_s_ > options_.stall_time_s;
   switch (mode_) {
     case Mode::kMoving: {
-      TrackStep(finger_goal_, finger_speed_, options_.finger_acceleration_mps2, dt, &finger_ref_, &finger_ref_velocity_);
+      TrackStep(finger_goal_, finger_speed_, options_.finger_acceleration_mps2, dt, &finger_ref_,
+                &finger_ref_velocity_);
       robot_->SetMotor(finger_joint_, finger_ref_, finger_ref_velocity_, 0.2, 1.0, options_.move_force_n);
       const bool arrived = std::abs(robot_->JointPosition(finger_joint_) - finger_goal_) < 2.5e-4;
       if (arrived || (stalled && finger_ref_ == finger_goal_)) mode_ = Mode::kIdle;

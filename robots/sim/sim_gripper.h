@@ -17,7 +17,7 @@ struct SimGripperOptions {
   std::string finger_joint = "panda_finger_joint1";  // the leader; its value is half the width
   double move_force_n = 20.0;
   double finger_acceleration_mps2 = 1.0;  // of each finger's trajectory in move()
-  double max_force_n = 70.0;  // Franka Hand continuous force; grasp() clamps to it
+  double max_force_n = 70.0;              // Franka Hand continuous force; grasp() clamps to it
   // An operation ends when the width has stayed within this band for `stall_time_s` (and the
   // operation has run at least that long).
   double stall_band_m = 5e-4;
@@ -52,10 +52,10 @@ class SimGripper final {
   int finger_joint_ = -1;
   int finger_follower_ = -1;
   Mode mode_ = Mode::kIdle;
-  double finger_goal_ = 0.0;      // per finger, m
-  double finger_ref_ = 0.0;       // per finger, m
+  double finger_goal_ = 0.0;  // per finger, m
+  double finger_ref_ = 0.0;   // per finger, m
   double finger_ref_velocity_ = 0.0;
-  double finger_speed_ = 0.05;    // per finger, m/s
+  double finger_speed_ = 0.05;  // per finger, m/s
   double grasp_force_n_ = 0.0;
   double grasp_width_ = 0.0, eps_inner_ = 0.0, eps_outer_ = 0.0;
   double stalled_for_s_ = 0.0, mode_time_s_ = 0.0, stall_width_ = 0.0;

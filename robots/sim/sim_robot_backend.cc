@@ -15,9 +15,8 @@ SimRobotBackend::SimRobotBackend(BulletRobot* robot, const SimBackendOptions& op
   const RobotDescription& d = robot_->description();
   const KinematicChain& chain = ik_.chain();
   if (chain.num_joints() != 7)
-    throw std::invalid_argument(d.source + ": the sim backend drives 7 arm joints, the chain " +
-                                options.base_link + " -> " + options.tcp_link + " has " +
-                                std::to_string(chain.num_joints()));
+    throw std::invalid_argument(d.source + ": the sim backend drives 7 arm joints, the chain " + options.base_link +
+                                " -> " + options.tcp_link + " has " + std::to_string(chain.num_joints()));
   for (int i = 0; i < 7; ++i) {
     arm_joint_[i] = d.JointIndex(chain.joint_names()[i]);
     lower_[i] = chain.lower_limits()[i];
@@ -47,9 +46,7 @@ RobotState SimRobotBackend::ReadState() const {
   return s;
 }
 
-void SimRobotBackend::CommandJoints(const Vector7d& q_target) {
-  q_goal_ = q_target.cwiseMax(lower_).cwiseMin(upper_);
-}
+void SimRobotBackend::CommandJoints(const Vector7d& q_target) { q_goal_ = q_target.cwiseMax(lower_).cwiseMin(upper_); }
 
 bool SimRobotBackend::CommandTcp(const Eigen::Isometry3d& base_T_tcp_target) {
   // Seeded from the current goal so that successive targets stay on one IK branch.
@@ -61,8 +58,8 @@ bool SimRobotBackend::CommandTcp(const Eigen::Isometry3d& base_T_tcp_target) {
 
 void SimRobotBackend::GripperMove(double width_m, double speed_mps) { gripper_.Move(width_m, speed_mps); }
 
-void SimRobotBackend::GripperGrasp(double width_m, double speed_mps, double force_n,
-                                   double epsilon_inner_m, double epsilon_outer_m) {
+void SimRobotBackend::GripperGrasp(double width_m, double speed_mps, double force_n, double epsilon_inner_m,
+                                   double epsilon_outer_m) {
   gripper_.Grasp(width_m, speed_mps, force_n, epsilon_inner_m, epsilon_outer_m);
 }
 

@@ -58,8 +58,8 @@ TEST(CsvWriter, ParsesBackToTheSameNumbers) {
   const auto rows = ParseCsv(out.str());
 
   ASSERT_FALSE(rows.empty());
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"controller", "column", "successes", "n", "rate",
-                                               "ci_low", "ci_high", "privileged"}));
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"controller", "column", "successes", "n", "rate", "ci_low", "ci_high",
+                                               "privileged"}));
   ASSERT_EQ(rows.size(), 1 + t.rows.size() * 8);
   std::size_t at = 1;
   for (const Table1Row& row : t.rows) {
@@ -92,9 +92,7 @@ TEST(CsvWriter, ParsesBackToTheSameNumbers) {
     EXPECT_EQ(avg[5], "");
   }
   // The quoted name survives, and the expert is marked.
-  EXPECT_NE(out.str().find("\"odd, \"\"quoted\"\" name\",DSB Seen,0,0,,,,false\n"),
-            std::string::npos)
-      << out.str();
+  EXPECT_NE(out.str().find("\"odd, \"\"quoted\"\" name\",DSB Seen,0,0,,,,false\n"), std::string::npos) << out.str();
   EXPECT_NE(out.str().find("expert,DPP Perturbed,3,4,0.75,"), std::string::npos) << out.str();
 }
 

@@ -45,9 +45,8 @@ inline void WriteText(const std::string& path, const std::string& text) {
 }
 
 // A valid record; failures get outcome and reason from the arguments.
-inline ResultRecord MakeRecord(const std::string& controller, const std::string& family,
-                               const std::string& setting, std::uint64_t seed, bool success,
-                               const std::string& outcome = kOutcomeSuccess,
+inline ResultRecord MakeRecord(const std::string& controller, const std::string& family, const std::string& setting,
+                               std::uint64_t seed, bool success, const std::string& outcome = kOutcomeSuccess,
                                const std::string& reason = "", bool privileged = false) {
   ResultRecord r;
   r.scenario = family + "_" + setting;
@@ -88,8 +87,7 @@ inline std::vector<ResultRecord> HandMadeRecords() {
       MakeRecord("tts", "dsb", "seen", 2, false, tl, kGoalNeverHeld),
       MakeRecord("tts", "dsb", "seen", 3, true),
       MakeRecord("tts", "dpp", "unseen", 10, true),
-      MakeRecord("tts", "dpp", "unseen", 11, false, kOutcomeError,
-                 "error: physics blow-up: body 3 speed 1.5e+03 m/s"),
+      MakeRecord("tts", "dpp", "unseen", 11, false, kOutcomeError, "error: physics blow-up: body 3 speed 1.5e+03 m/s"),
       MakeRecord("expert", "dsb", "seen", 1, true, "", "", true),
       MakeRecord("expert", "dsb", "seen", 2, true, "", "", true),
       MakeRecord("expert", "ss", "seen", 1, true, "", "", true),

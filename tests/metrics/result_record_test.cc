@@ -29,8 +29,8 @@ ResultRecord FullRecord() {
   r.seed = std::numeric_limits<std::uint64_t>::max();
   r.episode_index = 17;
   r.config_hash = "9f86d081884c7d65";
-  r.resolved_config = nlohmann::ordered_json::parse(
-      R"({"zeta": 1, "alpha": {"list": [1, 2.5, "x"], "flag": false}, "name": "dsb"})");
+  r.resolved_config =
+      nlohmann::ordered_json::parse(R"({"zeta": 1, "alpha": {"list": [1, 2.5, "x"], "flag": false}, "name": "dsb"})");
   r.success = false;
   r.outcome = "error";
   r.failure_reason = "error: physics blow-up: body 3";
@@ -88,11 +88,11 @@ TEST(ResultRecord, JsonRoundTripKeepsEveryField) {
 TEST(ResultRecord, JsonHasStableKeyOrder) {
   const std::string text = ToJson(FullRecord());
   const std::vector<std::string> keys = {
-      "schema_version", "scenario",       "family",          "setting",       "controller",
-      "privileged",     "seed",           "episode_index",   "config_hash",   "resolved_config",
-      "success",        "outcome",        "failure_reason",  "subgoals_reached",
-      "subgoals_total", "sim_time_s",     "wall_time_s",     "\"error\"",     "provenance",
-      "commit",         "host",           "cpu",             "start_time_utc", "tts_version"};
+      "schema_version", "scenario",    "family",         "setting",          "controller",
+      "privileged",     "seed",        "episode_index",  "config_hash",      "resolved_config",
+      "success",        "outcome",     "failure_reason", "subgoals_reached", "subgoals_total",
+      "sim_time_s",     "wall_time_s", "\"error\"",      "provenance",       "commit",
+      "host",           "cpu",         "start_time_utc", "tts_version"};
   std::size_t previous = 0;
   for (const std::string& k : keys) {
     const std::string needle = k.front() == '"' ? k + ":" : "\"" + k + "\":";
@@ -128,9 +128,7 @@ TEST(ResultRecord, WrongTypeSaysWhatWasExpectedAndWhatCame) {
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(ToJson(FullRecord()));
   j["seed"] = "seven";
   std::string msg = ThrownMessage([&] { ResultFromJson(j.dump(), "a.json"); });
-  EXPECT_NE(msg.find("a.json: key 'seed': expected a non-negative integer, got string"),
-            std::string::npos)
-      << msg;
+  EXPECT_NE(msg.find("a.json: key 'seed': expected a non-negative integer, got string"), std::string::npos) << msg;
   j["seed"] = -3;
   msg = ThrownMessage([&] { ResultFromJson(j.dump(), "a.json"); });
   EXPECT_NE(msg.find("'seed'"), std::string::npos) << msg;
@@ -142,11 +140,9 @@ TEST(ResultRecord, WrongTypeSaysWhatWasExpectedAndWhatCame) {
 
 TEST(ResultRecord, MalformedJsonErrorNamesTheSource) {
   const std::string text = ToJson(FullRecord());
-  const std::string msg =
-      ThrownMessage([&] { ResultFromJson(text.substr(0, text.size() / 2), "half.json"); });
+  const std::string msg = ThrownMessage([&] { ResultFromJson(text.substr(0, text.size() / 2), "half.json"); });
   EXPECT_EQ(msg.rfind("half.json: not valid JSON", 0), 0u) << msg;
-  EXPECT_NE(ThrownMessage([] { ResultFromJson("[1, 2]", "arr.json"); }).find("arr.json"),
-            std::string::npos);
+  EXPECT_NE(ThrownMessage([] { ResultFromJson("[1, 2]", "arr.json"); }).find("arr.json"), std::string::npos);
 }
 
 TEST(ResultRecord, InvalidValuesAreRejectedWithTheKey) {
@@ -170,8 +166,7 @@ TEST(ResultRecord, InvalidValuesAreRejectedWithTheKey) {
     nlohmann::ordered_json j = nlohmann::ordered_json::parse(ToJson(FullRecord()));
     j[c.key] = c.value;
     const std::string msg = ThrownMessage([&] { ResultFromJson(j.dump(), "x.json"); });
-    EXPECT_NE(msg.find("x.json: " + c.expected), std::string::npos)
-        << "for " << c.key << ": " << msg;
+    EXPECT_NE(msg.find("x.json: " + c.expected), std::string::npos) << "for " << c.key << ": " << msg;
   }
 }
 
@@ -218,11 +213,9 @@ TEST(SaveResultAtomically, InvalidRecordTouchesNothing) {
 TEST(SaveResultAtomically, UnwritablePathThrowsAndCleansUp) {
   ScopedTempDir dir;
   std::filesystem::create_directories(dir.File("taken.json"));  // a directory at the target
-  const std::string msg =
-      ThrownMessage([&] { SaveResultAtomically(FullRecord(), dir.File("taken.json")); });
+  const std::string msg = ThrownMessage([&] { SaveResultAtomically(FullRecord(), dir.File("taken.json")); });
   EXPECT_NE(msg.find("taken.json"), std::string::npos) << msg;
-  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
-    EXPECT_EQ(e.path().filename(), "taken.json");
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) EXPECT_EQ(e.path().filename(), "taken.json");
 }
 
 TEST(LoadResultsDir, SkipsUnreadableFilesAndDeduplicates) {

@@ -41,9 +41,8 @@ void ExpectEmptyExcept(const Table1Row& row, const std::vector<int>& filled) {
 TEST(Table1, ColumnsAreThePapersInOrder) {
   std::vector<std::string> labels;
   for (const Table1Column& c : Table1Columns()) labels.push_back(c.label);
-  EXPECT_EQ(labels, (std::vector<std::string>{"DSB Seen", "DSB Perturbed", "SS Seen",
-                                              "SS Unseen", "DPP Seen", "DPP Unseen",
-                                              "DPP Perturbed"}));
+  EXPECT_EQ(labels, (std::vector<std::string>{"DSB Seen", "DSB Perturbed", "SS Seen", "SS Unseen", "DPP Seen",
+                                              "DPP Unseen", "DPP Perturbed"}));
   EXPECT_EQ(Table1Columns()[kDppPerturbed].family, "dpp");
   EXPECT_EQ(Table1Columns()[kDppPerturbed].setting, "perturbed");
   EXPECT_EQ(Table1Columns()[kSsUnseen].id, "ss_unseen");
@@ -56,8 +55,7 @@ TEST(Table1, FromHandMadeRecords) {
   EXPECT_EQ(t.result_files_read, 20);
   EXPECT_EQ(t.notes, std::vector<std::string>{"perception: renderer masks"});
   ASSERT_EQ(t.warnings.size(), 1u);
-  EXPECT_EQ(t.warnings[0],
-            "1 record(s) of family \"ss\", setting \"perturbed\" are in no Table I column");
+  EXPECT_EQ(t.warnings[0], "1 record(s) of family \"ss\", setting \"perturbed\" are in no Table I column");
 
   // Non-privileged by name, the privileged expert last.
   ASSERT_EQ(t.rows.size(), 3u);

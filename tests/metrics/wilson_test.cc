@@ -14,8 +14,11 @@ TEST(Wilson, MatchesHandComputedValues) {
     int k, n;
     double low, high;
   };
-  const Case cases[] = {{0, 10, 0.0, 0.2775}, {10, 10, 0.7225, 1.0}, {5, 10, 0.2366, 0.7634},
-                        {19, 20, 0.7639, 0.9911}, {11, 14, 0.5241, 0.9243}};
+  const Case cases[] = {{0, 10, 0.0, 0.2775},
+                        {10, 10, 0.7225, 1.0},
+                        {5, 10, 0.2366, 0.7634},
+                        {19, 20, 0.7639, 0.9911},
+                        {11, 14, 0.5241, 0.9243}};
   for (const Case& c : cases) {
     const Interval ci = Wilson(c.k, c.n);
     EXPECT_NEAR(ci.low, c.low, 5e-5) << c.k << "/" << c.n;

@@ -15,9 +15,7 @@ std::string DataPath(const std::string& relative) {
   return std::string(dir ? dir : TTS_SOURCE_DATA_DIR) + "/" + relative;
 }
 
-std::string Robot(const std::string& body) {
-  return "<?xml version=\"1.0\"?><robot name=\"r\">" + body + "</robot>";
-}
+std::string Robot(const std::string& body) { return "<?xml version=\"1.0\"?><robot name=\"r\">" + body + "</robot>"; }
 
 TEST(UrdfParser, CheckUrdfAcceptsThePanda) {
   const std::string cmd = "check_urdf " + DataPath("robots/franka_panda/panda.urdf") + " > /dev/null";
@@ -51,7 +49,7 @@ TEST(UrdfParser, LoadsTheHumanHandWithThePandasGripperConventions) {
   EXPECT_EQ(hand.joints[hand.joints[hand.JointIndex("hand_thumb_joint")].mimic->joint].name, "hand_finger_joint");
   // The pads: the same boxes at the same place in the digit frames.
   for (const auto& [h, p] : std::vector<std::pair<std::string, std::string>>{{"hand_finger", "panda_leftfinger"},
-                                                                           {"hand_thumb", "panda_rightfinger"}}) {
+                                                                             {"hand_thumb", "panda_rightfinger"}}) {
     const Shape& pad_h = hand.links[hand.LinkIndex(h)].collisions.back();
     const Shape& pad_p = panda.links[panda.LinkIndex(p)].collisions.back();
     EXPECT_TRUE(pad_h.geometry.box_size_m.isApprox(pad_p.geometry.box_size_m)) << h;
@@ -63,7 +61,8 @@ TEST(UrdfParser, LoadsTheHumanHandWithThePandasGripperConventions) {
   EXPECT_TRUE(tcp.parent_T_joint.translation().isApprox(Eigen::Vector3d(0, 0, 0.1034)));
   // Skin-coloured, not the Franka's white and grey: every shape of the palm and the digits is
   // skin-toned (red over green over blue) but for the sleeve at the forearm's end.
-  EXPECT_TRUE(hand.links[hand.LinkIndex("hand_palm")].visuals.front().rgba.isApprox(Eigen::Vector4d(0.87, 0.67, 0.53, 1), 1e-6));
+  EXPECT_TRUE(hand.links[hand.LinkIndex("hand_palm")].visuals.front().rgba.isApprox(
+      Eigen::Vector4d(0.87, 0.67, 0.53, 1), 1e-6));
   int sleeve = 0;
   for (const char* link : {"hand_palm", "hand_finger", "hand_thumb"})
     for (const Shape& s : hand.links[hand.LinkIndex(link)].visuals) {
@@ -103,7 +102,8 @@ TEST(UrdfParser, ReadsCapsulesAndKeepsOtherShapes) {
       <collision><geometry><capsule radius="0.05" length="0.2"/></geometry></collision>
       <collision><geometry><cylinder radius="0.03" length="0.1"/></geometry></collision>
       <visual><geometry><sphere radius="0.02"/></geometry></visual>
-    </link>)"), "<test>");
+    </link>)"),
+                                       "<test>");
   ASSERT_EQ(r.links[0].collisions.size(), 2u);
   EXPECT_EQ(r.links[0].collisions[0].geometry.type, Geometry::Type::kCapsule);
   EXPECT_DOUBLE_EQ(r.links[0].collisions[0].geometry.radius_m, 0.05);
@@ -141,9 +141,7 @@ TEST(UrdfParser, BadFilesNameTheFileAndElement) {
               "joint 'j'");
 }
 
-TEST(UrdfParser, MissingFileIsAnError) {
-  EXPECT_THROW(LoadUrdfFile("/nonexistent/robot.urdf"), UrdfError);
-}
+TEST(UrdfParser, MissingFileIsAnError) { EXPECT_THROW(LoadUrdfFile("/nonexistent/robot.urdf"), UrdfError); }
 
 }  // namespace
 }  // namespace tts::robots

@@ -10,9 +10,7 @@
 
 namespace tts::scenarios::testing {
 
-inline ScenarioSpec Setting(const std::string& name) {
-  return LoadScenario("scenarios/settings/" + name + ".yaml");
-}
+inline ScenarioSpec Setting(const std::string& name) { return LoadScenario("scenarios/settings/" + name + ".yaml"); }
 
 struct EpisodeWorld : tts::testing::ServoedWorld {
   // With build = false the task's objects are not added (hand-built states).

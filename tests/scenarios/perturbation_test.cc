@@ -21,7 +21,8 @@ using testing::Setting;
 
 int PresentFrogs(const Task& task, const world::World& w) {
   int n = 0;
-  for (int o = 0; o < w.num_objects(); ++o) n += !w.ObjectRemoved(o) && task.objects()[o].role == TaskObject::Role::kFrog;
+  for (int o = 0; o < w.num_objects(); ++o)
+    n += !w.ObjectRemoved(o) && task.objects()[o].role == TaskObject::Role::kFrog;
   return n;
 }
 
@@ -113,7 +114,8 @@ TEST(Perturbation, DsbAddsFrogsOnTimeAndRemovesThemWhenTwoWeightsLand) {
     EXPECT_TRUE(task.Perturb(&ew.world, 8.1).empty());
     std::vector<double> masses;
     for (const auto& w : task.balance()->weights) masses.push_back(w.second);
-    EXPECT_TRUE(BalancingSubset(spec.balance, PresentFrogs(task, ew.world) * task.balance()->frog_mass_kg, masses, 0.02))
+    EXPECT_TRUE(
+        BalancingSubset(spec.balance, PresentFrogs(task, ew.world) * task.balance()->frog_mass_kg, masses, 0.02))
         << "seed " << task.seed();
   }
 }
@@ -181,7 +183,8 @@ TEST(Perturbation, APlacedTriggerFiresWhenAGoalRelationHolds) {
   const std::vector<PerturbationEvent> events = task.Perturb(&ew.world, 1.0);
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].trigger, "placed k=1 (1 goal relations hold)");
-  EXPECT_NE(events[0].description.find("nothing"), std::string::npos) << "nothing was grasped: " << events[0].description;
+  EXPECT_NE(events[0].description.find("nothing"), std::string::npos)
+      << "nothing was grasped: " << events[0].description;
 }
 
 TEST(Perturbation, TheSameSeedAndStatesGiveTheSameEvents) {
@@ -193,8 +196,10 @@ TEST(Perturbation, TheSameSeedAndStatesGiveTheSameEvents) {
     PutBetweenFingers(&ew, ew.world.ObjectIndex(task.targets()[0]));
     const std::vector<PerturbationEvent> events = task.Perturb(&ew.world, 1.0);
     ASSERT_EQ(events.size(), 1u);
-    if (run == 0) first = events[0].description;
-    else EXPECT_EQ(events[0].description, first);
+    if (run == 0)
+      first = events[0].description;
+    else
+      EXPECT_EQ(events[0].description, first);
   }
 }
 

@@ -64,9 +64,7 @@ struct HandBuilt {
     pose.translation() = at;
     world.SetObjectPose(object, pose);
   }
-  Eigen::Isometry3d Hand() const {
-    return world.robot().LinkPose(world.robot().description().LinkIndex("panda_hand"));
-  }
+  Eigen::Isometry3d Hand() const { return world.robot().LinkPose(world.robot().description().LinkIndex("panda_hand")); }
 };
 
 TEST(Relations, ABlockOnAnotherIsOnItAndTheLowerOneIsApart) {

@@ -41,12 +41,12 @@ std::string Refusal(const std::string& yaml) {
   return "";
 }
 
-#define EXPECT_REFUSED(yaml, key, expected)                                   \
-  do {                                                                        \
-    const std::string message = Refusal(yaml);                                \
+#define EXPECT_REFUSED(yaml, key, expected)                                     \
+  do {                                                                          \
+    const std::string message = Refusal(yaml);                                  \
     EXPECT_NE(message.find("bad_scenario.yaml"), std::string::npos) << message; \
-    EXPECT_NE(message.find(key), std::string::npos) << message;              \
-    EXPECT_NE(message.find(expected), std::string::npos) << message;         \
+    EXPECT_NE(message.find(key), std::string::npos) << message;                 \
+    EXPECT_NE(message.find(expected), std::string::npos) << message;            \
   } while (0)
 
 TEST(ScenarioSpec, TheSevenSettingsLoad) {
@@ -54,9 +54,12 @@ TEST(ScenarioSpec, TheSevenSettingsLoad) {
     const char* name;
     Family family;
     Setting setting;
-  } settings[] = {{"dsb_seen", Family::kDsb, Setting::kSeen},       {"dsb_perturbed", Family::kDsb, Setting::kPerturbed},
-                  {"ss_seen", Family::kSs, Setting::kSeen},         {"ss_unseen", Family::kSs, Setting::kUnseen},
-                  {"dpp_seen", Family::kDpp, Setting::kSeen},       {"dpp_unseen", Family::kDpp, Setting::kUnseen},
+  } settings[] = {{"dsb_seen", Family::kDsb, Setting::kSeen},
+                  {"dsb_perturbed", Family::kDsb, Setting::kPerturbed},
+                  {"ss_seen", Family::kSs, Setting::kSeen},
+                  {"ss_unseen", Family::kSs, Setting::kUnseen},
+                  {"dpp_seen", Family::kDpp, Setting::kSeen},
+                  {"dpp_unseen", Family::kDpp, Setting::kUnseen},
                   {"dpp_perturbed", Family::kDpp, Setting::kPerturbed}};
   for (const auto& s : settings) {
     const ScenarioSpec spec = LoadScenario(std::string("scenarios/settings/") + s.name + ".yaml");
@@ -85,7 +88,8 @@ TEST(ScenarioSpec, SeedListsAndBases) {
 }
 
 TEST(ScenarioSpec, AnUnknownKeyIsRefused) {
-  EXPECT_REFUSED(Edited("ss_seen", "time_limit_s: 90", "time_limit_s: 90\ntime_limt: 3"), "time_limt", "expected one of");
+  EXPECT_REFUSED(Edited("ss_seen", "time_limit_s: 90", "time_limit_s: 90\ntime_limt: 3"), "time_limt",
+                 "expected one of");
   EXPECT_REFUSED(Edited("ss_seen", "mass: 0.1,\n     rgba: [0.95", "mass: 0.1, colour: red,\n     rgba: [0.95"),
                  "objects[1].colour", "expected one of");
   EXPECT_REFUSED(Edited("dsb_seen", "tray_rim: 0.025", "tray_rim: 0.025\n  rim: 1"), "balance.rim", "expected one of");
@@ -102,8 +106,8 @@ TEST(ScenarioSpec, AWrongTypeIsRefused) {
 }
 
 TEST(ScenarioSpec, ABadShapeIsRefused) {
-  EXPECT_REFUSED(Edited("dpp_seen", "shape: capsule, radius: 0.02", "shape: pyramid, radius: 0.02"),
-                 "objects[0].shape", "one of box, sphere, cylinder, capsule");
+  EXPECT_REFUSED(Edited("dpp_seen", "shape: capsule, radius: 0.02", "shape: pyramid, radius: 0.02"), "objects[0].shape",
+                 "one of box, sphere, cylinder, capsule");
   EXPECT_REFUSED(Edited("dpp_seen", "size: [0.04, 0.04, 0.04], mass: 0.08,\n     rgba: [0.95, 0.85",
                         "size: [0.04, -0.04, 0.04], mass: 0.08,\n     rgba: [0.95, 0.85"),
                  "objects[2].size", "three positive lengths");
@@ -119,7 +123,9 @@ TEST(ScenarioSpec, ANegativeMassIsRefused) {
 TEST(ScenarioSpec, AnEmptyStackingOrderIsRefused) {
   EXPECT_REFUSED(Edited("ss_seen", "- [red_block, yellow_block, blue_block]", "- []"), "stacking.orders[0]",
                  "at least two block names");
-  EXPECT_REFUSED(Edited("ss_seen", "orders:                          # one drawn per episode, bottom to top\n    - [red_block, yellow_block, blue_block]",
+  EXPECT_REFUSED(Edited("ss_seen",
+                        "orders:                          # one drawn per episode, bottom to top\n    - [red_block, "
+                        "yellow_block, blue_block]",
                         "orders: []"),
                  "stacking.orders", "non-empty list of stacking orders");
   EXPECT_REFUSED(Edited("ss_seen", "[red_block, yellow_block, blue_block]", "[red_block, green_block, blue_block]"),
@@ -137,14 +143,16 @@ TEST(ScenarioSpec, AnUnknownPerturbationTriggerOrEffectIsRefused) {
                  "perturbations[1].trigger.k", "at most the number of weights");
   EXPECT_REFUSED(Edited("dpp_perturbed", "type: take_from_gripper, region: snatch_area", "type: add_frogs, count: 1"),
                  "perturbations[0].effect.type", "add_frogs / remove_frogs are dsb's");
-  EXPECT_REFUSED(Edited("dpp_perturbed", "type: target_grasped", "type: time"), "perturbations[0].trigger.time_s", "missing");
+  EXPECT_REFUSED(Edited("dpp_perturbed", "type: target_grasped", "type: time"), "perturbations[0].trigger.time_s",
+                 "missing");
 }
 
 TEST(ScenarioSpec, NamesThatReferToNothingAreRefused) {
   EXPECT_REFUSED(Edited("ss_seen", "region: blocks_area}\n  - {name: yellow", "region: shelf}\n  - {name: yellow"),
                  "objects[0].region", "the name of a region");
-  EXPECT_REFUSED(Edited("dsb_seen", "weights: [brown_weight, blue_weight, red_weight]", "weights: [brown_weight, gold_weight]"),
-                 "balance.weights[1]", "the name of an object");
+  EXPECT_REFUSED(
+      Edited("dsb_seen", "weights: [brown_weight, blue_weight, red_weight]", "weights: [brown_weight, gold_weight]"),
+      "balance.weights[1]", "the name of an object");
   EXPECT_REFUSED(Edited("dpp_seen", "{object: potato, into: green_box}", "{object: potato, into: red_box}"),
                  "specifications[0].place[1].into", "the name of a container");
   EXPECT_REFUSED(Edited("ss_seen", "{name: blue_block,", "{name: red_block,"), "objects[2].name", "not used");
@@ -152,10 +160,11 @@ TEST(ScenarioSpec, NamesThatReferToNothingAreRefused) {
   EXPECT_REFUSED(Edited("ss_seen", "family: ss", "family: sss"), "family", "one of dsb, ss, dpp");
   EXPECT_REFUSED(Edited("ss_seen", "stacking:", "balance: {frogs: red_block, weights: [blue_block]}\nstacking:"),
                  "balance", "belongs to dsb");
-  EXPECT_REFUSED(Edited("ss_seen", "centre: [0.50, 0.0], size: [0.30, 0.50]", "centre: [0.75, 0.0], size: [0.20, 0.20]"),
-                 "regions[0].size", "reach");
-  EXPECT_REFUSED(Edited("ss_seen", "scene: scenarios/scenes/default.yaml", "scene: scenarios/scenes/none.yaml"), "scene",
-                 "cannot open");
+  EXPECT_REFUSED(
+      Edited("ss_seen", "centre: [0.50, 0.0], size: [0.30, 0.50]", "centre: [0.75, 0.0], size: [0.20, 0.20]"),
+      "regions[0].size", "reach");
+  EXPECT_REFUSED(Edited("ss_seen", "scene: scenarios/scenes/default.yaml", "scene: scenarios/scenes/none.yaml"),
+                 "scene", "cannot open");
 }
 
 TEST(ScenarioSpec, MissingFilesAndBadYamlAreRefused) {
@@ -164,12 +173,15 @@ TEST(ScenarioSpec, MissingFilesAndBadYamlAreRefused) {
 }
 
 TEST(ScenarioSpec, AFourthBlockNeedsNoCode) {
-  std::string text = Edited("ss_seen", "[red_block, yellow_block, blue_block]", "[red_block, yellow_block, blue_block, green_block]");
-  text += "  - {name: green_block, label: green block, shape: box, size: [0.045, 0.045, 0.045], mass: 0.1,\n"
-          "     rgba: [0.2, 0.7, 0.3, 1], region: blocks_area}\n";
+  std::string text =
+      Edited("ss_seen", "[red_block, yellow_block, blue_block]", "[red_block, yellow_block, blue_block, green_block]");
+  text +=
+      "  - {name: green_block, label: green block, shape: box, size: [0.045, 0.045, 0.045], mass: 0.1,\n"
+      "     rgba: [0.2, 0.7, 0.3, 1], region: blocks_area}\n";
   const ScenarioSpec spec = ParseScenario(text, "ss_four.yaml");
   Task task(spec, 1);
-  EXPECT_EQ(task.instruction(), "stack the blocks from bottom to top: red block, yellow block, blue block, green block");
+  EXPECT_EQ(task.instruction(),
+            "stack the blocks from bottom to top: red block, yellow block, blue block, green block");
   int on = 0;
   for (const controllers::Triplet& c : task.goal()) on += c.relation == "on";
   EXPECT_EQ(on, 3);

@@ -15,8 +15,8 @@ namespace {
 using testing::EpisodeWorld;
 using testing::Setting;
 
-const char* const kSettings[] = {"dsb_seen", "dsb_perturbed", "ss_seen", "ss_unseen",
-                                 "dpp_seen", "dpp_unseen", "dpp_perturbed"};
+const char* const kSettings[] = {"dsb_seen", "dsb_perturbed", "ss_seen",      "ss_unseen",
+                                 "dpp_seen", "dpp_unseen",    "dpp_perturbed"};
 
 TEST(Task, EverySettingSettlesStillAndStartsUnsolved) {
   for (const char* name : kSettings) {
@@ -38,7 +38,6 @@ TEST(Task, EverySettingSettlesStillAndStartsUnsolved) {
     }
   }
 }
-
 
 TEST(Task, ManySeedsOfEverySettingDraw) {
   for (const char* name : kSettings) {
@@ -97,8 +96,10 @@ TEST(Task, ObjectsAreInTheirRegionsApartAndGraspable) {
         EXPECT_TRUE(xy.x() >= 0.3 && xy.x() <= 0.7 && std::abs(xy.y()) <= 0.3) << "within reach: " << o.spec.name;
         for (size_t j = 0; j < task.objects().size(); ++j) {
           if (j == i || task.objects()[j].role == TaskObject::Role::kFrog) continue;
-          const bool apart_x = boxes[i].max.x() + 0.03 - 1e-9 <= boxes[j].min.x() || boxes[j].max.x() + 0.03 - 1e-9 <= boxes[i].min.x();
-          const bool apart_y = boxes[i].max.y() + 0.03 - 1e-9 <= boxes[j].min.y() || boxes[j].max.y() + 0.03 - 1e-9 <= boxes[i].min.y();
+          const bool apart_x =
+              boxes[i].max.x() + 0.03 - 1e-9 <= boxes[j].min.x() || boxes[j].max.x() + 0.03 - 1e-9 <= boxes[i].min.x();
+          const bool apart_y =
+              boxes[i].max.y() + 0.03 - 1e-9 <= boxes[j].min.y() || boxes[j].max.y() + 0.03 - 1e-9 <= boxes[i].min.y();
           const bool apart_z = boxes[i].max.z() <= boxes[j].min.z() || boxes[j].max.z() <= boxes[i].min.z();
           EXPECT_TRUE(apart_x || apart_y || apart_z) << name << " seed " << seed << ": " << o.spec.name << " and "
                                                      << task.objects()[j].spec.name << " overlap";
@@ -195,7 +196,8 @@ TEST(Task, PlacedInTheirBoxesTheGoalHolds) {
       const int o = ew.world.ObjectIndex(c.subject);
       Eigen::Isometry3d pose = ew.world.ObjectPose(o);
       const double lift = -ObjectAabb(ew.world, o).min.z() + pose.translation().z();
-      pose.translation() = interior.translation() + Eigen::Vector3d(0.05 * (k % 2) - 0.025, 0.05 * (k / 2) - 0.025, lift + 0.005);
+      pose.translation() =
+          interior.translation() + Eigen::Vector3d(0.05 * (k % 2) - 0.025, 0.05 * (k / 2) - 0.025, lift + 0.005);
       ew.world.SetObjectPose(o, pose);
       ++k;
     }
@@ -241,8 +243,8 @@ TEST(Task, TheBalancingWeightsLevelTheScaleInTheSimulation) {
       ew.world.SetObjectPose(ew.world.ObjectIndex(subset[k]), pose);
     }
     ew.Simulate(3.5);
-    EXPECT_TRUE(task.GoalHolds(ew.world)) << "seed " << task.seed() << " angle "
-                                          << ew.world.HingeAngle(ew.world.ObjectIndex("scale_beam"));
+    EXPECT_TRUE(task.GoalHolds(ew.world))
+        << "seed " << task.seed() << " angle " << ew.world.HingeAngle(ew.world.ObjectIndex("scale_beam"));
     for (const std::string& w : subset) EXPECT_TRUE(Holds(ew.world, task.relation_scene(), {w, "in", "right_pan"}));
     // Every weight in the right tray: too heavy, unless that is the balancing set.
     if (subset.size() < 3) {

@@ -19,8 +19,8 @@ std::vector<Vector7d> PlannedSamples(const ArmModel& arm, const TimingLimits& li
   const Vector7d ready(robots::PandaReadyPose());
   const Vector7d a = *arm.Solve(TopDownPose({0.5, 0.25, 0.15}, 0.0), ready);
   const Vector7d b = *arm.Solve(TopDownPose({0.5, -0.25, 0.15}, 0.0), ready);
-  const JointPath path = PlanJointPath(a, b, arm.lower(), arm.upper(),
-                                       [&](const Vector7d& q) { return truth.ArmCollisionFree(q, {}); }, 3);
+  const JointPath path = PlanJointPath(
+      a, b, arm.lower(), arm.upper(), [&](const Vector7d& q) { return truth.ArmCollisionFree(q, {}); }, 3);
   EXPECT_TRUE(path.ok());
   std::vector<Vector7d> samples = TimeParameterize(Densify(path.waypoints, 0.02), limits, kDt);
   samples.insert(samples.begin(), a);

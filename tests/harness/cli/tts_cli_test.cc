@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -67,15 +67,15 @@ TEST(TtsCli, IkSolvesAReachablePoseAndFailsOnAnUnreachableOne) {
 }
 
 TEST(TtsCli, BadInputIsOneLineAndExitCode2) {
-  for (const std::string& args : {std::string("robot fk --joints 1,2,x,4,5,6,7"), std::string("robot fk --joints 1,2"),
-                                  std::string("robot fk --joints 0,0,0,0,0,0,0 --bogus"),
-                                  std::string("robot ik --pose 0.5,0,0.3,2,0,0,0"),
-                                  std::string("render --scene /nonexistent.yaml --out /tmp/x"), std::string("nosuchcommand"),
-                                  std::string("run --scenario nosuch --controller idle"),
-                                  std::string("run --scenario ss_seen --controller nosuch"),
-                                  std::string("eval --scenario ss_seen --controller idle --config /etc/hostname --out /tmp/x"),
-                                  std::string("eval --scenario ss_seen --controller idle --episodes 0 --out /tmp/x"),
-                                  std::string("report /nonexistent_dir")}) {
+  for (const std::string& args :
+       {std::string("robot fk --joints 1,2,x,4,5,6,7"), std::string("robot fk --joints 1,2"),
+        std::string("robot fk --joints 0,0,0,0,0,0,0 --bogus"), std::string("robot ik --pose 0.5,0,0.3,2,0,0,0"),
+        std::string("render --scene /nonexistent.yaml --out /tmp/x"), std::string("nosuchcommand"),
+        std::string("run --scenario nosuch --controller idle"),
+        std::string("run --scenario ss_seen --controller nosuch"),
+        std::string("eval --scenario ss_seen --controller idle --config /etc/hostname --out /tmp/x"),
+        std::string("eval --scenario ss_seen --controller idle --episodes 0 --out /tmp/x"),
+        std::string("report /nonexistent_dir")}) {
     const CliRun r = Tts(args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
@@ -93,7 +93,7 @@ TEST(TtsCli, EverySubcommandHasHelp) {
 TEST(TtsCli, RenderWritesBothViews) {
   const std::string out = ::testing::TempDir() + "/tts_render";
   const CliRun r = Tts("render --scene " + config::ResolveDataPath("scenarios/scenes/default.yaml") + " --out " + out +
-                    " --width 64 --height 48");
+                       " --width 64 --height 48");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   for (const char* view : {"third_person", "eye_in_hand"})
     for (const char* kind : {"_rgb.png", "_depth.png", "_depth_mm.png", "_seg.png"})

@@ -243,8 +243,8 @@ TEST(Collection, CliGivesOneLineAndExitCode2ForAFileItCannotAppendTo) {
   const std::string out = dir + "/broken.h5";
   std::ofstream(out) << "not HDF5\n";
   const std::string log = dir + "/stderr.txt";
-  const std::string command = std::string(TTS_BINARY) + " collect --scenario ss_seen --episodes 1 --out " + out +
-                              " 2> " + log;
+  const std::string command =
+      std::string(TTS_BINARY) + " collect --scenario ss_seen --episodes 1 --out " + out + " 2> " + log;
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
-#include <utility>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -71,7 +71,8 @@ Sample MakeSample(const DemoSpec& spec, int k, int t) {
     v->segmentation = robots::SegmentationImage(kW, kH);
     for (int y = 0; y < kH; ++y) {
       for (int x = 0; x < kW; ++x) {
-        for (int c = 0; c < 3; ++c) v->rgb.at(x, y, c) = static_cast<uint8_t>(x * 7 + y * 3 + c + t * 11 + k * 50 + view);
+        for (int c = 0; c < 3; ++c)
+          v->rgb.at(x, y, c) = static_cast<uint8_t>(x * 7 + y * 3 + c + t * 11 + k * 50 + view);
         v->depth_m.at(x, y) = 0.25f + 0.01f * x + 0.001f * y + 0.1f * t + k + view;
         v->segmentation.at(x, y) = static_cast<uint16_t>((x + y + t + view) % 4 + 1000 * k);
       }
@@ -94,8 +95,7 @@ Sample MakeSample(const DemoSpec& spec, int k, int t) {
 
 std::vector<Transition> MakeTransitions(int k) {
   if (k == 1) return {};
-  return {{1, 2, "gripper", "none", "grasped", "red_block"},
-          {3, 4, "red_block", "none", "on", "yellow_block"}};
+  return {{1, 2, "gripper", "none", "grasped", "red_block"}, {3, 4, "red_block", "none", "on", "yellow_block"}};
 }
 
 ViewTracks MakeViewTracks(int frames, int points, float offset) {
@@ -165,8 +165,8 @@ TEST(DatasetRoundTrip, ReadsBackEverythingWritten) {
     EXPECT_EQ(d.spec.relation_pairs, want.relation_pairs);
     EXPECT_EQ(d.spec.relation_vocabulary, want.relation_vocabulary);
     EXPECT_EQ(d.spec.instances, want.instances);
-    for (auto [got, exp] : {std::pair{d.spec.third_person_K, want.third_person_K},
-                            std::pair{d.spec.eye_in_hand_K, want.eye_in_hand_K}}) {
+    for (auto [got, exp] :
+         {std::pair{d.spec.third_person_K, want.third_person_K}, std::pair{d.spec.eye_in_hand_K, want.eye_in_hand_K}}) {
       EXPECT_EQ(got.width, exp.width);
       EXPECT_EQ(got.height, exp.height);
       EXPECT_EQ(got.fx, exp.fx);
@@ -260,7 +260,8 @@ TEST(DatasetRoundTrip, AppendDemoFromCopiesADemoWhole) {
   EXPECT_FALSE(d.spec.annotated);  // overridden (the source's demo_0 is annotated)
   EXPECT_EQ(d.transitions, MakeTransitions(0));
   EXPECT_EQ(r.ReadTracks(d), MakeTracks(0));
-  EXPECT_EQ(r.ReadSample(d, 3).third_person.rgb.data, MakeSample(MakeSpec(Embodiment::kRobot, 7), 0, 3).third_person.rgb.data);
+  EXPECT_EQ(r.ReadSample(d, 3).third_person.rgb.data,
+            MakeSample(MakeSpec(Embodiment::kRobot, 7), 0, 3).third_person.rgb.data);
   EXPECT_EQ(r.DataAttr("attempts"), std::optional<int64_t>(4));
   EXPECT_EQ(r.DataAttr("nothing"), std::nullopt);
 }

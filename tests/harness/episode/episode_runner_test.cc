@@ -17,7 +17,8 @@ namespace tts::episode {
 namespace {
 
 scenarios::ScenarioSpec ShortScenario(const std::string& setting, double time_limit_s) {
-  scenarios::ScenarioSpec spec = scenarios::LoadScenario(config::ResolveDataPath("scenarios/settings/" + setting + ".yaml"));
+  scenarios::ScenarioSpec spec =
+      scenarios::LoadScenario(config::ResolveDataPath("scenarios/settings/" + setting + ".yaml"));
   spec.time_limit_s = time_limit_s;
   return spec;
 }

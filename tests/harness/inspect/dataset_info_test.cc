@@ -97,10 +97,10 @@ TEST(DatasetInfo, TextShowsTheNumbers) {
   std::ostringstream s;
   WriteInfoText(Info(), s, 2);
   const std::string text = s.str();
-  for (const char* want : {"4 (robot 3, human 1; annotated 1)", "32x24", "record_every 2 at 15 Hz", "6 (2 failed)",
-                           "pnp2", "15 (3.75 per demo; 6 types; 1 demos without)",
-                           "(gripper, not_grasped -> grasped, red_block)", "4 more types", "third_person",
-                           "eye_in_hand", "46 frames read back whole"})
+  for (const char* want :
+       {"4 (robot 3, human 1; annotated 1)", "32x24", "record_every 2 at 15 Hz", "6 (2 failed)", "pnp2",
+        "15 (3.75 per demo; 6 types; 1 demos without)", "(gripper, not_grasped -> grasped, red_block)", "4 more types",
+        "third_person", "eye_in_hand", "46 frames read back whole"})
     EXPECT_NE(text.find(want), std::string::npos) << want << "\n" << text;
 }
 

@@ -27,9 +27,7 @@ inline constexpr int kW = 32;
 inline constexpr int kH = 24;
 inline constexpr int kRecordEvery = 2;
 
-inline fs::path TempDir() {
-  return fs::temp_directory_path() / ("tts_inspect_test_" + std::to_string(::getpid()));
-}
+inline fs::path TempDir() { return fs::temp_directory_path() / ("tts_inspect_test_" + std::to_string(::getpid())); }
 inline fs::path TempPath(const std::string& name) {
   fs::create_directories(TempDir());
   return TempDir() / name;
@@ -54,7 +52,8 @@ inline dataset::DemoSpec Spec(const std::string& scenario, dataset::Embodiment e
   s.width = kW;
   s.height = kH;
   s.object_names = {"red_block", "green_block", "plate"};
-  s.relation_pairs = {{"red_block", "plate"}, {"green_block", "plate"}, {"gripper", "red_block"}, {"gripper", "green_block"}};
+  s.relation_pairs = {
+      {"red_block", "plate"}, {"green_block", "plate"}, {"gripper", "red_block"}, {"gripper", "green_block"}};
   s.relation_vocabulary = {"apart", "on", "not_grasped", "grasped"};
   s.instances = {{"red_block", 5}, {"green_block", 6}, {"plate", 7}, {"gripper", 2}};
   s.third_person_K = {kW, kH, 30.0, 30.0, 16.0, 12.0};
@@ -158,7 +157,8 @@ inline void WriteDemo(dataset::DatasetWriter& w, const dataset::DemoSpec& spec, 
 }
 
 inline std::string EnvArgs() {
-  return R"({"collection":{"scenario":"pnp","record_every":)" + std::to_string(kRecordEvery) + R"(},"episodes_requested":4})";
+  return R"({"collection":{"scenario":"pnp","record_every":)" + std::to_string(kRecordEvery) +
+         R"(},"episodes_requested":4})";
 }
 
 inline fs::path WriteSyntheticDataset(const std::string& name) {

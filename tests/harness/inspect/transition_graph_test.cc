@@ -36,9 +36,11 @@ TEST(ExecutionPath, OrdersByChangeFrameNotStoredOrder) {
 
 // The synthetic file's demos: red then green; green then red; red only; none.
 TransitionGraph FourDemos() {
-  return BuildTransitionGraph(std::vector<std::vector<dataset::Transition>>{
-      PlaceTransitions("red_block", "green_block"), PlaceTransitions("green_block", "red_block"),
-      PlaceTransitions("red_block", ""), {}});
+  return BuildTransitionGraph(
+      std::vector<std::vector<dataset::Transition>>{PlaceTransitions("red_block", "green_block"),
+                                                    PlaceTransitions("green_block", "red_block"),
+                                                    PlaceTransitions("red_block", ""),
+                                                    {}});
 }
 
 TEST(TransitionGraph, MergesEdgesAndCountsThem) {
@@ -52,10 +54,10 @@ TEST(TransitionGraph, MergesEdgesAndCountsThem) {
     int count;
     std::vector<int> demos;
   };
-  const std::vector<Want> want = {{kFreeRed, kHoldRed, 2, {0, 2}},     {kHoldRed, kRedOn, 3, {0, 1, 2}},
-                                  {kRedOn, kFreeRed, 3, {0, 1, 2}},    {kFreeRed, kHoldGreen, 1, {0}},
-                                  {kHoldGreen, kGreenOn, 2, {0, 1}},   {kGreenOn, kFreeGreen, 2, {0, 1}},
-                                  {kFreeGreen, kHoldGreen, 1, {1}},    {kFreeGreen, kHoldRed, 1, {1}}};
+  const std::vector<Want> want = {{kFreeRed, kHoldRed, 2, {0, 2}},   {kHoldRed, kRedOn, 3, {0, 1, 2}},
+                                  {kRedOn, kFreeRed, 3, {0, 1, 2}},  {kFreeRed, kHoldGreen, 1, {0}},
+                                  {kHoldGreen, kGreenOn, 2, {0, 1}}, {kGreenOn, kFreeGreen, 2, {0, 1}},
+                                  {kFreeGreen, kHoldGreen, 1, {1}},  {kFreeGreen, kHoldRed, 1, {1}}};
   for (const Want& w : want) {
     const int e = g.FindEdge(g.FindNode(w.from), g.FindNode(w.to));
     ASSERT_GE(e, 0) << w.from.ToString() << " -> " << w.to.ToString();
@@ -96,10 +98,13 @@ TEST(GraphDot, HasTheNodesEdgesCountsAndStartMarks) {
   EXPECT_EQ(dot.rfind("digraph transitions {", 0), 0u) << dot;
   EXPECT_NE(dot.find("label=\"synthetic \\\"4\\\" demos\""), std::string::npos) << dot;
   const auto node = [&](const Triplet& t) { return "n" + std::to_string(g.FindNode(t)); };
-  EXPECT_NE(dot.find(node(kFreeRed) + " [label=\"gripper not_grasped red_block\", shape=box, style=bold, peripheries=2]"),
-            std::string::npos) << dot;
+  EXPECT_NE(
+      dot.find(node(kFreeRed) + " [label=\"gripper not_grasped red_block\", shape=box, style=bold, peripheries=2]"),
+      std::string::npos)
+      << dot;
   EXPECT_NE(dot.find(node(kRedOn) + " [label=\"red_block on plate\", shape=ellipse]"), std::string::npos) << dot;
-  EXPECT_NE(dot.find(node(kHoldRed) + " -> " + node(kRedOn) + " [label=\"3\", penwidth=5.00]"), std::string::npos) << dot;
+  EXPECT_NE(dot.find(node(kHoldRed) + " -> " + node(kRedOn) + " [label=\"3\", penwidth=5.00]"), std::string::npos)
+      << dot;
   EXPECT_NE(dot.find(node(kFreeGreen) + " -> " + node(kHoldRed) + " [label=\"1\", penwidth=2.33]"), std::string::npos)
       << dot;
   EXPECT_EQ(std::count(dot.begin(), dot.end(), '>'), 8) << dot;  // one "->" per edge

@@ -23,8 +23,8 @@ TEST(CameraModel, ClipMatrixMapsToPixelCoordinatesAndDepthRange) {
   const robots::Intrinsics K = MakeK();
   const double near_m = 0.05, far_m = 8.0;
   const Eigen::Matrix4d P = ClipFromCamera(K, near_m, far_m);
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.1, -0.2, 0.7), Eigen::Vector3d(-1.0, 0.4, 3.0),
-                                   Eigen::Vector3d(0.0, 0.0, 1.0)}) {
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(0.1, -0.2, 0.7), Eigen::Vector3d(-1.0, 0.4, 3.0), Eigen::Vector3d(0.0, 0.0, 1.0)}) {
     const Eigen::Vector4d clip = P * p.homogeneous();
     const Eigen::Vector3d ndc = clip.head<3>() / clip.w();
     // OpenGL viewport transform of a K.width x K.height viewport at the origin.

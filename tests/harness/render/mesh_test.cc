@@ -47,8 +47,7 @@ double CheckClosedConvexMesh(const TriangleMesh& mesh) {
   double area = 0.0;
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
     const uint32_t* idx = &mesh.indices[3 * t];
-    const Eigen::Vector3d a = Position(mesh, idx[0]), b = Position(mesh, idx[1]),
-                          c = Position(mesh, idx[2]);
+    const Eigen::Vector3d a = Position(mesh, idx[0]), b = Position(mesh, idx[1]), c = Position(mesh, idx[2]);
     const Eigen::Vector3d n = (b - a).cross(c - a);
     EXPECT_GT(n.norm(), 0.0) << "degenerate triangle " << t;
     area += n.norm() / 2;
@@ -142,11 +141,9 @@ TEST(Mesh, RejectsUnsupportedAndDegenerateGeometry) {
   EXPECT_THROW(MakeMesh(mesh_geometry), std::invalid_argument);
   EXPECT_THROW(MakeMesh(MakeGeometry(Geometry::Type::kSphere, 0.0, 0)), std::invalid_argument);
   EXPECT_THROW(MakeMesh(MakeGeometry(Geometry::Type::kCylinder, 0.1, 0.0)), std::invalid_argument);
-  EXPECT_THROW(MakeMesh(MakeGeometry(Geometry::Type::kBox, 0, 0, {0.1, 0.0, 0.1})),
-               std::invalid_argument);
+  EXPECT_THROW(MakeMesh(MakeGeometry(Geometry::Type::kBox, 0, 0, {0.1, 0.0, 0.1})), std::invalid_argument);
   EXPECT_NO_THROW(MakeMesh(MakeGeometry(Geometry::Type::kCapsule, 0.1, 0.0)));
-  EXPECT_THROW(MakeMesh(MakeGeometry(Geometry::Type::kSphere, 0.1, 0), {8, 5}),
-               std::invalid_argument);
+  EXPECT_THROW(MakeMesh(MakeGeometry(Geometry::Type::kSphere, 0.1, 0), {8, 5}), std::invalid_argument);
 }
 
 }  // namespace

@@ -33,8 +33,7 @@ RenderShape Box(const Eigen::Vector3d& size, const Eigen::Isometry3d& pose, uint
   return s;
 }
 
-RenderShape Round(Geometry::Type type, double radius, double length, const Eigen::Isometry3d& pose,
-                  uint16_t id) {
+RenderShape Round(Geometry::Type type, double radius, double length, const Eigen::Isometry3d& pose, uint16_t id) {
   RenderShape s;
   s.geometry.type = type;
   s.geometry.radius_m = radius;
@@ -44,8 +43,7 @@ RenderShape Round(Geometry::Type type, double radius, double length, const Eigen
   return s;
 }
 
-Eigen::Isometry3d Pose(const Eigen::Vector3d& t,
-                       const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
+Eigen::Isometry3d Pose(const Eigen::Vector3d& t, const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = R;
   T.translation() = t;
@@ -72,17 +70,14 @@ float DepthAt(const robots::CameraFrame& f, const Eigen::Vector2d& uv) {
 double PlaneDepthAtPixel(const Camera& c, const Eigen::Vector2i& px, const Eigen::Vector3d& point,
                          const Eigen::Vector3d& normal) {
   const Eigen::Vector3d eye = c.world_T_cam.translation();
-  const Eigen::Vector3d ray =
-      Unproject(c.K, c.world_T_cam, px.cast<double>().array() + 0.5, 1.0) - eye;
+  const Eigen::Vector3d ray = Unproject(c.K, c.world_T_cam, px.cast<double>().array() + 0.5, 1.0) - eye;
   return Depth(c.world_T_cam, eye + ray * normal.dot(point - eye) / normal.dot(ray));
 }
 
 // The same for the near side of a sphere.
-double SphereDepthAtPixel(const Camera& c, const Eigen::Vector2i& px, const Eigen::Vector3d& centre,
-                          double radius) {
+double SphereDepthAtPixel(const Camera& c, const Eigen::Vector2i& px, const Eigen::Vector3d& centre, double radius) {
   const Eigen::Vector3d eye = c.world_T_cam.translation();
-  const Eigen::Vector3d d =
-      (Unproject(c.K, c.world_T_cam, px.cast<double>().array() + 0.5, 1.0) - eye).normalized();
+  const Eigen::Vector3d d = (Unproject(c.K, c.world_T_cam, px.cast<double>().array() + 0.5, 1.0) - eye).normalized();
   const Eigen::Vector3d m = eye - centre;
   const double b = m.dot(d), disc = b * b - (m.squaredNorm() - radius * radius);
   EXPECT_GT(disc, 0.0) << "the ray misses the sphere";
@@ -100,11 +95,9 @@ RendererConfig FineTessellation() {
 TEST(Renderer, DepthOfBoxTopFaceIsMetric) {
   const robots::Intrinsics K = MakeK(320, 240, 300.0, 160.0, 120.0);
   Camera camera{K, LookAt({0.5, 0.4, 0.9}, {0.1, -0.05, 0.05}), 0.05, 5.0};
-  const Eigen::Isometry3d world_T_box =
-      Pose({0.1, -0.05, 0.05}, Rot(0.35, Eigen::Vector3d::UnitZ()));
+  const Eigen::Isometry3d world_T_box = Pose({0.1, -0.05, 0.05}, Rot(0.35, Eigen::Vector3d::UnitZ()));
   Renderer renderer(320, 240);
-  const robots::CameraFrame frame =
-      renderer.Render(camera, {Box({0.4, 0.3, 0.1}, world_T_box, 7)}, false);
+  const robots::CameraFrame frame = renderer.Render(camera, {Box({0.4, 0.3, 0.1}, world_T_box, 7)}, false);
   ASSERT_EQ(frame.depth_m.width, 320);
   ASSERT_EQ(frame.depth_m.height, 240);
   EXPECT_TRUE(frame.segmentation.empty());
@@ -115,8 +108,8 @@ TEST(Renderer, DepthOfBoxTopFaceIsMetric) {
 
   // Tighter: at the pixel centre the depth is that of the ray through it meeting the top face.
   const Eigen::Vector2i px = PixelOf(K, uv).value();
-  EXPECT_NEAR(frame.depth_m.at(px.x(), px.y()),
-              PlaneDepthAtPixel(camera, px, top_centre, world_T_box.linear().col(2)), 1e-4);
+  EXPECT_NEAR(frame.depth_m.at(px.x(), px.y()), PlaneDepthAtPixel(camera, px, top_centre, world_T_box.linear().col(2)),
+              1e-4);
 
   // Nothing behind the box: the corners are background.
   EXPECT_EQ(frame.depth_m.at(0, 0), 0.0f);
@@ -130,10 +123,8 @@ TEST(Renderer, SegmentationGivesEachShapeItsId) {
   const Eigen::Isometry3d box_pose = Pose({-0.35, 0.3, 0.05}, Rot(0.4, Eigen::Vector3d::UnitZ()));
   const Eigen::Isometry3d sphere_pose = Pose({0.35, 0.3, 0.08});
   // Cylinder and capsule lie down, their z axes along world x and along a diagonal.
-  const Eigen::Isometry3d cylinder_pose =
-      Pose({-0.3, -0.35, 0.04}, Rot(M_PI / 2, Eigen::Vector3d::UnitY()));
-  const Eigen::Isometry3d capsule_pose =
-      Pose({0.3, -0.3, 0.03}, Rot(M_PI / 2, Eigen::Vector3d(1, 1, 0)));
+  const Eigen::Isometry3d cylinder_pose = Pose({-0.3, -0.35, 0.04}, Rot(M_PI / 2, Eigen::Vector3d::UnitY()));
+  const Eigen::Isometry3d capsule_pose = Pose({0.3, -0.3, 0.03}, Rot(M_PI / 2, Eigen::Vector3d(1, 1, 0)));
   const Eigen::Isometry3d occluder_pose = Pose({-0.35, 0.3, 0.25});  // above the box
   const double cyl_r = 0.04, cyl_len = 0.3, cap_r = 0.03, cap_len = 0.2;
   const std::vector<RenderShape> shapes = {
@@ -147,9 +138,7 @@ TEST(Renderer, SegmentationGivesEachShapeItsId) {
   const robots::CameraFrame frame = renderer.Render(camera, shapes, true);
   ASSERT_EQ(frame.segmentation.width, 320);
   ASSERT_EQ(frame.segmentation.height, 320);
-  const auto id_of = [&](const Eigen::Vector3d& p) {
-    return IdAt(frame, Project(K, camera.world_T_cam, p));
-  };
+  const auto id_of = [&](const Eigen::Vector3d& p) { return IdAt(frame, Project(K, camera.world_T_cam, p)); };
 
   EXPECT_EQ(id_of(sphere_pose.translation()), 12);
   EXPECT_EQ(id_of(cylinder_pose.translation()), 13);
@@ -178,8 +167,7 @@ TEST(Renderer, SegmentationGivesEachShapeItsId) {
   for (uint16_t id = 11; id <= 15; ++id) EXPECT_GT(counts[id], 50) << id;
 
   // The sphere seen from above, at the pixel of its centre.
-  const Eigen::Vector2i sphere_px =
-      PixelOf(K, Project(K, camera.world_T_cam, sphere_pose.translation())).value();
+  const Eigen::Vector2i sphere_px = PixelOf(K, Project(K, camera.world_T_cam, sphere_pose.translation())).value();
   EXPECT_NEAR(frame.depth_m.at(sphere_px.x(), sphere_px.y()),
               SphereDepthAtPixel(camera, sphere_px, sphere_pose.translation(), 0.08), 0.001);
 }
@@ -188,8 +176,7 @@ TEST(Renderer, SegmentationGivesEachShapeItsId) {
 TEST(Renderer, OffCentrePrincipalPointMatchesProject) {
   const robots::Intrinsics K = MakeK(200, 150, 180.0, 62.3, 101.7);
   Camera camera{K, LookAt({0.2, -1.0, 0.6}, {0.0, 0.0, 0.3}), 0.05, 5.0};
-  const std::vector<Eigen::Vector3d> centres = {
-      {0.0, 0.0, 0.3}, {0.25, 0.1, 0.45}, {-0.2, 0.2, 0.1}, {0.1, -0.3, 0.2}};
+  const std::vector<Eigen::Vector3d> centres = {{0.0, 0.0, 0.3}, {0.25, 0.1, 0.45}, {-0.2, 0.2, 0.1}, {0.1, -0.3, 0.2}};
   std::vector<RenderShape> shapes;
   for (size_t i = 0; i < centres.size(); ++i) {
     shapes.push_back(Round(Geometry::Type::kSphere, 0.012, 0, Pose(centres[i]), uint16_t(i + 1)));
@@ -252,8 +239,8 @@ TEST(Renderer, TwoRenderersAlternate) {
   const Eigen::Vector2i pb = PixelOf(Kb, Project(Kb, cb.world_T_cam, ball)).value();
   const double depth_a = PlaneDepthAtPixel(ca, pa, {0, -0.15, 0}, {0, -1, 0});
   const double depth_b = SphereDepthAtPixel(cb, pb, ball, 0.15);
-  const auto check = [](const robots::CameraFrame& f, const Eigen::Vector2i& px, uint16_t id,
-                        double expected_depth, double tolerance) {
+  const auto check = [](const robots::CameraFrame& f, const Eigen::Vector2i& px, uint16_t id, double expected_depth,
+                        double tolerance) {
     ASSERT_EQ(f.rgb.width, f.K.width);
     ASSERT_EQ(f.segmentation.width, f.K.width);
     EXPECT_EQ(f.segmentation.at(px.x(), px.y()), id);

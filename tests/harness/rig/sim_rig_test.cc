@@ -26,7 +26,8 @@ world::SceneConfig DefaultScene() {
 void MaybeWrite(const std::vector<robots::CameraFrame>& frames, const std::string& prefix) {
   const char* dir = std::getenv("TTS_TEST_IMAGES_DIR");
   if (!dir || !*dir) return;
-  for (const robots::CameraFrame& f : frames) sensors::WritePng(std::string(dir) + "/" + prefix + "_" + f.name + ".png", f.rgb);
+  for (const robots::CameraFrame& f : frames)
+    sensors::WritePng(std::string(dir) + "/" + prefix + "_" + f.name + ".png", f.rgb);
 }
 
 TEST(Embodiment, NamesRoundTrip) {

@@ -42,8 +42,8 @@ TEST(SimCameras, DepthAtTheTopFaceOfAKnownBoxIsTheTrueDistance) {
     const robots::CameraFrame& f = frames[0];
     ASSERT_EQ(f.name, "third_person");
     // A few points on the top face, not only its centre.
-    for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.55, 0.1, 0.06), Eigen::Vector3d(0.57, 0.11, 0.06),
-                                     Eigen::Vector3d(0.53, 0.09, 0.06)}) {
+    for (const Eigen::Vector3d& p :
+         {Eigen::Vector3d(0.55, 0.1, 0.06), Eigen::Vector3d(0.57, 0.11, 0.06), Eigen::Vector3d(0.53, 0.09, 0.06)}) {
       const Eigen::Vector2d uv = render::Project(f.K, f.world_T_cam, p);
       const auto px = render::PixelOf(f.K, uv);
       ASSERT_TRUE(px.has_value());

@@ -51,8 +51,7 @@ class BlobTexture {
           const double g = std::exp(-0.5 * r2);
           for (int c = 0; c < 3; ++c) rgb[c] += b.rgb[c] * g;
         }
-        for (int c = 0; c < 3; ++c)
-          img.at(i, j, c) = static_cast<uint8_t>(std::clamp(std::lround(rgb[c]), 0L, 255L));
+        for (int c = 0; c < 3; ++c) img.at(i, j, c) = static_cast<uint8_t>(std::clamp(std::lround(rgb[c]), 0L, 255L));
       }
     return img;
   }

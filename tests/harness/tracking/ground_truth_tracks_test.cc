@@ -43,8 +43,7 @@ robots::DepthImage Flat(float z_m) {
   return d;
 }
 
-GtFrame Frame(const robots::DepthImage& depth, const Eigen::Isometry3d& world_T_x,
-              const Eigen::Isometry3d& world_T_y) {
+GtFrame Frame(const robots::DepthImage& depth, const Eigen::Isometry3d& world_T_x, const Eigen::Isometry3d& world_T_y) {
   return GtFrame{&depth, K128(), TopDownCamera(), world_T_x, world_T_y};
 }
 
@@ -97,7 +96,7 @@ TEST(GroundTruthTracks, ProjectsObjectFixedPointsAsComputedByHand) {
   EXPECT_TRUE(t.Flag(2, 0));
   EXPECT_NEAR(t.u(3, 0), 173.5, kTol);
   EXPECT_NEAR(t.v(3, 0), 63.5, kTol);
-  EXPECT_FALSE(t.Flag(3, 0));  // left the image
+  EXPECT_FALSE(t.Flag(3, 0));           // left the image
   EXPECT_NEAR(t.u(4, 0), 173.5, kTol);  // behind the camera: the previous uv
   EXPECT_FALSE(t.Flag(4, 0));
 

@@ -72,8 +72,7 @@ TEST(LkTracker, PointsWhoseTextureVanishesAreLostForGood) {
   for (int j = 0; j < kSize; ++j)
     for (int i = 0; i < kSize / 2; ++i)
       for (int c = 0; c < 3; ++c) images[kFlatFrame].at(i, j, c) = 90;
-  const std::vector<SeedPoint> seeds = {{30.5f, 60.5f, 0}, {40.5f, 40.5f, 0}, {90.5f, 60.5f, 1},
-                                        {100.5f, 80.5f, 1}};
+  const std::vector<SeedPoint> seeds = {{30.5f, 60.5f, 0}, {40.5f, 40.5f, 0}, {90.5f, 60.5f, 1}, {100.5f, 80.5f, 1}};
   const Tracks tracks = TrackLucasKanade(Pointers(images), seeds);
   for (int p = 0; p < 2; ++p) {  // in the flat half
     for (int t = 0; t < kFlatFrame; ++t) EXPECT_TRUE(tracks.Flag(t, p)) << p << " at " << t;

@@ -74,8 +74,8 @@ TEST(TrackingPipeline, LucasKanadeAgreesWithGroundTruthOnAPlaneApproachingTheCam
   // The points really moved: the outermost ones by several pixels.
   double max_motion = 0;
   for (int p = 0; p < gt.points; ++p)
-    max_motion = std::max<double>(max_motion, std::hypot(gt.u(kFrames - 1, p) - gt.u(0, p),
-                                                         gt.v(kFrames - 1, p) - gt.v(0, p)));
+    max_motion =
+        std::max<double>(max_motion, std::hypot(gt.u(kFrames - 1, p) - gt.u(0, p), gt.v(kFrames - 1, p) - gt.v(0, p)));
   EXPECT_GT(max_motion, 4.0);
 }
 

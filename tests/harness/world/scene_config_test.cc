@@ -26,12 +26,14 @@ TEST(SceneConfig, DefaultSceneLoads) {
 
 std::string WriteScene(const std::string& name, const std::string& objects_yaml) {
   const std::string path = ::testing::TempDir() + "/" + name + ".yaml";
-  std::ofstream(path) << "robot:\n  urdf: robots/franka_panda/panda.urdf\n  joints: [0, -0.78, 0, -2.35, 0, 1.57, 0.78]\n"
-                      << objects_yaml;
+  std::ofstream(path)
+      << "robot:\n  urdf: robots/franka_panda/panda.urdf\n  joints: [0, -0.78, 0, -2.35, 0, 1.57, 0.78]\n"
+      << objects_yaml;
   return path;
 }
 
-void ExpectRefused(const std::string& name, const std::string& yaml, const std::string& key, const std::string& expected) {
+void ExpectRefused(const std::string& name, const std::string& yaml, const std::string& key,
+                   const std::string& expected) {
   const std::string path = WriteScene(name, yaml);
   try {
     LoadSceneConfig(path);
@@ -45,7 +47,8 @@ void ExpectRefused(const std::string& name, const std::string& yaml, const std::
 }
 
 TEST(SceneConfig, BadScenesNameTheFileKeyAndExpectation) {
-  ExpectRefused("shape", "objects:\n  - {name: a, shape: blob, position: [0,0,0]}\n", "objects[0].shape", "box, sphere");
+  ExpectRefused("shape", "objects:\n  - {name: a, shape: blob, position: [0,0,0]}\n", "objects[0].shape",
+                "box, sphere");
   ExpectRefused("mass", "objects:\n  - {name: a, shape: sphere, radius: 0.02, mass: heavy, position: [0,0,0]}\n",
                 "objects[0].mass", "a number");
   ExpectRefused("position", "objects:\n  - {name: a, shape: sphere, radius: 0.02, position: [0,0]}\n",
@@ -54,8 +57,9 @@ TEST(SceneConfig, BadScenesNameTheFileKeyAndExpectation) {
                 "objects[0].radius", "positive");
   ExpectRefused("typo", "objects:\n  - {name: a, shape: sphere, radius: 0.02, positon: [0,0,0]}\n",
                 "objects[0].positon", "expected one of");
-  ExpectRefused("twice", "objects:\n  - {name: a, shape: sphere, radius: 0.02, position: [0,0,0]}\n"
-                         "  - {name: a, shape: sphere, radius: 0.02, position: [0,0,1]}\n",
+  ExpectRefused("twice",
+                "objects:\n  - {name: a, shape: sphere, radius: 0.02, position: [0,0,0]}\n"
+                "  - {name: a, shape: sphere, radius: 0.02, position: [0,0,1]}\n",
                 "objects[1].name", "not used by another");
   ExpectRefused("missing", "objects:\n  - {name: a, shape: box, position: [0,0,0]}\n", "objects[0].size", "missing");
   ExpectRefused("yaml", "objects: [\n", "", "not valid YAML");

@@ -83,7 +83,7 @@ TEST(World, NamedPartsAreInstancesOfTheirOwnInTheSegmentation) {
 TEST(World, AHingedBeamWithItsMassBelowThePivotTiltsMoreUnderMoreWeight) {
   auto tilt_with = [](double load_kg) {
     testing::ServoedWorld held;
-  World& w = held.world;
+    World& w = held.world;
     ObjectSpec beam;
     beam.name = "beam";
     beam.mass_kg = 1.0;

@@ -60,9 +60,8 @@ TEST_F(InverseKinematicsTest, TableTopRoundTrip) {
   std::printf(
       "IK round trip: %d/%zu within 1 mm and 0.01 rad, %d converged to tolerance; max "
       "errors over all %.3g m, %.3g rad; iterations median %d, p99 %d, max %d\n",
-      within, targets.size(), reported_success, max_position, max_orientation,
-      iterations[iterations.size() / 2], iterations[iterations.size() * 99 / 100],
-      iterations.back());
+      within, targets.size(), reported_success, max_position, max_orientation, iterations[iterations.size() / 2],
+      iterations[iterations.size() * 99 / 100], iterations.back());
   EXPECT_GE(within, 990);
   EXPECT_EQ(outside_limits, 0);
 }
@@ -120,8 +119,7 @@ TEST_F(InverseKinematicsTest, SeedOutsideLimitsIsClamped) {
 }
 
 TEST_F(InverseKinematicsTest, RejectsMisfitArguments) {
-  EXPECT_THROW(ik_.Solve(Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(6), 0),
-               std::invalid_argument);
+  EXPECT_THROW(ik_.Solve(Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(6), 0), std::invalid_argument);
   IkOptions options;
   options.rest_q = Eigen::VectorXd::Zero(8);
   EXPECT_THROW(InverseKinematics(chain(), options), std::invalid_argument);

@@ -141,16 +141,15 @@ TEST(KinematicChainTest, PrismaticFingerJacobianColumn) {
   chain.JointFrames(q, &frames);
   // The hand is turned −π/4 about z from link7's frame; the finger moves along the hand's y.
   const Eigen::Vector3d finger_axis =
-      frames[6].linear() * (Eigen::AngleAxisd(-kinematics_test::kPi / 4, Eigen::Vector3d::UnitZ()) *
-                            Eigen::Vector3d::UnitY());
+      frames[6].linear() *
+      (Eigen::AngleAxisd(-kinematics_test::kPi / 4, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitY());
   EXPECT_TRUE(jacobian.col(7).head<3>().isApprox(finger_axis, 1e-12));
   EXPECT_TRUE(jacobian.col(7).tail<3>().isZero());
   constexpr double kH = 1e-6;
   Eigen::VectorXd plus = q, minus = q;
   plus[7] += kH;
   minus[7] -= kH;
-  const Eigen::Vector3d rate =
-      (chain.FK(plus).translation() - chain.FK(minus).translation()) / (2 * kH);
+  const Eigen::Vector3d rate = (chain.FK(plus).translation() - chain.FK(minus).translation()) / (2 * kH);
   EXPECT_LT((rate - jacobian.col(7).head<3>()).norm(), 1e-7);
 }
 

@@ -61,8 +61,7 @@ inline Eigen::Isometry3d DhFlange(const Eigen::VectorXd& q) {
 
 // The TCP from the flange: hand rotated −π/4 about z, TCP 0.1034 m along z.
 inline Eigen::Isometry3d DhTcp(const Eigen::VectorXd& q) {
-  return DhFlange(q) * Eigen::AngleAxisd(-kPi / 4, Eigen::Vector3d::UnitZ()) *
-         Eigen::Translation3d(0, 0, 0.1034);
+  return DhFlange(q) * Eigen::AngleAxisd(-kPi / 4, Eigen::Vector3d::UnitZ()) * Eigen::Translation3d(0, 0, 0.1034);
 }
 
 // Uniform within the chain's limits (all finite for the Panda).
@@ -88,8 +87,7 @@ inline bool InTableTopBox(const Eigen::Vector3d& p) {
   return p.x() >= 0.2 && p.x() <= 0.8 && std::abs(p.y()) <= 0.5 && p.z() >= 0.02 && p.z() <= 0.6;
 }
 
-inline std::vector<Target> TableTopTargets(const KinematicChain& panda_tcp, int count,
-                                           std::uint64_t seed) {
+inline std::vector<Target> TableTopTargets(const KinematicChain& panda_tcp, int count, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<Target> targets;
   while (static_cast<int>(targets.size()) < count) {

@@ -177,7 +177,8 @@ TEST(HumanHandBackend, PushesAnObjectInItsPathByContact) {
   for (int k = 1; k <= 45; ++k) {
     Eigen::Isometry3d t = pose;
     t.translation() = start.translation() + (pose.translation() - start.translation()) * k / 45.0;
-    t.linear() = Eigen::Quaterniond(start.linear()).slerp(k / 45.0, Eigen::Quaterniond(pose.linear())).toRotationMatrix();
+    t.linear() =
+        Eigen::Quaterniond(start.linear()).slerp(k / 45.0, Eigen::Quaterniond(pose.linear())).toRotationMatrix();
     ASSERT_TRUE(rig.backend.CommandTcp(t));
     rig.Simulate(1.0 / 15);
   }
