@@ -21,6 +21,7 @@ include(TtsHelpers)
 # the tts binary finds them from any working directory. TTS_DATA_DIR overrides at run time.
 set(TTS_SOURCE_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+add_subdirectory(common)
 add_subdirectory(robots)
 add_subdirectory(metrics)
 add_subdirectory(controllers)

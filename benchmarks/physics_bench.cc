@@ -1,10 +1,10 @@
 // Physics step of the Panda and 20 free objects on the table with the grasp-stable solver
-// settings of harness/config/physics.yaml, the arm servoing (moving back and forth).
+// settings of harness/world/physics.yaml, the arm servoing (moving back and forth).
 // Real-time factor = simulated time / wall time = items_per_second × time_step.
 
 #include <benchmark/benchmark.h>
 
-#include "harness/config/data_path.h"
+#include "common/config/data_path.h"
 #include "harness/rig/sim_rig.h"
 
 namespace tts {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "harness/render/camera_model.h"
+#include "common/vision/camera_model.h"
 #include "harness/render/renderer.h"
 
 namespace tts::render {
@@ -53,7 +53,7 @@ Camera ThirdPersonCamera(int width, int height) {
   camera.K.fx = camera.K.fy = width / (2.0 * std::tan(M_PI / 6));
   camera.K.cx = width / 2.0;
   camera.K.cy = height / 2.0;
-  camera.world_T_cam = LookAt({1.5, 0.0, 0.8}, {0.45, 0.0, 0.0});
+  camera.world_T_cam = vision::LookAt({1.5, 0.0, 0.8}, {0.45, 0.0, 0.0});
   camera.near_m = 0.05;
   camera.far_m = 5.0;
   return camera;

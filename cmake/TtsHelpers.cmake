@@ -4,6 +4,7 @@
 #   tts_test(NAME SRCS a_test.cc DEPS lib)      -> GoogleTest binary registered with CTest
 #   tts_benchmark(NAME SRCS a_bench.cc DEPS lib)
 #   tts_binary(NAME SRCS main.cc DEPS lib)
+#   tts_interface_library(NAME DEPS lib)     -> headers only, no sources
 
 function(_tts_common target)
   target_compile_options(${target} PRIVATE ${TTS_WARNINGS})
@@ -42,4 +43,11 @@ function(tts_binary name)
   add_executable(${name} ${ARG_SRCS})
   _tts_common(${name})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+endfunction()
+
+function(tts_interface_library name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  add_library(${name} INTERFACE)
+  target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} INTERFACE ${ARG_DEPS})
 endfunction()

@@ -12,11 +12,13 @@
 
 #include <Eigen/Geometry>
 
-#include "controllers/triplet.h"
+#include "common/relations/triplet.h"
 #include "robots/camera_frame.h"
 #include "robots/robot_backend.h"
 
 namespace tts::controllers {
+
+using relations::Triplet;  // subgoals, goals and relations are triplets
 
 class GroundTruth;
 

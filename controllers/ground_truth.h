@@ -8,10 +8,12 @@
 
 #include <Eigen/Geometry>
 
-#include "controllers/triplet.h"
+#include "common/relations/triplet.h"
 #include "robots/robot_description.h"
 
 namespace tts::controllers {
+
+using relations::Triplet;  // subgoals, goals and relations are triplets
 
 struct ObjectTruth {
   std::string name;

@@ -168,7 +168,7 @@ double GripperGap(const world::World& world) {
   return h.left_face.y() - h.right_face.y();
 }
 
-bool Holds(const world::World& world, const RelationScene& scene, const controllers::Triplet& c) {
+bool Holds(const world::World& world, const RelationScene& scene, const relations::Triplet& c) {
   const std::string& r = c.relation;
   switch (Classify(scene, c.subject, c.object)) {
     case PairKind::kScale:

@@ -39,25 +39,16 @@
 
 #include <Eigen/Geometry>
 
-#include "controllers/triplet.h"
+#include "common/relations/triplet.h"
+#include "common/relations/vocabulary.h"
 #include "harness/world/world.h"
 #include "scenarios/geometry.h"
 
 namespace tts::scenarios {
 
-// Vocabulary (ARCHITECTURE.md §5).
-namespace rel {
-inline constexpr const char* kOn = "on";
-inline constexpr const char* kIn = "in";
-inline constexpr const char* kOver = "over";
-inline constexpr const char* kApart = "apart";
-inline constexpr const char* kGrasped = "grasped";
-inline constexpr const char* kNotGrasped = "not_grasped";
-inline constexpr const char* kLower = "lower";
-inline constexpr const char* kLevel = "level";
-inline constexpr const char* kHigher = "higher";
-}  // namespace rel
-inline constexpr const char* kGripper = "gripper";  // the name of the robot's hand in triplets
+// The vocabulary and the gripper's name: common/relations/vocabulary.h.
+namespace rel = relations;
+using relations::kGripper;
 
 struct RelationTolerances {
   double on_gap_m = 0.01;
@@ -100,7 +91,7 @@ struct RelationScene {
 // hold(o, c). Throws std::invalid_argument for a relation outside the vocabulary or one that
 // does not apply to the pair (e.g. (gripper, on, x)), std::out_of_range for an unknown name.
 // A removed object holds nothing but apart / not_grasped.
-bool Holds(const world::World& world, const RelationScene& scene, const controllers::Triplet& c);
+bool Holds(const world::World& world, const RelationScene& scene, const relations::Triplet& c);
 // The relation of the pair now, as defined above (first that holds).
 std::string CurrentRelation(const world::World& world, const RelationScene& scene, const std::string& x,
                             const std::string& y);

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "harness/config/data_path.h"
-#include "harness/config/yaml_config.h"
+#include "common/config/data_path.h"
+#include "common/config/yaml_config.h"
 #include "harness/world/scene_config.h"
 
 namespace tts::scenarios {

@@ -6,8 +6,8 @@
 #include <set>
 #include <stdexcept>
 
-#include "harness/config/data_path.h"
-#include "harness/config/yaml_config.h"
+#include "common/config/data_path.h"
+#include "common/config/yaml_config.h"
 #include "robots/bullet/bullet_robot.h"
 #include "scenarios/balance.h"
 #include "scenarios/geometry.h"
@@ -17,7 +17,7 @@
 namespace tts::scenarios {
 namespace {
 
-using controllers::Triplet;
+using relations::Triplet;
 
 constexpr double kTableGap = 0.03;  // between objects on the table: room for a finger
 constexpr double kTrayGap = 0.004;  // between frogs in a tray
@@ -408,15 +408,15 @@ void Task::Build(world::World* world) {
   world_ = world;
 }
 
-std::vector<controllers::Triplet> Task::TrueRelations(const world::World& world) const {
-  std::vector<controllers::Triplet> out;
+std::vector<relations::Triplet> Task::TrueRelations(const world::World& world) const {
+  std::vector<relations::Triplet> out;
   out.reserve(pairs_.size());
   for (const auto& [x, y] : pairs_) out.push_back({x, CurrentRelation(world, relation_scene_, x, y), y});
   return out;
 }
 
 bool Task::GoalHolds(const world::World& world) const {
-  for (const controllers::Triplet& c : goal_)
+  for (const relations::Triplet& c : goal_)
     if (!Holds(world, relation_scene_, c)) return false;
   return true;
 }
@@ -457,7 +457,7 @@ std::vector<PerturbationEvent> Task::Perturb(world::World* world, double t_s) {
       }
       case TriggerType::kPlaced: {
         int placed = 0;
-        for (const controllers::Triplet& c : goal_)
+        for (const relations::Triplet& c : goal_)
           if (c.relation == rel::kOn || c.relation == rel::kIn) placed += Holds(*world, relation_scene_, c);
         triggered = placed >= p.k;
         trigger = "placed k=" + std::to_string(p.k) + " (" + std::to_string(placed) + " goal relations hold)";

@@ -20,7 +20,7 @@
 #include <utility>
 #include <vector>
 
-#include "controllers/triplet.h"
+#include "common/relations/triplet.h"
 #include "harness/world/scene_config.h"
 #include "harness/world/world.h"
 #include "scenarios/relations.h"
@@ -79,11 +79,11 @@ class Task {
 
   const std::string& instruction() const { return instruction_; }
   // The goal as triplets; success is all of them holding for spec().success_hold_s.
-  const std::vector<controllers::Triplet>& goal() const { return goal_; }
+  const std::vector<relations::Triplet>& goal() const { return goal_; }
   // Ordered pairs (x, y) whose relation TrueRelations reports, in a fixed order.
   const std::vector<std::pair<std::string, std::string>>& relevant_pairs() const { return pairs_; }
   // (x, CurrentRelation(x, y), y) for every relevant pair, in that order.
-  std::vector<controllers::Triplet> TrueRelations(const world::World& world) const;
+  std::vector<relations::Triplet> TrueRelations(const world::World& world) const;
   bool GoalHolds(const world::World& world) const;
   double time_limit_s() const { return spec_.time_limit_s; }
 
@@ -113,7 +113,7 @@ class Task {
   std::mt19937_64 runtime_rng_;  // draws while the episode runs
   world::SceneConfig scene_;
   std::string instruction_;
-  std::vector<controllers::Triplet> goal_;
+  std::vector<relations::Triplet> goal_;
   std::vector<std::pair<std::string, std::string>> pairs_;
   RelationScene relation_scene_;
   std::vector<TaskObject> objects_;

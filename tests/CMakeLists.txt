@@ -1,3 +1,4 @@
+add_subdirectory(common)
 add_subdirectory(robots)
 add_subdirectory(harness)
 add_subdirectory(metrics)

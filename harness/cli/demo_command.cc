@@ -4,9 +4,9 @@
 #include <iostream>
 #include <memory>
 
+#include "common/config/data_path.h"
 #include "harness/cli/cli_support.h"
 #include "harness/cli/render_command.h"
-#include "harness/config/data_path.h"
 #include "harness/demo/pick_demo.h"
 #include "harness/rig/sim_rig.h"
 

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/config/yaml_config.h"
 #include "harness/cli/cli_support.h"
 #include "harness/cli/collect_command.h"
 #include "harness/cli/dataset_command.h"
@@ -12,7 +13,6 @@
 #include "harness/cli/eval_command.h"
 #include "harness/cli/render_command.h"
 #include "harness/cli/robot_command.h"
-#include "harness/config/yaml_config.h"
 #include "robots/urdf_parser.h"
 
 int main(int argc, char** argv) {

@@ -3,8 +3,8 @@
 #include <iostream>
 #include <memory>
 
+#include "common/config/data_path.h"
 #include "harness/cli/cli_support.h"
-#include "harness/config/data_path.h"
 #include "robots/kinematics/inverse_kinematics.h"
 #include "robots/urdf_parser.h"
 

@@ -3,19 +3,13 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "common/relations/vocabulary.h"
 #include "harness/world/world.h"
 #include "robots/bullet/bullet_robot.h"
 #include "scenarios/relations.h"
 #include "scenarios/task.h"
 
 namespace tts::collect {
-
-const std::vector<std::string>& RelationVocabulary() {
-  namespace r = scenarios::rel;
-  static const std::vector<std::string> v{r::kOn,         r::kIn,    r::kOver,  r::kApart, r::kGrasped,
-                                          r::kNotGrasped, r::kLower, r::kLevel, r::kHigher};
-  return v;
-}
 
 std::vector<std::vector<int>> RecordedEpisode::relation_codes() const {
   std::vector<std::vector<int>> out;
@@ -25,13 +19,6 @@ std::vector<std::vector<int>> RecordedEpisode::relation_codes() const {
 }
 
 namespace {
-
-int Code(const std::string& relation) {
-  const auto& v = RelationVocabulary();
-  const auto it = std::find(v.begin(), v.end(), relation);
-  if (it == v.end()) throw std::runtime_error("relation \"" + relation + "\" is not in the dataset vocabulary");
-  return static_cast<int>(it - v.begin());
-}
 
 dataset::ViewImages ViewFrom(const robots::CameraFrame& f) {
   dataset::ViewImages v;
@@ -67,7 +54,7 @@ void EpisodeRecorder::Begin(const episode::StepView& step) {
   spec.third_person_K = views[0].K;
   spec.eye_in_hand_K = views[1].K;
   for (int o = 0; o < world.num_objects(); ++o) spec.object_names.push_back(world.object_spec(o).name);
-  spec.relation_vocabulary = RelationVocabulary();
+  spec.relation_vocabulary = relations::Vocabulary();
   for (const auto& [x, y] : task.relevant_pairs()) spec.relation_pairs.push_back({x, y});
   for (const auto& p : spec.relation_pairs) {
     for (const std::string& name : {p.subject, p.object}) {
@@ -77,7 +64,7 @@ void EpisodeRecorder::Begin(const episode::StepView& step) {
       InstanceGeometry geometry;
       int object = -1;
       uint16_t id = 0;
-      if (name == scenarios::kGripper) {
+      if (name == relations::kGripper) {
         id = GripperSegId(world);
       } else {
         const scenarios::RelationEntity& e = task.relation_scene().Get(name);
@@ -120,7 +107,7 @@ void EpisodeRecorder::OnStep(const episode::StepView& step) {
   s.base_T_tcp = obs.robot.base_T_tcp;
   s.gripper_width_m = obs.robot.gripper_width_m;
   for (int o = 0; o < world.num_objects(); ++o) s.world_T_objects.push_back(world.ObjectPose(o));
-  for (const controllers::Triplet& t : step.task.TrueRelations(world)) s.relations.push_back(Code(t.relation));
+  for (const relations::Triplet& t : step.task.TrueRelations(world)) s.relations.push_back(relations::Code(t.relation));
   std::vector<Eigen::Isometry3d> poses;
   const Eigen::Isometry3d world_T_tcp = world.config().world_T_robot_base * obs.robot.base_T_tcp;
   for (int object : instance_object_) poses.push_back(object < 0 ? world_T_tcp : world.ObjectPose(object));

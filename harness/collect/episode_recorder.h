@@ -17,9 +17,6 @@
 
 namespace tts::collect {
 
-// Every relation name the table can hold (scenarios/relations.h), in code order.
-const std::vector<std::string>& RelationVocabulary();
-
 // What the tracks need about an instance beyond its segmentation id.
 struct InstanceGeometry {
   // A part of a bigger object without a segmentation id of its own: its box in the object's

@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "harness/render/camera_model.h"
-#include "harness/tracking/point_seeds.h"
+#include "common/vision/camera_model.h"
+#include "common/vision/point_seeds.h"
 
 namespace tts::collect {
 namespace {
@@ -22,7 +22,7 @@ int InstanceIndex(const dataset::DemoSpec& spec, const std::string& name) {
   throw std::out_of_range("no instance \"" + name + "\" in the demo");
 }
 
-dataset::ViewTracks ToViewTracks(const tracking::Tracks& gt, const tracking::Tracks& lk) {
+dataset::ViewTracks ToViewTracks(const vision::Tracks& gt, const vision::Tracks& lk) {
   dataset::ViewTracks v;
   v.frames = gt.frames;
   v.points = gt.points;
@@ -36,21 +36,21 @@ dataset::ViewTracks ToViewTracks(const tracking::Tracks& gt, const tracking::Tra
 
 }  // namespace
 
-tracking::Mask InstanceMask(const RecordedEpisode& episode, int view, int t, int instance, double part_box_margin_m) {
+vision::Mask InstanceMask(const RecordedEpisode& episode, int view, int t, int instance, double part_box_margin_m) {
   const dataset::ViewImages& img = View(episode.samples.at(static_cast<size_t>(t)), view);
   const uint16_t id = episode.spec.instances.at(static_cast<size_t>(instance)).seg_id;
   const auto& part = episode.instance_geometry.at(static_cast<size_t>(instance)).part_box;
   const Eigen::Isometry3d object_T_world =
       episode.instance_poses[static_cast<size_t>(t)][static_cast<size_t>(instance)].inverse();
   const robots::Intrinsics& K = ViewK(episode.spec, view);
-  tracking::Mask mask(img.segmentation.width, img.segmentation.height);
+  vision::Mask mask(img.segmentation.width, img.segmentation.height);
   for (int v = 0; v < mask.height; ++v) {
     for (int u = 0; u < mask.width; ++u) {
       if (img.segmentation.at(u, v) != id) continue;
       if (part) {
         const float z = img.depth_m.at(u, v);
         if (z <= 0) continue;
-        const Eigen::Vector3d p = object_T_world * render::Unproject(K, img.world_T_cam, {u + 0.5, v + 0.5}, z);
+        const Eigen::Vector3d p = object_T_world * vision::Unproject(K, img.world_T_cam, {u + 0.5, v + 0.5}, z);
         const Eigen::Vector3d m = Eigen::Vector3d::Constant(part_box_margin_m);
         if ((p.array() < (part->min - m).array()).any() || (p.array() > (part->max + m).array()).any()) continue;
       }
@@ -63,7 +63,7 @@ tracking::Mask InstanceMask(const RecordedEpisode& episode, int view, int t, int
 std::vector<dataset::SegmentTracks> ComputeSegmentTracks(const RecordedEpisode& episode,
                                                          const std::vector<dataset::Transition>& transitions,
                                                          const TrackOptions& options,
-                                                         tracking::TrackErrorAccumulator* error) {
+                                                         vision::TrackErrorAccumulator* error) {
   std::vector<dataset::SegmentTracks> out;
   const dataset::DemoSpec& spec = episode.spec;
   for (size_t m = 0; m < transitions.size(); ++m) {
@@ -72,10 +72,10 @@ std::vector<dataset::SegmentTracks> ComputeSegmentTracks(const RecordedEpisode& 
     dataset::SegmentTracks st;
     st.transition = static_cast<int>(m);
     for (int view = 0; view < 2; ++view) {
-      const tracking::Mask mx = InstanceMask(episode, view, tr.frame_start, x, options.part_box_margin_m);
-      const tracking::Mask my = InstanceMask(episode, view, tr.frame_start, y, options.part_box_margin_m);
-      const std::vector<tracking::SeedPoint> seeds = tracking::SeedPoints(mx, my, options.points_per_instance);
-      std::vector<tracking::GtFrame> gt_frames;
+      const vision::Mask mx = InstanceMask(episode, view, tr.frame_start, x, options.part_box_margin_m);
+      const vision::Mask my = InstanceMask(episode, view, tr.frame_start, y, options.part_box_margin_m);
+      const std::vector<vision::SeedPoint> seeds = vision::SeedPoints(mx, my, options.points_per_instance);
+      std::vector<vision::GtFrame> gt_frames;
       std::vector<const robots::RgbImage*> rgb;
       for (int t = tr.frame_start; t <= tr.frame_end; ++t) {
         const dataset::ViewImages& img = View(episode.samples[static_cast<size_t>(t)], view);
@@ -84,8 +84,8 @@ std::vector<dataset::SegmentTracks> ComputeSegmentTracks(const RecordedEpisode& 
                              poses[static_cast<size_t>(y)]});
         rgb.push_back(&img.rgb);
       }
-      const tracking::Tracks gt = tracking::GroundTruthTracks(seeds, gt_frames, options.ground_truth);
-      const tracking::Tracks lk = tracking::TrackLucasKanade(rgb, seeds, options.lucas_kanade);
+      const vision::Tracks gt = vision::GroundTruthTracks(seeds, gt_frames, options.ground_truth);
+      const vision::Tracks lk = vision::TrackLucasKanade(rgb, seeds, options.lucas_kanade);
       if (error != nullptr) error->Add(gt, lk);
       (view == 0 ? st.third_person : st.eye_in_hand) = ToViewTracks(gt, lk);
     }

@@ -12,19 +12,19 @@
 
 #include <vector>
 
+#include "common/vision/ground_truth_tracks.h"
+#include "common/vision/lk_tracker.h"
+#include "common/vision/track_error.h"
 #include "harness/collect/episode_recorder.h"
 #include "harness/dataset/dataset_types.h"
-#include "harness/tracking/ground_truth_tracks.h"
-#include "harness/tracking/lk_tracker.h"
-#include "harness/tracking/track_error.h"
 
 namespace tts::collect {
 
 struct TrackOptions {
   int points_per_instance = 16;  // per view: up to 32 points per segment
   double part_box_margin_m = 0.005;
-  tracking::GtTrackOptions ground_truth;
-  tracking::LkOptions lucas_kanade;
+  vision::GtTrackOptions ground_truth;
+  vision::LkOptions lucas_kanade;
 };
 
 // One SegmentTracks per transition, in order. Adds every segment's tracker-vs-truth error to
@@ -32,9 +32,9 @@ struct TrackOptions {
 std::vector<dataset::SegmentTracks> ComputeSegmentTracks(const RecordedEpisode& episode,
                                                          const std::vector<dataset::Transition>& transitions,
                                                          const TrackOptions& options,
-                                                         tracking::TrackErrorAccumulator* error = nullptr);
+                                                         vision::TrackErrorAccumulator* error = nullptr);
 
 // The mask of instance i in view `view` (0 third person, 1 eye in hand) at sample t.
-tracking::Mask InstanceMask(const RecordedEpisode& episode, int view, int t, int instance, double part_box_margin_m);
+vision::Mask InstanceMask(const RecordedEpisode& episode, int view, int t, int instance, double part_box_margin_m);
 
 }  // namespace tts::collect

@@ -18,8 +18,8 @@
 namespace tts::episode {
 namespace {
 
-using controllers::Triplet;
 using nlohmann::ordered_json;
+using relations::Triplet;
 
 ordered_json TripletsJson(const std::vector<Triplet>& triplets) {
   ordered_json out = ordered_json::array();

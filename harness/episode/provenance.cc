@@ -7,7 +7,7 @@
 #include <ctime>
 #include <fstream>
 
-#include "harness/config/data_path.h"
+#include "common/config/data_path.h"
 
 namespace tts::episode {
 namespace {

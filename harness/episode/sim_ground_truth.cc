@@ -324,12 +324,12 @@ ObjectTruth SimGroundTruth::Object(const std::string& name) const {
   throw std::out_of_range("ground truth: no object named '" + name + "'");
 }
 
-std::vector<controllers::Triplet> SimGroundTruth::Goal() const {
-  return task_ ? task_->goal() : std::vector<controllers::Triplet>{};
+std::vector<relations::Triplet> SimGroundTruth::Goal() const {
+  return task_ ? task_->goal() : std::vector<relations::Triplet>{};
 }
 
-std::vector<controllers::Triplet> SimGroundTruth::Relations() const {
-  return task_ ? task_->TrueRelations(*world_) : std::vector<controllers::Triplet>{};
+std::vector<relations::Triplet> SimGroundTruth::Relations() const {
+  return task_ ? task_->TrueRelations(*world_) : std::vector<relations::Triplet>{};
 }
 
 bool SimGroundTruth::ArmCollisionFree(const Eigen::Matrix<double, 7, 1>& q,

@@ -22,8 +22,8 @@ class SimGroundTruth final : public controllers::GroundTruth {
   Eigen::Isometry3d world_T_base() const override;
   std::vector<controllers::ObjectTruth> Objects() const override;
   controllers::ObjectTruth Object(const std::string& name) const override;
-  std::vector<controllers::Triplet> Goal() const override;
-  std::vector<controllers::Triplet> Relations() const override;
+  std::vector<relations::Triplet> Goal() const override;
+  std::vector<relations::Triplet> Relations() const override;
   bool ArmCollisionFree(const Eigen::Matrix<double, 7, 1>& q, const std::vector<std::string>& ignore) const override;
 
  private:

@@ -1,3 +1,3 @@
 tts_library(tts_eval
   SRCS sweep.cc
-  DEPS tts_episode tts_process)
+  DEPS tts_episode tts_process tts_controllers)

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "common/config/data_path.h"
 #include "controllers/registry.h"
-#include "harness/config/data_path.h"
 #include "harness/episode/episode_runner.h"
 #include "harness/episode/provenance.h"
 #include "harness/process/progress.h"

@@ -37,7 +37,7 @@ DatasetInfo ReadDatasetInfo(const std::string& path, bool verify) {
     long transitions = 0;
   };
   std::vector<ScenarioAcc> scenario_acc;
-  tracking::TrackErrorAccumulator errors[2];
+  vision::TrackErrorAccumulator errors[2];
   ViewTrackSummary views[2];
   views[0].view = "third_person";
   views[1].view = "eye_in_hand";

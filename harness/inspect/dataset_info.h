@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/tracking/track_error.h"
+#include "common/vision/track_error.h"
 
 namespace tts::inspect {
 
@@ -33,7 +33,7 @@ struct ViewTrackSummary {
   std::string view;  // "third_person" | "eye_in_hand"
   int segments = 0;  // segments with tracks in this view
   long points = 0;   // summed over segments
-  tracking::TrackError error;
+  vision::TrackError error;
 };
 
 struct DatasetInfo {

@@ -14,9 +14,9 @@ void CheckShape(const dataset::ViewTracks& v) {
                                 std::to_string(v.points) + " points");
 }
 
-tracking::Tracks Convert(const dataset::ViewTracks& v, const std::vector<float>& uv, const std::vector<uint8_t>& flag) {
+vision::Tracks Convert(const dataset::ViewTracks& v, const std::vector<float>& uv, const std::vector<uint8_t>& flag) {
   CheckShape(v);
-  tracking::Tracks t;
+  vision::Tracks t;
   t.frames = v.frames;
   t.points = v.points;
   t.uv = uv;
@@ -27,7 +27,7 @@ tracking::Tracks Convert(const dataset::ViewTracks& v, const std::vector<float>&
 
 }  // namespace
 
-tracking::Tracks GroundTruthTracks(const dataset::ViewTracks& v) { return Convert(v, v.gt_uv, v.gt_visible); }
-tracking::Tracks TrackerTracks(const dataset::ViewTracks& v) { return Convert(v, v.lk_uv, v.lk_tracked); }
+vision::Tracks GroundTruthTracks(const dataset::ViewTracks& v) { return Convert(v, v.gt_uv, v.gt_visible); }
+vision::Tracks TrackerTracks(const dataset::ViewTracks& v) { return Convert(v, v.lk_uv, v.lk_tracked); }
 
 }  // namespace tts::inspect

@@ -140,7 +140,7 @@ cv::Mat ComposeBgr(const dataset::DemoInfo& demo, const std::vector<dataset::Seg
 
   // Lines 3-4: the table's non-trivial relations, wrapped.
   std::vector<std::string> words;
-  for (const controllers::Triplet& c : CurrentRelations(demo, sample)) words.push_back(c.ToString());
+  for (const relations::Triplet& c : CurrentRelations(demo, sample)) words.push_back(c.ToString());
   std::string line = "relations:";
   int row = 3;
   if (words.empty()) line += " -";
@@ -185,9 +185,9 @@ int CurrentTransition(const dataset::DemoInfo& demo, int t) {
   return best;
 }
 
-std::vector<controllers::Triplet> CurrentRelations(const dataset::DemoInfo& demo, const dataset::Sample& sample) {
+std::vector<relations::Triplet> CurrentRelations(const dataset::DemoInfo& demo, const dataset::Sample& sample) {
   const dataset::DemoSpec& s = demo.spec;
-  std::vector<controllers::Triplet> out;
+  std::vector<relations::Triplet> out;
   for (size_t p = 0; p < sample.relations.size() && p < s.relation_pairs.size(); ++p) {
     const int code = sample.relations[p];
     if (code < 0 || static_cast<size_t>(code) >= s.relation_vocabulary.size())

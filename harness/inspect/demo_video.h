@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "controllers/triplet.h"
+#include "common/relations/triplet.h"
 #include "harness/dataset/dataset_types.h"
 #include "robots/camera_frame.h"
 
@@ -32,7 +32,7 @@ int CurrentTransition(const dataset::DemoInfo& demo, int t);
 
 // The relations of the sample's table other than apart and not_grasped, in pair order.
 // Throws std::out_of_range on a code outside the vocabulary.
-std::vector<controllers::Triplet> CurrentRelations(const dataset::DemoInfo& demo, const dataset::Sample& sample);
+std::vector<relations::Triplet> CurrentRelations(const dataset::DemoInfo& demo, const dataset::Sample& sample);
 
 // "x: r -> r' y"
 std::string TransitionText(const dataset::Transition& t);

@@ -18,12 +18,12 @@
 #include <utility>
 #include <vector>
 
-#include "controllers/triplet.h"
+#include "common/relations/triplet.h"
 #include "harness/dataset/dataset_types.h"
 
 namespace tts::inspect {
 
-using controllers::Triplet;
+using relations::Triplet;
 
 // The execution path of one demo's transitions, as defined above (empty if there are none).
 std::vector<Triplet> ExecutionPath(const std::vector<dataset::Transition>& transitions);

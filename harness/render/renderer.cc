@@ -9,7 +9,7 @@
 #include <string>
 #include <utility>
 
-#include "harness/render/camera_model.h"
+#include "common/vision/camera_model.h"
 #include "harness/render/gl_api.h"
 #include "harness/render/osmesa_context.h"
 
@@ -347,7 +347,7 @@ struct Renderer::Impl {
                                   std::to_string(height) + ", got " + std::to_string(camera.K.width) + "x" +
                                   std::to_string(camera.K.height));
     }
-    const Eigen::Matrix4f clip_T_cam = ToFloat(ClipFromCamera(camera.K, camera.near_m, camera.far_m));
+    const Eigen::Matrix4f clip_T_cam = ToFloat(vision::ClipFromCamera(camera.K, camera.near_m, camera.far_m));
     const Eigen::Isometry3d cam_T_world = camera.world_T_cam.inverse();
 
     context.MakeCurrent();

@@ -1,6 +1,6 @@
 #include "harness/rig/sim_rig.h"
 
-#include "harness/config/data_path.h"
+#include "common/config/data_path.h"
 #include "robots/sim/human_hand_backend.h"
 #include "robots/urdf_parser.h"
 

@@ -1,6 +1,6 @@
 #include "harness/sensors/camera_spec.h"
 
-#include "harness/render/camera_model.h"
+#include "common/vision/camera_model.h"
 
 namespace tts::sensors {
 
@@ -17,7 +17,7 @@ std::vector<CameraSpec> DefaultCameras(int width, int height, const std::string&
   CameraSpec third;
   third.name = "third_person";
   third.K = K;
-  third.mount_T_cam = render::LookAt({1.3, 0.55, 0.95}, {0.42, 0.0, 0.22});
+  third.mount_T_cam = vision::LookAt({1.3, 0.55, 0.95}, {0.42, 0.0, 0.22});
   CameraSpec wrist;
   wrist.name = "eye_in_hand";
   wrist.K = K;
@@ -25,7 +25,7 @@ std::vector<CameraSpec> DefaultCameras(int width, int height, const std::string&
   // In the hand frame: on the hand body's -x side (toward the robot at the ready pose),
   // looking down the hand's z toward a point below the fingertips; image up is the hand's
   // -x, so the fingertips sit at the bottom of the image with what is under them.
-  wrist.mount_T_cam = render::LookAt({-0.065, 0.0, 0.04}, {0.0, 0.0, 0.22}, -Eigen::Vector3d::UnitX());
+  wrist.mount_T_cam = vision::LookAt({-0.065, 0.0, 0.04}, {0.0, 0.0, 0.22}, -Eigen::Vector3d::UnitX());
   wrist.near_m = 0.005;
   return {third, wrist};
 }

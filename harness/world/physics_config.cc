@@ -1,6 +1,6 @@
 #include "harness/world/physics_config.h"
 
-#include "harness/config/yaml_config.h"
+#include "common/config/yaml_config.h"
 
 namespace tts::world {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 // Physics settings of a world: one plain struct, defaults here, the chosen values in
-// harness/config/physics.yaml (LoadPhysicsConfig). Contact values follow what makes
+// harness/world/physics.yaml (LoadPhysicsConfig). Contact values follow what makes
 // pybullet's Panda grasps hold (see docs/physics.md for how they were tuned).
 
 #include <string>

@@ -1,7 +1,7 @@
 #include "harness/world/scene_config.h"
 
-#include "harness/config/data_path.h"
-#include "harness/config/yaml_config.h"
+#include "common/config/data_path.h"
+#include "common/config/yaml_config.h"
 
 namespace tts::world {
 namespace {
@@ -69,7 +69,7 @@ SceneConfig LoadSceneConfig(const std::string& path) {
   SceneConfig scene;
   WorldConfig& w = scene.world;
   w.physics =
-      LoadPhysicsConfig(config::ResolveDataPath(root.Get("physics", std::string("harness/config/physics.yaml"))));
+      LoadPhysicsConfig(config::ResolveDataPath(root.Get("physics", std::string("harness/world/physics.yaml"))));
 
   const ConfigNode robot = root["robot"];
   robot.RequireOnlyKeys({"urdf", "base", "joints", "gripper_width"});

@@ -1,7 +1,7 @@
 # The default scene: a Franka Panda on a table with a few objects in front of it.
 # Units: metres, kilograms, radians; colours are r, g, b, a in [0, 1].
 # Relative paths are relative to the project's data root (the source tree, or $TTS_DATA_DIR).
-physics: harness/config/physics.yaml
+physics: harness/world/physics.yaml
 
 robot:
   urdf: robots/franka_panda/panda.urdf

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/config/data_path.h"
+#include "common/config/data_path.h"
 
 #include "robots/bullet/bullet_robot.h"
 #include "scenarios/balance.h"

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/config/data_path.h"
+#include "common/config/data_path.h"
 #include "harness/demo/pick_demo.h"
 #include "harness/world/scene_config.h"
 #include "robots/bullet/bullet_robot.h"
@@ -18,7 +18,7 @@
 namespace tts::scenarios {
 namespace {
 
-using controllers::Triplet;
+using relations::Triplet;
 
 // An empty table with the arm held at its ready pose; objects and relation entities by hand.
 struct HandBuilt {

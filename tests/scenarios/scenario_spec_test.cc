@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/config/data_path.h"
-#include "harness/config/yaml_config.h"
+#include "common/config/data_path.h"
+#include "common/config/yaml_config.h"
 #include "scenarios/task.h"
 
 namespace tts::scenarios {
@@ -183,9 +183,9 @@ TEST(ScenarioSpec, AFourthBlockNeedsNoCode) {
   EXPECT_EQ(task.instruction(),
             "stack the blocks from bottom to top: red block, yellow block, blue block, green block");
   int on = 0;
-  for (const controllers::Triplet& c : task.goal()) on += c.relation == "on";
+  for (const relations::Triplet& c : task.goal()) on += c.relation == "on";
   EXPECT_EQ(on, 3);
-  EXPECT_EQ(task.goal()[2], (controllers::Triplet{"green_block", "on", "blue_block"}));
+  EXPECT_EQ(task.goal()[2], (relations::Triplet{"green_block", "on", "blue_block"}));
   EXPECT_EQ(task.objects().size(), 4u);
 }
 

@@ -115,8 +115,8 @@ TEST(Task, StackingOrdersAndGoals) {
   EXPECT_EQ(t.stacking_order(), (std::vector<std::string>{"red_block", "yellow_block", "blue_block"}));
   EXPECT_EQ(t.instruction(), "stack the blocks from bottom to top: red block, yellow block, blue block");
   ASSERT_GE(t.goal().size(), 2u);
-  EXPECT_EQ(t.goal()[0], (controllers::Triplet{"yellow_block", "on", "red_block"}));
-  EXPECT_EQ(t.goal()[1], (controllers::Triplet{"blue_block", "on", "yellow_block"}));
+  EXPECT_EQ(t.goal()[0], (relations::Triplet{"yellow_block", "on", "red_block"}));
+  EXPECT_EQ(t.goal()[1], (relations::Triplet{"blue_block", "on", "yellow_block"}));
   EXPECT_EQ(t.goal().size(), 5u) << "two on, three not_grasped";
   std::set<std::vector<std::string>> orders;
   const ScenarioSpec unseen = Setting("ss_unseen");
@@ -158,8 +158,8 @@ TEST(Task, PickAndPlaceSpecificationsAndSubstitutes) {
     drawn.insert(t.specification());
     if (t.specification() == "vegetables") {
       EXPECT_EQ(t.instruction(), "put the bitter melon into the blue box and the potato into the green box");
-      EXPECT_EQ(t.goal()[0], (controllers::Triplet{"bitter_melon", "in", "blue_box"}));
-      EXPECT_EQ(t.goal()[1], (controllers::Triplet{"potato", "in", "green_box"}));
+      EXPECT_EQ(t.goal()[0], (relations::Triplet{"bitter_melon", "in", "blue_box"}));
+      EXPECT_EQ(t.goal()[1], (relations::Triplet{"potato", "in", "green_box"}));
     } else {
       EXPECT_EQ(t.targets(), (std::vector<std::string>{"yellow_cube", "red_cube", "pink_cube"}));
       for (size_t i = 0; i < 3; ++i) EXPECT_EQ(t.goal()[i].object, "green_box");
@@ -190,7 +190,7 @@ TEST(Task, PlacedInTheirBoxesTheGoalHolds) {
     Task task(spec, seed);
     EpisodeWorld ew(&task);
     int k = 0;
-    for (const controllers::Triplet& c : task.goal()) {
+    for (const relations::Triplet& c : task.goal()) {
       if (c.relation != "in") continue;
       const Eigen::Isometry3d interior = InteriorPose(ew.world, task.relation_scene().Get(c.object));
       const int o = ew.world.ObjectIndex(c.subject);

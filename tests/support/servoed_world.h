@@ -5,7 +5,7 @@
 
 #include <utility>
 
-#include "harness/config/data_path.h"
+#include "common/config/data_path.h"
 #include "harness/world/world.h"
 #include "robots/sim/human_hand_backend.h"
 #include "robots/sim/sim_robot_backend.h"
@@ -16,7 +16,7 @@ namespace tts::testing {
 // The project's physics settings and the Panda, nothing on the table.
 inline world::WorldConfig DefaultWorldConfig() {
   world::WorldConfig c;
-  c.physics = world::LoadPhysicsConfig(config::ResolveDataPath("harness/config/physics.yaml"));
+  c.physics = world::LoadPhysicsConfig(config::ResolveDataPath("harness/world/physics.yaml"));
   c.robot_urdf = config::ResolveDataPath("robots/franka_panda/panda.urdf");
   return c;
 }

@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/config/data_path.h"
 #include "controllers/expert/expert_controller.h"
-#include "harness/config/data_path.h"
 #include "harness/episode/episode_runner.h"
 #include "scenarios/scenario_spec.h"
 

@@ -15,7 +15,7 @@
 
 #include "tests/support/cli_run.h"
 
-#include "harness/config/data_path.h"
+#include "common/config/data_path.h"
 
 namespace tts {
 namespace {

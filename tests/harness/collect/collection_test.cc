@@ -17,7 +17,7 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/config/data_path.h"
+#include "common/config/data_path.h"
 #include "harness/dataset/dataset_reader.h"
 #include "harness/eval/sweep.h"
 #include "scenarios/scenario_spec.h"

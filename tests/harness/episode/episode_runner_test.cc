@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/config/data_path.h"
 #include "controllers/idle/idle_controller.h"
-#include "harness/config/data_path.h"
 #include "scenarios/scenario_spec.h"
 
 namespace tts::episode {

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/config/data_path.h"
+#include "common/config/data_path.h"
 #include "harness/rig/sim_rig.h"
 #include "harness/world/scene_config.h"
 #include "robots/kinematics/inverse_kinematics.h"

@@ -13,7 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/config/data_path.h"
+#include "common/config/data_path.h"
 #include "metrics/result_record.h"
 
 namespace tts {

@@ -39,9 +39,9 @@ TEST(CurrentRelations, SkipsApartAndNotGrasped) {
   const dataset::DemoInfo& d = r.demos()[0];
   EXPECT_TRUE(CurrentRelations(d, r.ReadSample(d, 0)).empty());
   EXPECT_EQ(CurrentRelations(d, r.ReadSample(d, 3)),
-            (std::vector<controllers::Triplet>{{"gripper", "grasped", "red_block"}}));
+            (std::vector<relations::Triplet>{{"gripper", "grasped", "red_block"}}));
   EXPECT_EQ(CurrentRelations(d, r.ReadSample(d, 4)),
-            (std::vector<controllers::Triplet>{{"red_block", "on", "plate"}, {"gripper", "grasped", "red_block"}}));
+            (std::vector<relations::Triplet>{{"red_block", "on", "plate"}, {"gripper", "grasped", "red_block"}}));
   dataset::Sample bad = r.ReadSample(d, 0);
   bad.relations[1] = 9;
   EXPECT_THROW(CurrentRelations(d, bad), std::out_of_range);

@@ -7,7 +7,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "harness/render/camera_model.h"
+#include "common/vision/camera_model.h"
 
 namespace tts::render {
 namespace {
@@ -55,13 +55,13 @@ Eigen::Matrix3d Rot(double angle_rad, const Eigen::Vector3d& axis) {
 }
 
 uint16_t IdAt(const robots::CameraFrame& f, const Eigen::Vector2d& uv) {
-  const auto px = PixelOf(f.K, uv);
+  const auto px = vision::PixelOf(f.K, uv);
   EXPECT_TRUE(px.has_value()) << "(" << uv.transpose() << ") is outside the image";
   return px ? f.segmentation.at(px->x(), px->y()) : uint16_t{0xffff};
 }
 
 float DepthAt(const robots::CameraFrame& f, const Eigen::Vector2d& uv) {
-  const auto px = PixelOf(f.K, uv);
+  const auto px = vision::PixelOf(f.K, uv);
   EXPECT_TRUE(px.has_value()) << "(" << uv.transpose() << ") is outside the image";
   return px ? f.depth_m.at(px->x(), px->y()) : -1.0f;
 }
@@ -70,18 +70,19 @@ float DepthAt(const robots::CameraFrame& f, const Eigen::Vector2d& uv) {
 double PlaneDepthAtPixel(const Camera& c, const Eigen::Vector2i& px, const Eigen::Vector3d& point,
                          const Eigen::Vector3d& normal) {
   const Eigen::Vector3d eye = c.world_T_cam.translation();
-  const Eigen::Vector3d ray = Unproject(c.K, c.world_T_cam, px.cast<double>().array() + 0.5, 1.0) - eye;
-  return Depth(c.world_T_cam, eye + ray * normal.dot(point - eye) / normal.dot(ray));
+  const Eigen::Vector3d ray = vision::Unproject(c.K, c.world_T_cam, px.cast<double>().array() + 0.5, 1.0) - eye;
+  return vision::Depth(c.world_T_cam, eye + ray * normal.dot(point - eye) / normal.dot(ray));
 }
 
 // The same for the near side of a sphere.
 double SphereDepthAtPixel(const Camera& c, const Eigen::Vector2i& px, const Eigen::Vector3d& centre, double radius) {
   const Eigen::Vector3d eye = c.world_T_cam.translation();
-  const Eigen::Vector3d d = (Unproject(c.K, c.world_T_cam, px.cast<double>().array() + 0.5, 1.0) - eye).normalized();
+  const Eigen::Vector3d d =
+      (vision::Unproject(c.K, c.world_T_cam, px.cast<double>().array() + 0.5, 1.0) - eye).normalized();
   const Eigen::Vector3d m = eye - centre;
   const double b = m.dot(d), disc = b * b - (m.squaredNorm() - radius * radius);
   EXPECT_GT(disc, 0.0) << "the ray misses the sphere";
-  return Depth(c.world_T_cam, eye + d * (-b - std::sqrt(std::max(disc, 0.0))));
+  return vision::Depth(c.world_T_cam, eye + d * (-b - std::sqrt(std::max(disc, 0.0))));
 }
 
 // Facets fine enough that curved surfaces are within a fraction of a millimetre here.
@@ -94,7 +95,7 @@ RendererConfig FineTessellation() {
 // (a) Metric depth of a known box from a tilted camera.
 TEST(Renderer, DepthOfBoxTopFaceIsMetric) {
   const robots::Intrinsics K = MakeK(320, 240, 300.0, 160.0, 120.0);
-  Camera camera{K, LookAt({0.5, 0.4, 0.9}, {0.1, -0.05, 0.05}), 0.05, 5.0};
+  Camera camera{K, vision::LookAt({0.5, 0.4, 0.9}, {0.1, -0.05, 0.05}), 0.05, 5.0};
   const Eigen::Isometry3d world_T_box = Pose({0.1, -0.05, 0.05}, Rot(0.35, Eigen::Vector3d::UnitZ()));
   Renderer renderer(320, 240);
   const robots::CameraFrame frame = renderer.Render(camera, {Box({0.4, 0.3, 0.1}, world_T_box, 7)}, false);
@@ -103,11 +104,11 @@ TEST(Renderer, DepthOfBoxTopFaceIsMetric) {
   EXPECT_TRUE(frame.segmentation.empty());
 
   const Eigen::Vector3d top_centre = world_T_box * Eigen::Vector3d(0, 0, 0.05);
-  const Eigen::Vector2d uv = Project(K, camera.world_T_cam, top_centre);
-  EXPECT_NEAR(DepthAt(frame, uv), Depth(camera.world_T_cam, top_centre), 0.002);
+  const Eigen::Vector2d uv = vision::Project(K, camera.world_T_cam, top_centre);
+  EXPECT_NEAR(DepthAt(frame, uv), vision::Depth(camera.world_T_cam, top_centre), 0.002);
 
   // Tighter: at the pixel centre the depth is that of the ray through it meeting the top face.
-  const Eigen::Vector2i px = PixelOf(K, uv).value();
+  const Eigen::Vector2i px = vision::PixelOf(K, uv).value();
   EXPECT_NEAR(frame.depth_m.at(px.x(), px.y()), PlaneDepthAtPixel(camera, px, top_centre, world_T_box.linear().col(2)),
               1e-4);
 
@@ -119,7 +120,7 @@ TEST(Renderer, DepthOfBoxTopFaceIsMetric) {
 // (b) Ids of four kinds of shape, their extents along their axes, occlusion, background.
 TEST(Renderer, SegmentationGivesEachShapeItsId) {
   const robots::Intrinsics K = MakeK(320, 320, 400.0, 160.0, 160.0);
-  Camera camera{K, LookAt({0.0, 0.0, 2.0}, {0.0, 0.0, 0.0}, Eigen::Vector3d::UnitY()), 0.1, 5.0};
+  Camera camera{K, vision::LookAt({0.0, 0.0, 2.0}, {0.0, 0.0, 0.0}, Eigen::Vector3d::UnitY()), 0.1, 5.0};
   const Eigen::Isometry3d box_pose = Pose({-0.35, 0.3, 0.05}, Rot(0.4, Eigen::Vector3d::UnitZ()));
   const Eigen::Isometry3d sphere_pose = Pose({0.35, 0.3, 0.08});
   // Cylinder and capsule lie down, their z axes along world x and along a diagonal.
@@ -138,7 +139,7 @@ TEST(Renderer, SegmentationGivesEachShapeItsId) {
   const robots::CameraFrame frame = renderer.Render(camera, shapes, true);
   ASSERT_EQ(frame.segmentation.width, 320);
   ASSERT_EQ(frame.segmentation.height, 320);
-  const auto id_of = [&](const Eigen::Vector3d& p) { return IdAt(frame, Project(K, camera.world_T_cam, p)); };
+  const auto id_of = [&](const Eigen::Vector3d& p) { return IdAt(frame, vision::Project(K, camera.world_T_cam, p)); };
 
   EXPECT_EQ(id_of(sphere_pose.translation()), 12);
   EXPECT_EQ(id_of(cylinder_pose.translation()), 13);
@@ -167,15 +168,16 @@ TEST(Renderer, SegmentationGivesEachShapeItsId) {
   for (uint16_t id = 11; id <= 15; ++id) EXPECT_GT(counts[id], 50) << id;
 
   // The sphere seen from above, at the pixel of its centre.
-  const Eigen::Vector2i sphere_px = PixelOf(K, Project(K, camera.world_T_cam, sphere_pose.translation())).value();
+  const Eigen::Vector2i sphere_px =
+      vision::PixelOf(K, vision::Project(K, camera.world_T_cam, sphere_pose.translation())).value();
   EXPECT_NEAR(frame.depth_m.at(sphere_px.x(), sphere_px.y()),
               SphereDepthAtPixel(camera, sphere_px, sphere_pose.translation(), 0.08), 0.001);
 }
 
-// (c) Off-centre principal point: small spheres appear where Project() puts them.
+// (c) Off-centre principal point: small spheres appear where vision::Project() puts them.
 TEST(Renderer, OffCentrePrincipalPointMatchesProject) {
   const robots::Intrinsics K = MakeK(200, 150, 180.0, 62.3, 101.7);
-  Camera camera{K, LookAt({0.2, -1.0, 0.6}, {0.0, 0.0, 0.3}), 0.05, 5.0};
+  Camera camera{K, vision::LookAt({0.2, -1.0, 0.6}, {0.0, 0.0, 0.3}), 0.05, 5.0};
   const std::vector<Eigen::Vector3d> centres = {{0.0, 0.0, 0.3}, {0.25, 0.1, 0.45}, {-0.2, 0.2, 0.1}, {0.1, -0.3, 0.2}};
   std::vector<RenderShape> shapes;
   for (size_t i = 0; i < centres.size(); ++i) {
@@ -184,7 +186,7 @@ TEST(Renderer, OffCentrePrincipalPointMatchesProject) {
   Renderer renderer(200, 150);
   const robots::CameraFrame frame = renderer.Render(camera, shapes, true);
   for (size_t i = 0; i < centres.size(); ++i) {
-    const Eigen::Vector2d uv = Project(K, camera.world_T_cam, centres[i]);
+    const Eigen::Vector2d uv = vision::Project(K, camera.world_T_cam, centres[i]);
     EXPECT_EQ(IdAt(frame, uv), i + 1);
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     int n = 0;
@@ -226,8 +228,8 @@ TEST(Renderer, EdgesFollowThePixelCentreConvention) {
 TEST(Renderer, TwoRenderersAlternate) {
   const robots::Intrinsics Ka = MakeK(96, 64, 80.0, 48.0, 32.0);
   const robots::Intrinsics Kb = MakeK(160, 120, 150.0, 70.0, 66.0);
-  const Camera ca{Ka, LookAt({0.2, -1.0, 0.3}, {0.0, 0.0, 0.0}), 0.05, 5.0};
-  const Camera cb{Kb, LookAt({1.2, 0.3, 0.5}, {0.0, 0.0, 0.1}), 0.05, 5.0};
+  const Camera ca{Ka, vision::LookAt({0.2, -1.0, 0.3}, {0.0, 0.0, 0.0}), 0.05, 5.0};
+  const Camera cb{Kb, vision::LookAt({1.2, 0.3, 0.5}, {0.0, 0.0, 0.1}), 0.05, 5.0};
   const std::vector<RenderShape> sa = {Box({0.3, 0.3, 0.3}, Pose({0, 0, 0}), 3)};
   const Eigen::Vector3d ball(0, 0, 0.1);
   const std::vector<RenderShape> sb = {Round(Geometry::Type::kSphere, 0.15, 0, Pose(ball), 9)};
@@ -235,8 +237,8 @@ TEST(Renderer, TwoRenderersAlternate) {
   Renderer b(160, 120, FineTessellation());
   // At the pixel of each object's centre: its id, and the depth of the box's front face
   // (y = -0.15) or of the sphere (within its tessellation error).
-  const Eigen::Vector2i pa = PixelOf(Ka, Project(Ka, ca.world_T_cam, {0, 0, 0})).value();
-  const Eigen::Vector2i pb = PixelOf(Kb, Project(Kb, cb.world_T_cam, ball)).value();
+  const Eigen::Vector2i pa = vision::PixelOf(Ka, vision::Project(Ka, ca.world_T_cam, {0, 0, 0})).value();
+  const Eigen::Vector2i pb = vision::PixelOf(Kb, vision::Project(Kb, cb.world_T_cam, ball)).value();
   const double depth_a = PlaneDepthAtPixel(ca, pa, {0, -0.15, 0}, {0, -1, 0});
   const double depth_b = SphereDepthAtPixel(cb, pb, ball, 0.15);
   const auto check = [](const robots::CameraFrame& f, const Eigen::Vector2i& px, uint16_t id, double expected_depth,
@@ -271,7 +273,7 @@ TEST(Renderer, TwoRenderersAlternate) {
 // (e) Shading: a lit red sphere is red and not flat; the background has the set colour.
 TEST(Renderer, RgbIsShadedAndColoured) {
   const robots::Intrinsics K = MakeK(160, 120, 200.0, 80.0, 60.0);
-  const Camera camera{K, LookAt({0.8, -0.6, 0.7}, {0.0, 0.0, 0.1}), 0.05, 5.0};
+  const Camera camera{K, vision::LookAt({0.8, -0.6, 0.7}, {0.0, 0.0, 0.1}), 0.05, 5.0};
   RenderShape sphere = Round(Geometry::Type::kSphere, 0.2, 0, Pose({0, 0, 0.1}), 1);
   sphere.rgba = {0.9, 0.1, 0.1, 1.0};
   Renderer renderer(160, 120);
@@ -303,7 +305,7 @@ TEST(Renderer, RgbIsShadedAndColoured) {
 // The documented depth bound of the default tessellation on a sphere that faces the camera.
 TEST(Renderer, DefaultTessellationKeepsCurvedDepthWithinItsBound) {
   const robots::Intrinsics K = MakeK(320, 240, 280.0, 160.0, 120.0);
-  const Camera camera{K, LookAt({0.9, -0.7, 0.8}, {0.0, 0.0, 0.1}), 0.05, 5.0};
+  const Camera camera{K, vision::LookAt({0.9, -0.7, 0.8}, {0.0, 0.0, 0.1}), 0.05, 5.0};
   const Eigen::Vector3d centre(0, 0, 0.1);
   const double r = 0.12;
   Renderer renderer(320, 240);
@@ -316,7 +318,7 @@ TEST(Renderer, DefaultTessellationKeepsCurvedDepthWithinItsBound) {
     for (int u = 0; u < 320; ++u) {
       if (frame.segmentation.at(u, v) != 1) continue;
       const double z = SphereDepthAtPixel(camera, {u, v}, centre, r);
-      const Eigen::Vector3d hit = Unproject(K, camera.world_T_cam, {u + 0.5, v + 0.5}, z);
+      const Eigen::Vector3d hit = vision::Unproject(K, camera.world_T_cam, {u + 0.5, v + 0.5}, z);
       // Only where the surface faces the camera; along grazing rays any facet error grows.
       if ((hit - centre).normalized().dot((eye - hit).normalized()) < 0.5) continue;
       const double footprint_m = z / K.fx;
@@ -331,7 +333,7 @@ TEST(Renderer, DefaultTessellationKeepsCurvedDepthWithinItsBound) {
 
 TEST(Renderer, RenderIntoReusesTheFrameAndAgrees) {
   const robots::Intrinsics K = MakeK(64, 48, 60.0, 32.0, 24.0);
-  const Camera camera{K, LookAt({0.6, 0.6, 0.6}, {0, 0, 0}), 0.05, 5.0};
+  const Camera camera{K, vision::LookAt({0.6, 0.6, 0.6}, {0, 0, 0}), 0.05, 5.0};
   const std::vector<RenderShape> shapes = {Box({0.2, 0.2, 0.2}, Pose({0, 0, 0}), 4)};
   Renderer renderer(64, 48);
   const robots::CameraFrame expected = renderer.Render(camera, shapes, true);

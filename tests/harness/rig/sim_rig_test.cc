@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/config/data_path.h"
+#include "common/config/data_path.h"
 #include "harness/sensors/png_io.h"
 #include "robots/bullet/bullet_robot.h"
 #include "robots/sim/human_hand_backend.h"

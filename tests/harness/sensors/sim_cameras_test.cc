@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/config/data_path.h"
-#include "harness/render/camera_model.h"
+#include "common/config/data_path.h"
+#include "common/vision/camera_model.h"
 #include "harness/rig/sim_rig.h"
 #include "robots/bullet/bullet_robot.h"
 
@@ -29,7 +29,7 @@ world::ObjectSpec Box(const std::string& name, const Eigen::Vector3d& size, cons
 }
 
 uint16_t IdAt(const robots::CameraFrame& f, const Eigen::Vector2d& uv) {
-  const auto px = render::PixelOf(f.K, uv);
+  const auto px = vision::PixelOf(f.K, uv);
   return px ? f.segmentation.at(px->x(), px->y()) : robots::kBackgroundId;
 }
 
@@ -44,16 +44,16 @@ TEST(SimCameras, DepthAtTheTopFaceOfAKnownBoxIsTheTrueDistance) {
     // A few points on the top face, not only its centre.
     for (const Eigen::Vector3d& p :
          {Eigen::Vector3d(0.55, 0.1, 0.06), Eigen::Vector3d(0.57, 0.11, 0.06), Eigen::Vector3d(0.53, 0.09, 0.06)}) {
-      const Eigen::Vector2d uv = render::Project(f.K, f.world_T_cam, p);
-      const auto px = render::PixelOf(f.K, uv);
+      const Eigen::Vector2d uv = vision::Project(f.K, f.world_T_cam, p);
+      const auto px = vision::PixelOf(f.K, uv);
       ASSERT_TRUE(px.has_value());
       // The pixel's centre ray hits the top face at a slightly different point: compare with
       // the true depth along that ray.
       const Eigen::Vector2d centre = px->cast<double>() + Eigen::Vector2d(0.5, 0.5);
-      const Eigen::Vector3d ray_far = render::Unproject(f.K, f.world_T_cam, centre, 1.0);
+      const Eigen::Vector3d ray_far = vision::Unproject(f.K, f.world_T_cam, centre, 1.0);
       const Eigen::Vector3d eye = f.world_T_cam.translation();
       const double s = (0.06 - eye.z()) / (ray_far.z() - eye.z());
-      const double true_depth = render::Depth(f.world_T_cam, eye + s * (ray_far - eye));
+      const double true_depth = vision::Depth(f.world_T_cam, eye + s * (ray_far - eye));
       EXPECT_NEAR(f.depth_m.at(px->x(), px->y()), true_depth, 0.002) << w << "x" << h << " at " << p.transpose();
       EXPECT_EQ(f.segmentation.at(px->x(), px->y()), rig.world().ObjectEntityId(0));
     }
@@ -66,7 +66,7 @@ TEST(SimCameras, SegmentationAtEveryVisibleObjectCentreIsThatObject) {
   const world::World& world = rig.world();
   // Third person: every object of the default scene is in view and unoccluded.
   for (int o = 0; o < world.num_objects(); ++o) {
-    const Eigen::Vector2d uv = render::Project(frames[0].K, frames[0].world_T_cam, world.ObjectPose(o).translation());
+    const Eigen::Vector2d uv = vision::Project(frames[0].K, frames[0].world_T_cam, world.ObjectPose(o).translation());
     EXPECT_EQ(IdAt(frames[0], uv), world.ObjectEntityId(o)) << world.object_spec(o).name;
   }
   // Eye in hand: objects whose centre projects into the image and is not hidden by the
@@ -75,9 +75,9 @@ TEST(SimCameras, SegmentationAtEveryVisibleObjectCentreIsThatObject) {
   const robots::CameraFrame& wrist = frames[1];
   for (int o = 0; o < world.num_objects(); ++o) {
     const Eigen::Vector3d p = world.ObjectPose(o).translation();
-    const Eigen::Vector2d uv = render::Project(wrist.K, wrist.world_T_cam, p);
+    const Eigen::Vector2d uv = vision::Project(wrist.K, wrist.world_T_cam, p);
     const uint16_t id = IdAt(wrist, uv);
-    if (render::Depth(wrist.world_T_cam, p) <= 0 || id == robots::kBackgroundId) continue;
+    if (vision::Depth(wrist.world_T_cam, p) <= 0 || id == robots::kBackgroundId) continue;
     if (world.EntityById(id).kind == world::EntityKind::kRobotLink) continue;
     EXPECT_EQ(id, world.ObjectEntityId(o)) << world.object_spec(o).name;
     ++checked;
@@ -106,8 +106,8 @@ TEST(SimCameras, EyeInHandViewMovesWithTheHand) {
   EXPECT_TRUE(after.world_T_cam.isApprox(rig.world().robot().LinkPose(hand) * rig.cameras().cameras()[1].mount_T_cam));
   // The box is where the moved camera's projection says it is, and not where it was.
   const Eigen::Vector3d box = rig.world().ObjectPose(0).translation() + Eigen::Vector3d(0, 0, 0.025);
-  const Eigen::Vector2d uv_before = render::Project(before.K, before.world_T_cam, box);
-  const Eigen::Vector2d uv_after = render::Project(after.K, after.world_T_cam, box);
+  const Eigen::Vector2d uv_before = vision::Project(before.K, before.world_T_cam, box);
+  const Eigen::Vector2d uv_after = vision::Project(after.K, after.world_T_cam, box);
   EXPECT_GT((uv_after - uv_before).norm(), 10.0);
   EXPECT_EQ(IdAt(before, uv_before), rig.world().ObjectEntityId(0));
   EXPECT_EQ(IdAt(after, uv_after), rig.world().ObjectEntityId(0));

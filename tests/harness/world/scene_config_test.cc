@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/config/data_path.h"
-#include "harness/config/yaml_config.h"
+#include "common/config/data_path.h"
+#include "common/config/yaml_config.h"
 
 namespace tts::world {
 namespace {

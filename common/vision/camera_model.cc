@@ -1,10 +1,10 @@
-#include "harness/render/camera_model.h"
+#include "common/vision/camera_model.h"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace tts::render {
+namespace tts::vision {
 
 Eigen::Matrix4d ClipFromCamera(const robots::Intrinsics& K, double near_m, double far_m) {
   if (!(K.fx > 0 && K.fy > 0) || K.width <= 0 || K.height <= 0) {
@@ -71,4 +71,4 @@ Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye_world, const Eigen::Vector3d
   return world_T_cam;
 }
 
-}  // namespace tts::render
+}  // namespace tts::vision

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace tts::tracking {
+namespace tts::vision {
 
 struct Tracks {
   int frames = 0;
@@ -42,4 +42,4 @@ struct Tracks {
   void SetFlag(int f, int p, bool on) { flag[Index(f, p)] = on ? 1 : 0; }
 };
 
-}  // namespace tts::tracking
+}  // namespace tts::vision

@@ -1,4 +1,4 @@
-#include "harness/config/data_path.h"
+#include "common/config/data_path.h"
 
 #include <cstdlib>
 

@@ -8,7 +8,7 @@
 
 #include "robots/camera_frame.h"
 
-namespace tts::tracking {
+namespace tts::vision {
 
 // An instance mask: nonzero = the pixel belongs to the instance. Row-major, row 0 at the top.
 using Mask = robots::Image<uint8_t, 1>;
@@ -36,4 +36,4 @@ struct SeedPoint {
 std::vector<SeedPoint> SeedPoints(const Mask& mask_x, const Mask& mask_y, int per_instance,
                                   int preferred_margin_px = 2);
 
-}  // namespace tts::tracking
+}  // namespace tts::vision

@@ -6,11 +6,11 @@
 
 #include <vector>
 
-#include "harness/tracking/point_seeds.h"
-#include "harness/tracking/tracks.h"
+#include "common/vision/point_seeds.h"
+#include "common/vision/tracks.h"
 #include "robots/camera_frame.h"
 
-namespace tts::tracking {
+namespace tts::vision {
 
 // Defaults chosen for the harness's 128x128 views, where an object spans ~10-30 px:
 //  - window_px 11: big enough for a well-conditioned gradient matrix on the renderer's smooth
@@ -59,4 +59,4 @@ struct LkOptions {
 Tracks TrackLucasKanade(const std::vector<const robots::RgbImage*>& frames, const std::vector<SeedPoint>& seeds,
                         const LkOptions& options = {});
 
-}  // namespace tts::tracking
+}  // namespace tts::vision

@@ -1,11 +1,11 @@
-#include "harness/tracking/ground_truth_tracks.h"
+#include "common/vision/ground_truth_tracks.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
-namespace tts::tracking {
+namespace tts::vision {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -166,4 +166,4 @@ TEST(GroundTruthTracks, NoFramesGiveEmptyTracksAndBadInputThrows) {
 }
 
 }  // namespace
-}  // namespace tts::tracking
+}  // namespace tts::vision

@@ -1,4 +1,4 @@
-#include "harness/tracking/lk_tracker.h"
+#include "common/vision/lk_tracker.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -8,7 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
-namespace tts::tracking {
+namespace tts::vision {
 namespace {
 
 // Our pixel centres are at i + 0.5, OpenCV's at i.
@@ -99,4 +99,4 @@ Tracks TrackLucasKanade(const std::vector<const robots::RgbImage*>& frames, cons
   return tracks;
 }
 
-}  // namespace tts::tracking
+}  // namespace tts::vision

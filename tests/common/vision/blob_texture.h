@@ -15,7 +15,7 @@
 
 #include "robots/camera_frame.h"
 
-namespace tts::tracking {
+namespace tts::vision {
 
 class BlobTexture {
  public:
@@ -68,4 +68,4 @@ class BlobTexture {
   std::vector<Blob> blobs_;
 };
 
-}  // namespace tts::tracking
+}  // namespace tts::vision

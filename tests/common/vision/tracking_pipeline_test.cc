@@ -10,13 +10,13 @@
 #include <cmath>
 #include <vector>
 
-#include "harness/tracking/ground_truth_tracks.h"
-#include "harness/tracking/lk_tracker.h"
-#include "harness/tracking/point_seeds.h"
-#include "harness/tracking/track_error.h"
-#include "tests/harness/tracking/blob_texture.h"
+#include "common/vision/ground_truth_tracks.h"
+#include "common/vision/lk_tracker.h"
+#include "common/vision/point_seeds.h"
+#include "common/vision/track_error.h"
+#include "tests/common/vision/blob_texture.h"
 
-namespace tts::tracking {
+namespace tts::vision {
 namespace {
 
 TEST(TrackingPipeline, LucasKanadeAgreesWithGroundTruthOnAPlaneApproachingTheCamera) {
@@ -80,4 +80,4 @@ TEST(TrackingPipeline, LucasKanadeAgreesWithGroundTruthOnAPlaneApproachingTheCam
 }
 
 }  // namespace
-}  // namespace tts::tracking
+}  // namespace tts::vision

@@ -10,7 +10,7 @@
 
 #include "robots/camera_frame.h"
 
-namespace tts::render {
+namespace tts::vision {
 
 // OpenGL clip coordinates from camera-frame points, for a viewport of K.width x K.height.
 // Window coordinates come out as (x_win, y_win) = (u, v), so framebuffer row j holds image
@@ -41,4 +41,4 @@ std::optional<Eigen::Vector2i> PixelOf(const robots::Intrinsics& K, const Eigen:
 Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye_world, const Eigen::Vector3d& target_world,
                          const Eigen::Vector3d& up_world = Eigen::Vector3d::UnitZ());
 
-}  // namespace tts::render
+}  // namespace tts::vision

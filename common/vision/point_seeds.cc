@@ -1,11 +1,11 @@
-#include "harness/tracking/point_seeds.h"
+#include "common/vision/point_seeds.h"
 
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
-namespace tts::tracking {
+namespace tts::vision {
 namespace {
 
 // Chessboard distance of every pixel to the nearest pixel outside the mask (0 outside), with
@@ -101,4 +101,4 @@ std::vector<SeedPoint> SeedPoints(const Mask& mask_x, const Mask& mask_y, int pe
   return seeds;
 }
 
-}  // namespace tts::tracking
+}  // namespace tts::vision

@@ -1,10 +1,11 @@
 #pragma once
 // A subgoal of TTS: the relation r between two instances, (x, r, y), e.g.
-// (red_block, on, yellow_block) or (gripper, grasped, potato).
+// (red_block, on, yellow_block) or (gripper, grasped, potato). The relation names are those of
+// common/relations/vocabulary.h.
 
 #include <string>
 
-namespace tts::controllers {
+namespace tts::relations {
 
 struct Triplet {
   std::string subject;
@@ -24,4 +25,4 @@ struct Triplet {
   std::string ToString() const { return "(" + subject + ", " + relation + ", " + object + ")"; }
 };
 
-}  // namespace tts::controllers
+}  // namespace tts::relations

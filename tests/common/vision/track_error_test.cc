@@ -1,10 +1,10 @@
-#include "harness/tracking/track_error.h"
+#include "common/vision/track_error.h"
 
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 
-namespace tts::tracking {
+namespace tts::vision {
 namespace {
 
 // 3 frames, 4 points. Ground truth: points 0, 1 visible throughout; 2 visible in frames 0-1
@@ -88,4 +88,4 @@ TEST(TrackError, EmptyAndMismatched) {
 }
 
 }  // namespace
-}  // namespace tts::tracking
+}  // namespace tts::vision

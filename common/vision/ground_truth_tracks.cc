@@ -1,4 +1,4 @@
-#include "harness/tracking/ground_truth_tracks.h"
+#include "common/vision/ground_truth_tracks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "harness/render/camera_model.h"
+#include "common/vision/camera_model.h"
 
-namespace tts::tracking {
+namespace tts::vision {
 namespace {
 
 void CheckFrame(const GtFrame& f, size_t index) {
@@ -46,11 +46,11 @@ Tracks GroundTruthTracks(const std::vector<SeedPoint>& seeds, const std::vector<
   std::vector<std::optional<Eigen::Vector3d>> p_object(n);
   for (int p = 0; p < n; ++p) {
     const Eigen::Vector2d uv(seeds[p].u, seeds[p].v);
-    const std::optional<Eigen::Vector2i> px = render::PixelOf(f0.K, uv);
+    const std::optional<Eigen::Vector2i> px = vision::PixelOf(f0.K, uv);
     if (!px) continue;
     const float z = f0.depth->at(px->x(), px->y());
     if (!(z > 0) || !std::isfinite(z)) continue;
-    const Eigen::Vector3d p_world = render::Unproject(f0.K, f0.world_T_cam, uv, z);
+    const Eigen::Vector3d p_world = vision::Unproject(f0.K, f0.world_T_cam, uv, z);
     p_object[p] = object_pose(f0, seeds[p].instance).inverse() * p_world;
   }
 
@@ -68,9 +68,9 @@ Tracks GroundTruthTracks(const std::vector<SeedPoint>& seeds, const std::vector<
         tracks.SetUv(f, p, f == 0 ? seeds[p].u : tracks.u(prev, p), f == 0 ? seeds[p].v : tracks.v(prev, p));
         continue;
       }
-      const Eigen::Vector2d uv = render::ProjectFromCamera(fr.K, p_cam);
+      const Eigen::Vector2d uv = vision::ProjectFromCamera(fr.K, p_cam);
       tracks.SetUv(f, p, static_cast<float>(uv.x()), static_cast<float>(uv.y()));
-      const std::optional<Eigen::Vector2i> px = render::PixelOf(fr.K, uv);
+      const std::optional<Eigen::Vector2i> px = vision::PixelOf(fr.K, uv);
       if (!px) continue;
       const double depth = fr.depth->at(px->x(), px->y());
       const double tolerance = std::max(options.depth_tolerance_m, options.depth_tolerance_rel * p_cam.z());
@@ -80,4 +80,4 @@ Tracks GroundTruthTracks(const std::vector<SeedPoint>& seeds, const std::vector<
   return tracks;
 }
 
-}  // namespace tts::tracking
+}  // namespace tts::vision

@@ -1,11 +1,11 @@
-#include "harness/render/camera_model.h"
+#include "common/vision/camera_model.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
-namespace tts::render {
+namespace tts::vision {
 namespace {
 
 robots::Intrinsics MakeK() {
@@ -87,4 +87,4 @@ TEST(CameraModel, LookAtPointsTheOpticalAxisAndKeepsUpUp) {
 }
 
 }  // namespace
-}  // namespace tts::render
+}  // namespace tts::vision

@@ -1,4 +1,4 @@
-#include "harness/tracking/point_seeds.h"
+#include "common/vision/point_seeds.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace tts::tracking {
+namespace tts::vision {
 namespace {
 
 constexpr int kW = 128, kH = 128;
@@ -127,4 +127,4 @@ TEST(PointSeeds, RejectsBadArguments) {
 }
 
 }  // namespace
-}  // namespace tts::tracking
+}  // namespace tts::vision

@@ -1,4 +1,4 @@
-#include "harness/tracking/track_error.h"
+#include "common/vision/track_error.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace tts::tracking {
+namespace tts::vision {
 namespace {
 
 void CheckShape(const Tracks& t, const char* which) {
@@ -73,4 +73,4 @@ TrackError CompareTracks(const Tracks& gt, const Tracks& tracked) {
   return acc.Result();
 }
 
-}  // namespace tts::tracking
+}  // namespace tts::vision

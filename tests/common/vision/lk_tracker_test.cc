@@ -1,4 +1,4 @@
-#include "harness/tracking/lk_tracker.h"
+#include "common/vision/lk_tracker.h"
 
 #include <gtest/gtest.h>
 
@@ -6,9 +6,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "tests/harness/tracking/blob_texture.h"
+#include "tests/common/vision/blob_texture.h"
 
-namespace tts::tracking {
+namespace tts::vision {
 namespace {
 
 constexpr int kSize = BlobTexture::kSize;
@@ -156,4 +156,4 @@ TEST(LkTracker, EmptyInputsAndBadArguments) {
 }
 
 }  // namespace
-}  // namespace tts::tracking
+}  // namespace tts::vision

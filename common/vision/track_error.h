@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "harness/tracking/tracks.h"
+#include "common/vision/tracks.h"
 
-namespace tts::tracking {
+namespace tts::vision {
 
 // Definitions (gt flag = visible, tracker flag = tracked; the two Tracks have the same points
 // in the same order, as when both come from the same seeds):
@@ -49,4 +49,4 @@ class TrackErrorAccumulator {
 // The error of one segment's tracks: TrackErrorAccumulator with one Add.
 TrackError CompareTracks(const Tracks& gt, const Tracks& tracked);
 
-}  // namespace tts::tracking
+}  // namespace tts::vision

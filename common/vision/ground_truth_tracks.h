@@ -7,11 +7,11 @@
 
 #include <Eigen/Geometry>
 
-#include "harness/tracking/point_seeds.h"
-#include "harness/tracking/tracks.h"
+#include "common/vision/point_seeds.h"
+#include "common/vision/tracks.h"
 #include "robots/camera_frame.h"
 
-namespace tts::tracking {
+namespace tts::vision {
 
 // One frame of a segment in one view. The depth image is borrowed, not owned.
 struct GtFrame {
@@ -53,4 +53,4 @@ struct GtTrackOptions {
 Tracks GroundTruthTracks(const std::vector<SeedPoint>& seeds, const std::vector<GtFrame>& frames,
                          const GtTrackOptions& options = {});
 
-}  // namespace tts::tracking
+}  // namespace tts::vision

@@ -1,4 +1,4 @@
-#include "harness/config/yaml_config.h"
+#include "common/config/yaml_config.h"
 
 #include <algorithm>
 #include <fstream>

@@ -1,0 +1,2 @@
+add_subdirectory(relations)
+add_subdirectory(vision)

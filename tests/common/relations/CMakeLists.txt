@@ -1,0 +1,1 @@
+tts_test(relations_vocabulary_test SRCS vocabulary_test.cc DEPS tts_relations)

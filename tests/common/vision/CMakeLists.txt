@@ -1,0 +1,6 @@
+tts_test(vision_camera_model_test SRCS camera_model_test.cc DEPS tts_vision)
+tts_test(vision_point_seeds_test SRCS point_seeds_test.cc DEPS tts_vision)
+tts_test(vision_ground_truth_tracks_test SRCS ground_truth_tracks_test.cc DEPS tts_vision)
+tts_test(vision_lk_tracker_test SRCS lk_tracker_test.cc DEPS tts_vision)
+tts_test(vision_track_error_test SRCS track_error_test.cc DEPS tts_vision)
+tts_test(vision_pipeline_test SRCS tracking_pipeline_test.cc DEPS tts_vision)

@@ -1,5 +1,0 @@
-tts_test(tracking_point_seeds_test SRCS point_seeds_test.cc DEPS tts_tracking)
-tts_test(tracking_ground_truth_tracks_test SRCS ground_truth_tracks_test.cc DEPS tts_tracking)
-tts_test(tracking_lk_tracker_test SRCS lk_tracker_test.cc DEPS tts_tracking)
-tts_test(tracking_track_error_test SRCS track_error_test.cc DEPS tts_tracking)
-tts_test(tracking_pipeline_test SRCS tracking_pipeline_test.cc DEPS tts_tracking)
