@@ -21,7 +21,7 @@ tts_library(tts_controller_expert
   SRCS expert/arm_model.cc expert/ompl_planner.cc expert/trajectory.cc expert/primitive_executor.cc
        expert/scene_geometry.cc expert/task_logic.cc expert/scale_logic.cc expert/human_style.cc
        expert/expert_controller.cc
-  DEPS tts_controller_api tts_kinematics ${TTS_OMPL_LIBRARIES})
+  DEPS tts_controller_api tts_kinematics tts_config ${TTS_OMPL_LIBRARIES})
 target_include_directories(tts_controller_expert SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 
 # The registry: every controller by name (what sweeps and the CLI create controllers from).

@@ -1,21 +1,14 @@
 #include "controllers/expert/arm_model.h"
 
 #include <cmath>
-#include <cstdlib>
-
+#include "common/config/data_path.h"
 #include "robots/urdf_parser.h"
 
 namespace tts::controllers::expert {
 namespace {
 
-std::string ResolveDataPath(const std::string& path) {
-  if (!path.empty() && path[0] == '/') return path;
-  const char* dir = std::getenv("TTS_DATA_DIR");
-  return std::string(dir && *dir ? dir : TTS_SOURCE_DATA_DIR) + "/" + path;
-}
-
 robots::KinematicChain PandaChain(const std::string& urdf_path) {
-  return robots::KinematicChain(robots::LoadUrdfFile(ResolveDataPath(urdf_path)), "panda_link0", "panda_tcp");
+  return robots::KinematicChain(robots::LoadUrdfFile(config::ResolveDataPath(urdf_path)), "panda_link0", "panda_tcp");
 }
 
 }  // namespace

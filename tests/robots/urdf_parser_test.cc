@@ -7,13 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include "common/config/data_path.h"
+
 namespace tts::robots {
 namespace {
 
-std::string DataPath(const std::string& relative) {
-  const char* dir = std::getenv("TTS_DATA_DIR");
-  return std::string(dir ? dir : TTS_SOURCE_DATA_DIR) + "/" + relative;
-}
+std::string DataPath(const std::string& relative) { return config::ResolveDataPath(relative); }
 
 std::string Robot(const std::string& body) { return "<?xml version=\"1.0\"?><robot name=\"r\">" + body + "</robot>"; }
 

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "common/config/data_path.h"
 #include "robots/kinematics/kinematic_chain.h"
 #include "robots/robot_description.h"
 #include "robots/urdf_parser.h"
@@ -20,15 +21,7 @@ namespace tts::robots::kinematics_test {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// TTS_DATA_DIR at run time, else the source tree compiled in by the build.
-inline std::string DataDir() {
-  if (const char* dir = std::getenv("TTS_DATA_DIR")) return dir;
-#ifdef TTS_SOURCE_DATA_DIR
-  return TTS_SOURCE_DATA_DIR;
-#else
-  return ".";
-#endif
-}
+inline std::string DataDir() { return config::DataRoot(); }
 
 inline const RobotDescription& Panda() {
   static const RobotDescription robot = LoadUrdfFile(DataDir() + "/robots/franka_panda/panda.urdf");
