@@ -1,6 +1,7 @@
 #include "common/config/yaml_config.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -61,11 +62,15 @@ std::vector<std::string> ConfigNode::Keys() const {
 
 double ConfigNode::AsDouble() const {
   if (!node_.IsScalar()) Fail("a number");
+  double v = 0;
   try {
-    return node_.as<double>();
+    v = node_.as<double>();
   } catch (const YAML::Exception&) {
     Fail("a number");
   }
+  // .nan and .inf are numbers to YAML but never a sensible setting here.
+  if (!std::isfinite(v)) Fail("a finite number");
+  return v;
 }
 
 int ConfigNode::AsInt() const {

@@ -31,7 +31,7 @@ class ConfigNode {
   bool IsMap() const { return node_.IsMap(); }
   std::vector<std::string> Keys() const;  // of a map, in file order
 
-  double AsDouble() const;
+  double AsDouble() const;  // finite: NaN and infinities are refused
   int AsInt() const;
   bool AsBool() const;
   std::string AsString() const;
