@@ -26,7 +26,7 @@ std::string Number(double value) {
 }  // namespace
 
 void CsvWriter::Write(const Table1& table, std::ostream& out) {
-  out << "controller,column,successes,n,rate,ci_low,ci_high,privileged\n";
+  out << "controller,column,successes,n,rate,ci_low,ci_high,privileged,perturbed,fully_perturbed\n";
   for (const Table1Row& row : table.rows) {
     const std::string name = Field(row.controller);
     const char* privileged = row.privileged ? "true" : "false";
@@ -37,9 +37,9 @@ void CsvWriter::Write(const Table1& table, std::ostream& out) {
         out << ",,";
       else
         out << Number(cell.rate) << ',' << Number(cell.ci.low) << ',' << Number(cell.ci.high);
-      out << ',' << privileged << '\n';
+      out << ',' << privileged << ',' << cell.perturbed << ',' << cell.fully_perturbed << '\n';
     }
-    out << name << ",Average,,," << (row.average ? Number(*row.average) : "") << ",,," << privileged << '\n';
+    out << name << ",Average,,," << (row.average ? Number(*row.average) : "") << ",,," << privileged << ",,\n";
   }
 }
 

@@ -31,6 +31,9 @@ void JsonWriter::Write(const Table1& table, std::ostream& out) {
       c["successes"] = cell.successes;
       c["n"] = cell.n;
       c["errors"] = cell.errors;
+      c["perturbed"] = cell.perturbed;
+      c["fully_perturbed"] = cell.fully_perturbed;
+      c["unperturbed_successes"] = cell.unperturbed_successes;
       c["rate"] = cell.empty() ? Json() : Json(cell.rate);
       c["ci_low"] = cell.empty() ? Json() : Json(cell.ci.low);
       c["ci_high"] = cell.empty() ? Json() : Json(cell.ci.high);

@@ -66,6 +66,24 @@ void MarkdownWriter::Write(const Table1& table, std::ostream& out) {
          "error count as failed. Privileged controllers read simulator ground truth.\n\n";
   out << "Result files read: " << table.result_files_read << "; episodes in the table: " << table.records_used << ".\n";
 
+  // Perturbed cells: how many episodes really were perturbed in full.
+  std::vector<std::string> perturbed;
+  for (const Table1Row& row : table.rows)
+    for (std::size_t i = 0; i < row.cells.size(); ++i) {
+      const Table1Cell& c = row.cells[i];
+      if (c.perturbed == 0) continue;
+      std::string line = Escape(row.label) + ", " + table.columns[i].label + ": " + std::to_string(c.fully_perturbed) +
+                         "/" + std::to_string(c.perturbed) + " episodes perturbed in full";
+      if (c.unperturbed_successes > 0)
+        line += "; " + std::to_string(c.unperturbed_successes) +
+                " success(es) on episodes not fully perturbed, counted as failures";
+      perturbed.push_back(line);
+    }
+  if (!perturbed.empty()) {
+    out << "\n**Perturbations** (a success counts only if every perturbation of its episode happened in full)\n\n";
+    for (const std::string& p : perturbed) out << "- " << p << '\n';
+  }
+
   if (!table.notes.empty()) {
     out << "\n**Stand-ins and notes**\n\n";
     for (const std::string& n : table.notes) out << "- " << n << '\n';

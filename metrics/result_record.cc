@@ -47,6 +47,19 @@ std::string FirstProblem(const ResultRecord& r) {
   if (r.schema_version != kResultSchemaVersion)
     return "schema_version: expected " + std::to_string(kResultSchemaVersion) + ", got " +
            std::to_string(r.schema_version);
+  for (size_t i = 0; i < r.perturbations.size(); ++i) {
+    const PerturbationRecord& p = r.perturbations[i];
+    const std::string key = "perturbations[" + std::to_string(i) + "]";
+    if (p.name.empty()) return key + ".name: expected a non-empty string";
+    if (!OneOf(p.realized, kRealized))
+      return key + ".realized: expected one of " + Join(kRealized) + ", got " + quoted(p.realized);
+    if (p.expected_firings < 1 || p.firings < 0 || p.firings > p.expected_firings)
+      return key + ".firings: expected in [0, expected_firings >= 1], got " + std::to_string(p.firings) + " of " +
+             std::to_string(p.expected_firings);
+    if ((p.realized == "none") != (p.firings == 0))
+      return key + ".realized: \"none\" exactly when it never fired, got " + quoted(p.realized) + " with " +
+             std::to_string(p.firings) + " firings";
+  }
   if (r.scenario.empty()) return "scenario: expected a non-empty string";
   if (!OneOf(r.family, kFamilies)) return "family: expected one of " + Join(kFamilies) + ", got " + quoted(r.family);
   if (!OneOf(r.setting, kSettings)) return "setting: expected one of " + Join(kSettings) + ", got " + quoted(r.setting);
@@ -153,13 +166,25 @@ bool operator==(const Provenance& a, const Provenance& b) {
          std::tie(b.commit, b.host, b.cpu, b.start_time_utc, b.tts_version);
 }
 
+bool operator==(const PerturbationRecord& a, const PerturbationRecord& b) {
+  return std::tie(a.name, a.realized, a.firings, a.expected_firings, a.what) ==
+         std::tie(b.name, b.realized, b.firings, b.expected_firings, b.what);
+}
+
+bool ResultRecord::FullyPerturbed() const {
+  return std::all_of(perturbations.begin(), perturbations.end(),
+                     [](const PerturbationRecord& p) { return p.realized == "full"; });
+}
+
 bool operator==(const ResultRecord& a, const ResultRecord& b) {
   return std::tie(a.schema_version, a.scenario, a.family, a.setting, a.controller, a.privileged, a.seed,
                   a.episode_index, a.config_hash, a.resolved_config, a.success, a.outcome, a.failure_reason,
-                  a.subgoals_reached, a.subgoals_total, a.sim_time_s, a.wall_time_s, a.error, a.provenance) ==
-         std::tie(b.schema_version, b.scenario, b.family, b.setting, b.controller, b.privileged, b.seed,
-                  b.episode_index, b.config_hash, b.resolved_config, b.success, b.outcome, b.failure_reason,
-                  b.subgoals_reached, b.subgoals_total, b.sim_time_s, b.wall_time_s, b.error, b.provenance);
+                  a.subgoals_reached, a.subgoals_total, a.sim_time_s, a.wall_time_s, a.error, a.perturbations,
+                  a.provenance) == std::tie(b.schema_version, b.scenario, b.family, b.setting, b.controller,
+                                            b.privileged, b.seed, b.episode_index, b.config_hash, b.resolved_config,
+                                            b.success, b.outcome, b.failure_reason, b.subgoals_reached,
+                                            b.subgoals_total, b.sim_time_s, b.wall_time_s, b.error, b.perturbations,
+                                            b.provenance);
 }
 
 void ValidateResult(const ResultRecord& record) {
@@ -188,6 +213,14 @@ std::string ToJson(const ResultRecord& r) {
   j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
   j["error"] = r.error;
+  Json perturbations = Json::array();
+  for (const PerturbationRecord& q : r.perturbations)
+    perturbations.push_back({{"name", q.name},
+                             {"realized", q.realized},
+                             {"firings", q.firings},
+                             {"expected_firings", q.expected_firings},
+                             {"what", q.what}});
+  j["perturbations"] = std::move(perturbations);
   Json p;
   p["commit"] = r.provenance.commit;
   p["host"] = r.provenance.host;
@@ -209,10 +242,10 @@ ResultRecord ResultFromJson(const std::string& text, const std::string& source) 
 
   const Reader in(source, j);
   ResultRecord r;
-  r.schema_version = in.Int("schema_version");
-  if (r.schema_version != kResultSchemaVersion)
+  const int version = in.Int("schema_version");
+  if (version != kResultSchemaVersion && version != 1)
     in.Fail("schema_version",
-            "expected " + std::to_string(kResultSchemaVersion) + ", got " + std::to_string(r.schema_version));
+            "expected 1 or " + std::to_string(kResultSchemaVersion) + ", got " + std::to_string(version));
   r.scenario = in.String("scenario");
   r.family = in.String("family");
   r.setting = in.String("setting");
@@ -230,6 +263,27 @@ ResultRecord ResultFromJson(const std::string& text, const std::string& source) 
   r.sim_time_s = in.Double("sim_time_s");
   r.wall_time_s = in.Double("wall_time_s");
   r.error = in.String("error");
+  if (version >= 2) {
+    const Json& list = in.Get("perturbations");
+    if (!list.is_array()) in.Fail("perturbations", std::string("expected a list, got ") + list.type_name());
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string prefix = "perturbations[" + std::to_string(i) + "].";
+      if (!list[i].is_object()) in.Fail(prefix.substr(0, prefix.size() - 1), "expected an object");
+      const Reader q(source, list[i], prefix);
+      PerturbationRecord p;
+      p.name = q.String("name");
+      p.realized = q.String("realized");
+      p.firings = q.Int("firings");
+      p.expected_firings = q.Int("expected_firings");
+      const Json& what = q.Get("what");
+      if (!what.is_array()) q.Fail("what", "expected a list of strings");
+      for (const Json& w : what) {
+        if (!w.is_string()) q.Fail("what", "expected a list of strings");
+        p.what.push_back(w.get<std::string>());
+      }
+      r.perturbations.push_back(std::move(p));
+    }
+  }
   const Reader prov(source, in.Object("provenance"), "provenance.");
   r.provenance.commit = prov.String("commit");
   r.provenance.host = prov.String("host");

@@ -4,12 +4,14 @@
 // table back to a run: scenario, controller, seed, config hash and the resolved config itself,
 // and the machine and commit it ran on.
 //
-// File format (schema_version 1), keys in this order:
+// File format (schema_version 2), keys in this order:
 //   schema_version, scenario, family, setting, controller, privileged, seed, episode_index,
 //   config_hash, resolved_config, success, outcome, failure_reason, subgoals_reached,
 //   subgoals_total, sim_time_s, wall_time_s, error,
+//   perturbations [ { name, realized, firings, expected_firings, what [..] } ],
 //   provenance { commit, host, cpu, start_time_utc, tts_version }
 // Unknown keys are ignored on reading (a newer writer may add some); missing keys are errors.
+// Version 1 (before perturbations were recorded) is still read, with no perturbations.
 
 #include <cstdint>
 #include <string>
@@ -19,7 +21,7 @@
 
 namespace tts::metrics {
 
-inline constexpr int kResultSchemaVersion = 1;
+inline constexpr int kResultSchemaVersion = 2;
 
 // Valid values of the string-typed enumerations.
 inline constexpr const char* kFamilies[] = {"dsb", "ss", "dpp"};
@@ -28,6 +30,18 @@ inline constexpr const char* kOutcomeSuccess = "success";
 inline constexpr const char* kOutcomeTimeLimit = "time_limit";
 inline constexpr const char* kOutcomeDeclaredFailure = "declared_failure";
 inline constexpr const char* kOutcomeError = "error";
+inline constexpr const char* kRealized[] = {"full", "partial", "none"};
+
+// A scripted perturbation of the episode's scenario and how much of it happened: "full" (every
+// firing it may have, each in full), "partial" or "none" (it never fired).
+struct PerturbationRecord {
+  std::string name;
+  std::string realized;
+  int firings = 0;
+  int expected_firings = 1;
+  std::vector<std::string> what;  // what each firing did
+};
+bool operator==(const PerturbationRecord& a, const PerturbationRecord& b);
 
 // Where and from what an episode ran.
 struct Provenance {
@@ -56,10 +70,14 @@ struct ResultRecord {
   std::string failure_reason;  // empty on success, e.g. "time limit: goal (a, on, b) never held"
   int subgoals_reached = 0;
   int subgoals_total = 0;
-  double sim_time_s = 0.0;   // simulated time of the episode
-  double wall_time_s = 0.0;  // wall-clock time it took
-  std::string error;         // empty unless outcome == "error"
+  double sim_time_s = 0.0;                        // simulated time of the episode
+  double wall_time_s = 0.0;                       // wall-clock time it took
+  std::string error;                              // empty unless outcome == "error"
+  std::vector<PerturbationRecord> perturbations;  // every perturbation of the scenario
   Provenance provenance;
+
+  // Every perturbation of the scenario happened in full (true without perturbations).
+  bool FullyPerturbed() const;
 };
 
 bool operator==(const Provenance& a, const Provenance& b);

@@ -114,8 +114,22 @@ Table1 BuildTable1(const std::vector<ResultRecord>& records, const Table1Inputs&
     (r.privileged ? b.privileged : b.any_unprivileged) = true;
     Table1Cell& cell = b.cells[static_cast<std::size_t>(col)];
     ++cell.n;
-    if (r.success) {
+    const bool full = r.FullyPerturbed();
+    if (!r.perturbations.empty()) {
+      ++cell.perturbed;
+      cell.fully_perturbed += full;
+    }
+    if (r.success && full) {
       ++cell.successes;
+      continue;
+    }
+    if (r.success) {
+      ++cell.unperturbed_successes;
+      std::string reason = "not every perturbation happened in full:";
+      for (const PerturbationRecord& p : r.perturbations)
+        if (p.realized != "full") reason += " " + p.name + " " + p.realized + ";";
+      b.failures[{"success_not_fully_perturbed", NormalizeFailureReason(reason)}].push_back(
+          {r.scenario, r.seed, r.episode_index});
       continue;
     }
     if (r.outcome == kOutcomeError) ++cell.errors;

@@ -9,6 +9,10 @@
 //
 // Counting: n is every episode of the cell, including those that ended in outcome "error"
 // (a crash is a failed attempt, as in OMPL's Benchmark; the failure summary lists them apart).
+// An episode whose scenario has perturbations counts as a success only if every perturbation
+// happened in full (ResultRecord::FullyPerturbed): a success on an episode that was not fully
+// perturbed is not a perturbed success; it is counted apart (unperturbed_successes) and listed
+// in the failure summary under outcome "success_not_fully_perturbed".
 //
 // Failure summary: failed episodes are grouped by (outcome, failure_reason with its numbers
 // replaced by '#', see NormalizeFailureReason). Numbers inside identifiers (block_3) are kept,
@@ -37,10 +41,13 @@ const std::vector<Table1Column>& Table1Columns();
 
 struct Table1Cell {
   int successes = 0;
-  int n = 0;              // episodes; 0 = empty cell, shown as "—"
-  int errors = 0;         // of n, episodes with outcome "error"
-  double rate = 0.0;      // successes / n; 0 for an empty cell
-  Interval ci{0.0, 1.0};  // 95% Wilson interval
+  int n = 0;                      // episodes; 0 = empty cell, shown as "—"
+  int errors = 0;                 // of n, episodes with outcome "error"
+  int perturbed = 0;              // of n, episodes whose scenario has perturbations
+  int fully_perturbed = 0;        // of those, episodes in which every perturbation happened in full
+  int unperturbed_successes = 0;  // successes of episodes not fully perturbed (not in successes)
+  double rate = 0.0;              // successes / n; 0 for an empty cell
+  Interval ci{0.0, 1.0};          // 95% Wilson interval
   bool empty() const { return n == 0; }
 };
 

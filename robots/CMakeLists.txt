@@ -5,6 +5,12 @@ tts_library(tts_robot_description
   DEPS Eigen3::Eigen
   PRIVATE_DEPS tts::urdfdom PkgConfig::TINYXML)
 
+# Camera rigs: what each camera is and where it sits, and their YAML (scenes, scenarios, a real
+# robot's calibration).
+tts_library(tts_camera_rig
+  SRCS cameras/camera_spec.cc cameras/camera_rig_yaml.cc
+  DEPS Eigen3::Eigen tts_vision tts_config nlohmann_json::nlohmann_json)
+
 add_subdirectory(kinematics)
 
 tts_library(tts_bullet_robot

@@ -1,4 +1,4 @@
 # Task scenarios as data: scenario files, episodes (Task), relations ground truth.
 tts_library(tts_scenarios
-  SRCS scenario_spec.cc geometry.cc relations.cc placement.cc balance.cc open_box.cc task.cc
+  SRCS scenario_spec.cc scenario_summary.cc geometry.cc relations.cc placement.cc balance.cc open_box.cc task.cc
   DEPS tts_world tts_config tts_relations)

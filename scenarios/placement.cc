@@ -19,6 +19,27 @@ bool Clear(const Aabb& a, const Aabb& b, double gap) {
 
 }  // namespace
 
+std::optional<Eigen::Isometry3d> Placer::PlaceAt(const PlacementArea& area, const std::vector<robots::Shape>& shapes,
+                                                 const Eigen::Matrix3d& base_rotation, const Eigen::Vector2d& area_xy_m,
+                                                 double yaw_rad, double lift_m) {
+  Eigen::Isometry3d area_T_object = Eigen::Isometry3d::Identity();
+  area_T_object.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * base_rotation;
+  const Aabb local = ShapesAabb(shapes, area_T_object);
+  area_T_object.translation() << area_xy_m.x() - local.centre().x(), area_xy_m.y() - local.centre().y(),
+      -local.min.z() + lift_m;
+  const Aabb in_area = ShapesAabb(shapes, area_T_object);
+  constexpr double kEdge = 1e-9;
+  if (in_area.min.x() < -area.size_m.x() / 2 - kEdge || in_area.max.x() > area.size_m.x() / 2 + kEdge ||
+      in_area.min.y() < -area.size_m.y() / 2 - kEdge || in_area.max.y() > area.size_m.y() / 2 + kEdge)
+    return std::nullopt;
+  const Eigen::Isometry3d world_T_object = area.world_T_area * area_T_object;
+  const Aabb world_box = ShapesAabb(shapes, world_T_object);
+  for (const Aabb& o : occupied_)
+    if (!Clear(world_box, o, gap_m_)) return std::nullopt;
+  occupied_.push_back(world_box);
+  return world_T_object;
+}
+
 std::vector<robots::Shape> SpecShapes(const world::ObjectSpec& spec) {
   if (!spec.parts.empty()) return spec.parts;
   return {robots::Shape{spec.geometry, Eigen::Isometry3d::Identity(), spec.rgba}};

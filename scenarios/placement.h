@@ -34,6 +34,12 @@ class Placer {
   std::optional<Eigen::Isometry3d> Place(const PlacementArea& area, const std::vector<robots::Shape>& shapes,
                                          const Eigen::Matrix3d& base_rotation, double yaw_min_rad, double yaw_max_rad,
                                          std::mt19937_64* rng, double lift_m = 0.0, int tries = 500);
+  // The same at a given spot of the area: the object's box centred (in x, y) at area_xy_m,
+  // turned by yaw_rad, resting on the floor (+ lift_m); nullopt (nothing occupied) unless it
+  // is inside the area and clear.
+  std::optional<Eigen::Isometry3d> PlaceAt(const PlacementArea& area, const std::vector<robots::Shape>& shapes,
+                                           const Eigen::Matrix3d& base_rotation, const Eigen::Vector2d& area_xy_m,
+                                           double yaw_rad, double lift_m = 0.0);
   const std::vector<Aabb>& occupied() const { return occupied_; }
 
  private:

@@ -11,6 +11,7 @@
 #include "common/config/data_path.h"
 #include "common/config/yaml_config.h"
 #include "harness/world/scene_config.h"
+#include "robots/cameras/camera_rig_yaml.h"
 
 namespace tts::scenarios {
 namespace {
@@ -215,7 +216,7 @@ PerturbationSpec ReadPerturbation(const ConfigNode& p, size_t index) {
     if (s.repeat < 1) p["repeat"].Fail("a whole number >= 1");
   }
   const ConfigNode t = p["trigger"];
-  if (!t.IsMap()) t.Fail("a map with 'type' (time, target_grasped, weight_placed, placed)");
+  if (!t.IsMap()) t.Fail("a map with 'type' (time, target_grasped, weight_placed, placed, goal_holds)");
   const ConfigNode tt = t["type"];
   const std::string type = tt.AsString();
   if (type == "time") {
@@ -224,16 +225,16 @@ PerturbationSpec ReadPerturbation(const ConfigNode& p, size_t index) {
     s.time_s = NonNegative(t["time_s"], "a time >= 0 s");
     if (s.repeat != 1)
       p["repeat"].Fail("repeat: 1 for a time trigger (it fires once; add another perturbation for a later time)");
-  } else if (type == "target_grasped") {
+  } else if (type == "target_grasped" || type == "goal_holds") {
     t.RequireOnlyKeys({"type"});
-    s.trigger = TriggerType::kTargetGrasped;
+    s.trigger = type == "goal_holds" ? TriggerType::kGoalHolds : TriggerType::kTargetGrasped;
   } else if (type == "weight_placed" || type == "placed") {
     t.RequireOnlyKeys({"type", "k"});
     s.trigger = type == "placed" ? TriggerType::kPlaced : TriggerType::kWeightPlaced;
     s.k = t.Get("k", 1);
     if (s.k < 1) t["k"].Fail("a whole number >= 1");
   } else {
-    tt.Fail("one of time, target_grasped, weight_placed, placed");
+    tt.Fail("one of time, target_grasped, weight_placed, placed, goal_holds");
   }
   const ConfigNode e = p["effect"];
   if (!e.IsMap()) e.Fail("a map with 'type' (add_frogs, remove_frogs, take_from_gripper)");
@@ -383,7 +384,10 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
 
   spec.time_limit_s = Positive(root["time_limit_s"], "a positive time limit (s)");
   if (root.Has("success_hold_s")) spec.success_hold_s = NonNegative(root["success_hold_s"], "a time >= 0 s");
-  if (root.Has("cameras")) world::ReadCameraSize(root["cameras"], &spec.camera_width, &spec.camera_height);
+  // The scene's rig at 128×128 unless the scenario's `cameras:` says otherwise.
+  spec.cameras = scene.cameras;
+  robots::SetOutputSize(&spec.cameras, 128, 128);
+  if (root.Has("cameras")) spec.cameras = robots::ReadCameraRig(root["cameras"], spec.cameras);
   if (root.Has("seeds")) {
     const ConfigNode s = root["seeds"];
     if (s.IsSequence()) {

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "robots/cameras/camera_spec.h"
 #include "robots/robot_description.h"
 
 namespace tts::scenarios {
@@ -116,6 +117,7 @@ enum class TriggerType {
   kTargetGrasped,  // a target (an object the goal moves) is grasped and lifted off its support
   kWeightPlaced,   // dsb: k weights are in right_pan
   kPlaced,         // k of the goal's object relations (on / in) hold
+  kGoalHolds,      // the whole goal holds (before it has held for success_hold_s)
 };
 enum class EffectType {
   kAddFrogs,         // dsb: `count` more frogs dropped into left_pan at free spots
@@ -144,7 +146,8 @@ struct ScenarioSpec {
   std::string scene = "scenarios/scenes/default.yaml";  // robot, table, physics (its objects unused)
   double time_limit_s = 120.0;
   double success_hold_s = 1.0;  // the goal must hold this long (the runner times it)
-  int camera_width = 128, camera_height = 128;
+  // The scene's camera rig as the scenario's `cameras:` changes it (robots/cameras/camera_rig_yaml.h).
+  std::vector<robots::CameraSpec> cameras = robots::DefaultCameraRig(128, 128);
   // Episode i uses seeds[i] if i < seeds.size(), else base_seed + i.
   std::vector<uint64_t> seeds;
   uint64_t base_seed = 0;

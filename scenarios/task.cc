@@ -51,23 +51,24 @@ std::string Replace(std::string text, const std::string& key, const std::string&
   return text;
 }
 
-// The column under the hand and fingers (their collision boxes, grown by kHandClearance),
-// from the table up: where an object put back on the table could catch the fingers.
-Aabb HandKeepOut(const world::World& world) {
+// The space the hand and fingers take (each link's collision box, grown by kHandClearance
+// sideways and below): an object put back on the table must not reach into it. It may go
+// under the raised palm (the Franka Hand is 20 cm wide) but not under the low fingertips.
+std::vector<Aabb> HandKeepOut(const world::World& world) {
   const robots::BulletRobot& robot = world.robot();
   const robots::RobotDescription& d = robot.description();
   const world::HandLinks& links = world.config().hand_links;
-  Aabb box;
+  std::vector<Aabb> boxes;
   for (const std::string* link : {&links.hand, &links.left_finger, &links.right_finger}) {
     const int l = d.LinkIndex(*link);
+    Aabb box;
     for (const robots::Shape& s : d.links[l].collisions)
       box.Extend(ShapeAabb(s.geometry, robot.LinkPose(l) * s.link_T_shape));
+    box.min -= Eigen::Vector3d::Constant(kHandClearance);
+    box.max.head<2>() += Eigen::Vector2d::Constant(kHandClearance);
+    boxes.push_back(box);
   }
-  box.min.head<2>() -= Eigen::Vector2d::Constant(kHandClearance);
-  box.max.head<2>() += Eigen::Vector2d::Constant(kHandClearance);
-  box.min.z() = -1.0;
-  box.max.z() = 10.0;
-  return box;
+  return boxes;
 }
 
 }  // namespace
@@ -109,17 +110,33 @@ class TaskBuilder {
     return o;
   }
 
+  // The largest box of a frog over its yaw range: (x, y) extent.
+  static Eigen::Vector2d FrogFootprint(const ScenarioSpec& s) {
+    const ObjectTemplate& frog = s.Object(s.balance.frogs);
+    Eigen::Vector2d extent = Eigen::Vector2d::Zero();
+    constexpr int kSamples = 33;
+    for (int i = 0; i < kSamples; ++i) {
+      const double yaw = frog.yaw_rad.min + (frog.yaw_rad.max - frog.yaw_rad.min) * i / (kSamples - 1);
+      const Eigen::Isometry3d turn(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                                   Rpy(frog.rpy_rad));
+      extent = extent.cwiseMax(ShapeAabb(frog.geometry, turn).size().head<2>());
+    }
+    return extent;
+  }
   // The strip of left_pan's floor frogs are dropped on: across the beam, as narrow along it
   // as a frog, so every frog has the arm length as its lever (docs/scenarios.md).
   static Eigen::Vector2d FrogStrip(const ScenarioSpec& s) {
-    const ObjectTemplate& frog = s.Object(s.balance.frogs);
-    const Aabb box = ShapeAabb(frog.geometry, Eigen::Isometry3d(Rpy(frog.rpy_rad)));
-    return {s.balance.tray_inner_m.x(), std::min(s.balance.tray_inner_m.y(), box.size().y() + 0.006)};
+    return {s.balance.tray_inner_m.x(), std::min(s.balance.tray_inner_m.y(), FrogFootprint(s).y() + 0.006)};
   }
+  // The strip holds this many frogs, one per slot: equal slots along the tray's x, each wide
+  // enough for a frog at any yaw of its range and the gap between frogs.
   static int FrogCapacity(const ScenarioSpec& s) {
-    const ObjectTemplate& frog = s.Object(s.balance.frogs);
-    const Aabb box = ShapeAabb(frog.geometry, Eigen::Isometry3d(Rpy(frog.rpy_rad)));
-    return static_cast<int>(std::floor((s.balance.tray_inner_m.x() + kTrayGap) / (box.size().x() + kTrayGap)));
+    return static_cast<int>(std::floor((s.balance.tray_inner_m.x() + kTrayGap) / (FrogFootprint(s).x() + kTrayGap)));
+  }
+  // Centre of slot i (0-based) in the strip's frame.
+  static Eigen::Vector2d FrogSlot(const ScenarioSpec& s, int i) {
+    const double length = s.balance.tray_inner_m.x(), pitch = length / FrogCapacity(s);
+    return {-length / 2 + pitch * (i + 0.5), 0.0};
   }
   static double LoadHeight(const ScenarioSpec& s) {
     // Centre of a typical load above the tray floor: half the tallest weight or frog.
@@ -286,10 +303,25 @@ class TaskBuilder {
       objects->back().label = c.label;
     }
     const world::PhysicsConfig& physics = t_.scene_.world.physics;
+    // DSB's frogs go into left_pan's slots in a random order.
+    std::vector<int> frog_slots;
+    if (balance) {
+      for (int i = 0; i < FrogCapacity(s_); ++i) frog_slots.push_back(i);
+      std::shuffle(frog_slots.begin(), frog_slots.end(), *rng_);
+    }
+    size_t frogs_placed = 0;
     for (const Instance& in : instances_) {
       std::optional<Eigen::Isometry3d> pose;
       const std::vector<robots::Shape> shapes{{in.tmpl->geometry, Eigen::Isometry3d::Identity(), in.tmpl->rgba}};
-      if (in.tmpl->region == "left_pan" || in.tmpl->region == "right_pan") {
+      if (in.role == TaskObject::Role::kFrog) {
+        if (frogs_placed >= frog_slots.size()) {
+          failed_region_ = "left_pan";
+          return false;
+        }
+        PlacementArea area{balance->beam.pose * balance->left_pan.object_T_interior, FrogStrip(s_)};
+        const double yaw = in.tmpl->yaw_rad.Draw(rng_);
+        pose = tray.PlaceAt(area, shapes, Rpy(in.tmpl->rpy_rad), FrogSlot(s_, frog_slots[frogs_placed++]), yaw, 0.001);
+      } else if (in.tmpl->region == "left_pan" || in.tmpl->region == "right_pan") {
         const RelationEntity& pan = in.tmpl->region == "left_pan" ? balance->left_pan : balance->right_pan;
         PlacementArea area{balance->beam.pose * pan.object_T_interior, FrogStrip(s_)};
         pose = tray.Place(area, shapes, Rpy(in.tmpl->rpy_rad), in.tmpl->yaw_rad.min, in.tmpl->yaw_rad.max, rng_, 0.001);
@@ -381,8 +413,7 @@ class TaskBuilder {
 Task::Task(const ScenarioSpec& spec, uint64_t seed) : spec_(spec), seed_(seed), rng_(seed) {
   scene_ = world::LoadSceneConfig(config::ResolveDataPath(spec_.scene));
   scene_.objects.clear();
-  scene_.camera_width = spec_.camera_width;
-  scene_.camera_height = spec_.camera_height;
+  scene_.cameras = spec_.cameras;
   TaskBuilder(this).Run();
   runtime_rng_.seed(rng_());
 }
@@ -421,158 +452,231 @@ bool Task::GoalHolds(const world::World& world) const {
   return true;
 }
 
+Task::Trigger Task::EvaluateTrigger(const PerturbationSpec& p, const world::World& world, double t_s) const {
+  Trigger t;
+  switch (p.trigger) {
+    case TriggerType::kTime:
+      t.on = t_s >= p.time_s;
+      t.text = "time " + Fixed(p.time_s, 1) + " s";
+      break;
+    case TriggerType::kTargetGrasped:
+      for (const std::string& name : targets_) {
+        const int o = world.ObjectIndex(name);
+        if (ObjectLifted(world, relation_scene_, o)) {
+          t.on = true;
+          t.object = o;
+          t.text = "target_grasped (" + name + ")";
+          break;
+        }
+      }
+      break;
+    case TriggerType::kWeightPlaced: {
+      int placed = 0;
+      for (const std::string& w : targets_) placed += Holds(world, relation_scene_, {w, rel::kIn, "right_pan"});
+      t.on = placed >= p.k;
+      t.text = "weight_placed k=" + std::to_string(p.k) + " (" + std::to_string(placed) + " in right_pan)";
+      break;
+    }
+    case TriggerType::kGoalHolds:
+      t.on = GoalHolds(world);
+      t.text = "goal_holds";
+      break;
+    case TriggerType::kPlaced: {
+      int placed = 0;
+      for (const relations::Triplet& c : goal_)
+        if (c.relation == rel::kOn || c.relation == rel::kIn) placed += Holds(world, relation_scene_, c);
+      t.on = placed >= p.k;
+      t.text = "placed k=" + std::to_string(p.k) + " (" + std::to_string(placed) + " goal relations hold)";
+      break;
+    }
+  }
+  return t;
+}
+
+int Task::FrogsPresent(const world::World& world) const {
+  int n = 0;
+  for (int o = 0; o < world.num_objects(); ++o)
+    n += !world.ObjectRemoved(o) && objects_[o].role == TaskObject::Role::kFrog;
+  return n;
+}
+
+void Task::AddFrogs(world::World* world, int count, PerturbationEvent* e) {
+  const ObjectTemplate& frog = spec_.Object(spec_.balance.frogs);
+  const PlacementArea area{InteriorPose(*world, relation_scene_.Get("left_pan")), TaskBuilder::FrogStrip(spec_)};
+  Placer tray(kTrayGap);
+  for (int o = 0; o < world->num_objects(); ++o)
+    if (!world->ObjectRemoved(o) && objects_[o].role != TaskObject::Role::kFixture) tray.Occupy(ObjectAabb(*world, o));
+  // Free slots in a random order; a slot is free when a frog there clears everything in the pan.
+  std::vector<int> slots;
+  for (int i = 0; i < TaskBuilder::FrogCapacity(spec_); ++i) slots.push_back(i);
+  std::shuffle(slots.begin(), slots.end(), runtime_rng_);
+  TaskBuilder::Instance in;
+  in.tmpl = &frog;
+  in.mass_kg = balance_->frog_mass_kg;
+  in.role = TaskObject::Role::kFrog;
+  const std::vector<robots::Shape> shapes{{frog.geometry, Eigen::Isometry3d::Identity(), frog.rgba}};
+  for (size_t k = 0; k < slots.size() && static_cast<int>(e->added.size()) < count; ++k) {
+    const double yaw = frog.yaw_rad.Draw(&runtime_rng_);
+    const std::optional<Eigen::Isometry3d> pose =
+        tray.PlaceAt(area, shapes, Rpy(frog.rpy_rad), TaskBuilder::FrogSlot(spec_, slots[k]), yaw, 0.003);
+    if (!pose) continue;
+    in.name = frog.name + "_" + std::to_string(next_frog_number_++);
+    objects_.push_back(
+        {TaskBuilder::MakeSpec(in, *pose, scene_.world.physics), in.role, "left_pan", frog.label, frog.name});
+    RelationEntity entity;
+    entity.name = in.name;
+    entity.object = world->AddObject(objects_.back().spec);
+    relation_scene_.entities.push_back(entity);
+    e->added.push_back(in.name);
+  }
+  e->complete = static_cast<int>(e->added.size()) == count;
+}
+
+void Task::RemoveFrogs(world::World* world, int count, PerturbationEvent* e) {
+  std::vector<int> present;
+  for (int o = 0; o < world->num_objects(); ++o)
+    if (!world->ObjectRemoved(o) && objects_[o].role == TaskObject::Role::kFrog) present.push_back(o);
+  // The last added first; at least one frog stays (the scale must stay a task).
+  for (int k = 0; k < count && present.size() > 1; ++k) {
+    const int o = present.back();
+    present.pop_back();
+    world->RemoveObject(o);
+    e->removed.push_back(objects_[o].spec.name);
+  }
+  e->complete = static_cast<int>(e->removed.size()) == count;
+}
+
+void Task::TakeFromGripper(world::World* world, const PerturbationSpec& p, int grasped, PerturbationEvent* e) {
+  int target = grasped;
+  for (size_t k = 0; k < targets_.size() && target < 0; ++k) {
+    const int o = world->ObjectIndex(targets_[k]);
+    if (ObjectGrasped(*world, o, relation_scene_.tolerances)) target = o;
+  }
+  if (target < 0) {
+    e->description = "nothing of the task's was in the gripper; nothing taken";
+    return;
+  }
+  const TaskObject& obj = objects_[target];
+  const ObjectTemplate& tmpl = spec_.Object(obj.kind);
+  Placer table(kTableGap);
+  for (int o = 0; o < world->num_objects(); ++o) {
+    if (o == target || world->ObjectRemoved(o)) continue;
+    Aabb box = ObjectAabb(*world, o);
+    if (objects_[o].spec.name == "scale_beam") box.min.z() = 0;
+    table.Occupy(box);
+  }
+  for (const Aabb& box : HandKeepOut(*world)) table.Occupy(box);
+  // The perturbation's region (else the object's own) with the object's yaw range, then at any
+  // yaw, then every other region of the scenario the same way: a crowded region must not leave
+  // the perturbation undone.
+  std::vector<const RegionSpec*> regions;
+  const std::string first = p.region.empty() ? obj.region : p.region;
+  if (const RegionSpec* r = spec_.Region(first)) regions.push_back(r);
+  for (const RegionSpec& r : spec_.regions)
+    if (r.name != first) regions.push_back(&r);
+  std::optional<Eigen::Isometry3d> pose;
+  const RegionSpec* where = nullptr;
+  for (const RegionSpec* region : regions) {
+    PlacementArea area;
+    area.world_T_area.translation() << region->centre_m.x(), region->centre_m.y(), 0.0;
+    area.size_m = region->size_m;
+    for (const Range& yaw : {tmpl.yaw_rad, Range{-M_PI, M_PI}}) {
+      pose = table.Place(area, SpecShapes(obj.spec), Rpy(tmpl.rpy_rad), yaw.min, yaw.max, &runtime_rng_, 0.0005, 2000);
+      if (pose) break;
+    }
+    if (pose) {
+      where = region;
+      break;
+    }
+  }
+  if (!pose) {
+    e->description = "no free spot in any region for " + obj.spec.name + "; left in the gripper";
+    return;
+  }
+  world->SetObjectPose(target, *pose);
+  e->moved.push_back(obj.spec.name);
+  e->complete = true;
+  e->description = "took " + obj.spec.name + " out of the gripper and put it on the table at (" +
+                   Fixed(pose->translation().x()) + ", " + Fixed(pose->translation().y()) + ") in region '" +
+                   where->name + "'";
+}
+
 std::vector<PerturbationEvent> Task::Perturb(world::World* world, double t_s) {
   if (!built_ || world != world_) throw std::logic_error("Task::Perturb: call Build with this world first");
   std::vector<PerturbationEvent> events;
   for (size_t i = 0; i < spec_.perturbations.size(); ++i) {
     const PerturbationSpec& p = spec_.perturbations[i];
     PerturbationState& state = perturbation_state_[i];
-
-    // Trigger, from the true state; fires on a rising edge.
-    bool triggered = false;
-    std::string trigger;
-    int grasped_target = -1;
-    switch (p.trigger) {
-      case TriggerType::kTime:
-        triggered = t_s >= p.time_s;
-        trigger = "time " + Fixed(p.time_s, 1) + " s";
-        break;
-      case TriggerType::kTargetGrasped:
-        for (const std::string& name : targets_) {
-          const int o = world->ObjectIndex(name);
-          if (ObjectLifted(*world, relation_scene_, o)) {
-            triggered = true;
-            grasped_target = o;
-            trigger = "target_grasped (" + name + ")";
-            break;
-          }
-        }
-        break;
-      case TriggerType::kWeightPlaced: {
-        int placed = 0;
-        for (const std::string& w : targets_) placed += Holds(*world, relation_scene_, {w, rel::kIn, "right_pan"});
-        triggered = placed >= p.k;
-        trigger = "weight_placed k=" + std::to_string(p.k) + " (" + std::to_string(placed) + " in right_pan)";
-        break;
-      }
-      case TriggerType::kPlaced: {
-        int placed = 0;
-        for (const relations::Triplet& c : goal_)
-          if (c.relation == rel::kOn || c.relation == rel::kIn) placed += Holds(*world, relation_scene_, c);
-        triggered = placed >= p.k;
-        trigger = "placed k=" + std::to_string(p.k) + " (" + std::to_string(placed) + " goal relations hold)";
-        break;
-      }
-    }
-    const bool rising = triggered && !state.was_triggered;
-    state.was_triggered = triggered;
+    // Fires on a rising edge of its trigger, at most `repeat` times.
+    const Trigger trigger = EvaluateTrigger(p, *world, t_s);
+    const bool rising = trigger.on && !state.was_triggered;
+    state.was_triggered = trigger.on;
     if (!rising || state.fired >= p.repeat) continue;
     ++state.fired;
 
     PerturbationEvent e;
     e.t_s = t_s;
     e.name = p.name;
-    e.trigger = trigger;
+    e.trigger = trigger.text;
     switch (p.effect) {
-      case EffectType::kAddFrogs: {
+      case EffectType::kAddFrogs:
         e.effect = "add_frogs";
-        const ObjectTemplate& frog = spec_.Object(spec_.balance.frogs);
-        const RelationEntity& pan = relation_scene_.Get("left_pan");
-        Placer tray(kTrayGap);
-        for (int o = 0; o < world->num_objects(); ++o)
-          if (!world->ObjectRemoved(o) && objects_[o].role != TaskObject::Role::kFixture)
-            tray.Occupy(ObjectAabb(*world, o));
-        PlacementArea area{InteriorPose(*world, pan), TaskBuilder::FrogStrip(spec_)};
-        TaskBuilder::Instance in;
-        in.tmpl = &frog;
-        in.mass_kg = balance_->frog_mass_kg;
-        in.role = TaskObject::Role::kFrog;
-        for (int k = 0; k < state.count; ++k) {
-          const std::optional<Eigen::Isometry3d> pose =
-              tray.Place(area, {{frog.geometry, Eigen::Isometry3d::Identity(), frog.rgba}}, Rpy(frog.rpy_rad),
-                         frog.yaw_rad.min, frog.yaw_rad.max, &runtime_rng_, 0.003);
-          if (!pose) break;
-          in.name = frog.name + "_" + std::to_string(next_frog_number_++);
-          objects_.push_back(
-              {TaskBuilder::MakeSpec(in, *pose, scene_.world.physics), in.role, "left_pan", frog.label, frog.name});
-          RelationEntity entity;
-          entity.name = in.name;
-          entity.object = world->AddObject(objects_.back().spec);
-          relation_scene_.entities.push_back(entity);
-          e.added.push_back(in.name);
-        }
+        AddFrogs(world, state.count, &e);
         break;
-      }
-      case EffectType::kRemoveFrogs: {
+      case EffectType::kRemoveFrogs:
         e.effect = "remove_frogs";
-        std::vector<int> present;
-        for (int o = 0; o < world->num_objects(); ++o)
-          if (!world->ObjectRemoved(o) && objects_[o].role == TaskObject::Role::kFrog) present.push_back(o);
-        for (int k = 0; k < state.count && present.size() > 1; ++k) {
-          const int o = present.back();
-          present.pop_back();
-          world->RemoveObject(o);
-          e.removed.push_back(objects_[o].spec.name);
-        }
+        RemoveFrogs(world, state.count, &e);
         break;
-      }
-      case EffectType::kTakeFromGripper: {
+      case EffectType::kTakeFromGripper:
         e.effect = "take_from_gripper";
-        int target = grasped_target;
-        for (size_t k = 0; k < targets_.size() && target < 0; ++k) {
-          const int o = world->ObjectIndex(targets_[k]);
-          if (ObjectGrasped(*world, o, relation_scene_.tolerances)) target = o;
-        }
-        if (target < 0) {
-          e.description = "nothing of the task's was in the gripper; nothing taken";
-          break;
-        }
-        const TaskObject& obj = objects_[target];
-        const ObjectTemplate& tmpl = spec_.Object(obj.kind);
-        const std::string region_name = p.region.empty() ? obj.region : p.region;
-        const RegionSpec* region = spec_.Region(region_name);
-        Placer table(kTableGap);
-        for (int o = 0; o < world->num_objects(); ++o) {
-          if (o == target || world->ObjectRemoved(o)) continue;
-          Aabb box = ObjectAabb(*world, o);
-          if (objects_[o].spec.name == "scale_beam") box.min.z() = 0;
-          table.Occupy(box);
-        }
-        table.Occupy(HandKeepOut(*world));
-        std::optional<Eigen::Isometry3d> pose;
-        if (region) {
-          PlacementArea area;
-          area.world_T_area.translation() << region->centre_m.x(), region->centre_m.y(), 0.0;
-          area.size_m = region->size_m;
-          pose = table.Place(area, SpecShapes(obj.spec), Rpy(tmpl.rpy_rad), tmpl.yaw_rad.min, tmpl.yaw_rad.max,
-                             &runtime_rng_, 0.0005, 2000);
-        }
-        if (!pose) {
-          e.description = "no free spot in region '" + region_name + "' for " + obj.spec.name + "; left in the gripper";
-          break;
-        }
-        world->SetObjectPose(target, *pose);
-        e.moved.push_back(obj.spec.name);
-        e.description = "took " + obj.spec.name + " out of the gripper and put it on the table at (" +
-                        Fixed(pose->translation().x()) + ", " + Fixed(pose->translation().y()) + ") in region '" +
-                        region_name + "'";
+        TakeFromGripper(world, p, trigger.object, &e);
         break;
-      }
     }
     if (p.effect == EffectType::kAddFrogs || p.effect == EffectType::kRemoveFrogs) {
-      int now = 0;
-      for (int o = 0; o < world->num_objects(); ++o)
-        now += !world->ObjectRemoved(o) && objects_[o].role == TaskObject::Role::kFrog;
+      const int now = FrogsPresent(*world);
       const bool add = p.effect == EffectType::kAddFrogs;
       const size_t n = add ? e.added.size() : e.removed.size();
       e.description = std::string(add ? "added " : "removed ") + std::to_string(n) + (n == 1 ? " frog" : " frogs") +
                       (add ? " to" : " from") + " left_pan (now " + std::to_string(now) + " frogs, " +
                       Fixed(now * balance_->frog_mass_kg) + " kg)";
-      if (add && n < static_cast<size_t>(state.count)) e.description += "; the tray had room for no more";
+      if (!e.complete) e.description += add ? "; the tray had room for no more" : "; no more frogs to take";
     }
+    state.complete_firings += e.complete;
+    state.what.push_back(e.description);
     events.push_back(e);
   }
   return events;
+}
+
+std::vector<PerturbationOutcome> Task::PerturbationOutcomes() const {
+  std::vector<PerturbationOutcome> out;
+  for (size_t i = 0; i < spec_.perturbations.size(); ++i) {
+    const PerturbationSpec& p = spec_.perturbations[i];
+    const PerturbationState& state = perturbation_state_[i];
+    PerturbationOutcome o;
+    o.name = p.name;
+    o.expected_firings = p.repeat;
+    o.firings = state.fired;
+    o.complete_firings = state.complete_firings;
+    o.realized = state.fired == 0                                                ? Realized::kNone
+                 : state.fired == p.repeat && state.complete_firings == p.repeat ? Realized::kFull
+                                                                                 : Realized::kPartial;
+    o.what = state.what;
+    out.push_back(o);
+  }
+  return out;
+}
+
+std::string ToString(Realized r) {
+  switch (r) {
+    case Realized::kFull:
+      return "full";
+    case Realized::kPartial:
+      return "partial";
+    case Realized::kNone:
+      return "none";
+  }
+  return "none";
 }
 
 }  // namespace tts::scenarios

@@ -8,8 +8,9 @@
 // specification, then one alternative per placement); (2) for each object template in file
 // order, except dsb's frogs and weights, its count and then its mass; (3) dsb only: the frog
 // count, the frog mass, the weights' masses and the perturbations' counts, redrawn together
-// until the episode is solvable; (4) the placements: a yaw and an x, y per try, objects in file
-// order (instances in order), the whole placement redrawn if something does not fit. A second
+// until the episode is solvable; (4) the placements: dsb's frog slot order first, then per
+// object in file order (instances in order) a yaw and an x, y per try (a frog: its yaw, in its
+// slot), the whole placement redrawn if something does not fit. A second
 // generator, seeded with the next draw of the first, serves the draws made while the episode
 // runs (where Perturb puts things). Same spec + seed + same sequence of states: same episode.
 
@@ -36,6 +37,21 @@ struct PerturbationEvent {
   std::string effect;                              // "add_frogs", "remove_frogs", "take_from_gripper"
   std::string description;                         // human-readable, e.g. "added 2 frogs to left_pan (now 6)"
   std::vector<std::string> added, removed, moved;  // object names
+  bool complete = false;  // the effect happened in full (every frog it asked for, the object moved)
+};
+
+// How much of a scenario's perturbation an episode saw: every firing it may have
+// (PerturbationSpec::repeat), each in full; some of that; or none.
+enum class Realized { kFull, kPartial, kNone };
+std::string ToString(Realized realized);  // "full" | "partial" | "none"
+
+struct PerturbationOutcome {
+  std::string name;
+  Realized realized = Realized::kNone;
+  int expected_firings = 1;
+  int firings = 0;
+  int complete_firings = 0;
+  std::vector<std::string> what;  // each firing's description
 };
 
 // An object of the episode: what Build adds, with its role.
@@ -92,6 +108,9 @@ class Task {
   // moves outside the dynamics: AddObject / RemoveObject / SetObjectPose) and returns what
   // fired (empty mostly). Keeps the episode solvable (dsb frog counts are checked up front).
   std::vector<PerturbationEvent> Perturb(world::World* world, double t_s);
+  // Every perturbation of the scenario as realized so far (at the end of an episode: for its
+  // result record).
+  std::vector<PerturbationOutcome> PerturbationOutcomes() const;
 
   // What the relations are about (entities, containers and their interiors, the scale).
   const RelationScene& relation_scene() const { return relation_scene_; }
@@ -125,15 +144,27 @@ class Task {
   // Perturbation state.
   struct PerturbationState {
     int fired = 0;
+    int complete_firings = 0;
     bool was_triggered = false;
     int count = 0;  // drawn frog count for add/remove
+    std::vector<std::string> what;
   };
+  struct Trigger {
+    bool on = false;
+    std::string text;  // for the trace, e.g. "time 6.0 s"
+    int object = -1;   // kTargetGrasped: the grasped target
+  };
+  Trigger EvaluateTrigger(const PerturbationSpec& p, const world::World& world, double t_s) const;
+  void AddFrogs(world::World* world, int count, PerturbationEvent* e);
+  void RemoveFrogs(world::World* world, int count, PerturbationEvent* e);
+  void TakeFromGripper(world::World* world, const PerturbationSpec& p, int grasped, PerturbationEvent* e);
+  int FrogsPresent(const world::World& world) const;
   std::vector<PerturbationState> perturbation_state_;
   int next_frog_number_ = 0;
   bool built_ = false;
   world::World* world_ = nullptr;
 
-  friend class TaskBuilder;  // task_builder.cc draws the episode into these members
+  friend class TaskBuilder;  // draws the episode into these members (task.cc)
 };
 
 }  // namespace tts::scenarios

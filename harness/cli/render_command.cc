@@ -5,20 +5,37 @@
 #include <memory>
 
 #include "harness/cli/cli_support.h"
+#include "harness/eval/sweep.h"
+#include "harness/rig/framing.h"
 #include "harness/rig/sim_rig.h"
 #include "harness/sensors/image_views.h"
 #include "harness/sensors/png_io.h"
+#include "scenarios/task.h"
 
 namespace tts::cli {
 namespace {
 
 struct RenderArgs {
   std::string scene;
+  std::string scenario;
+  uint64_t seed = 0;
+  bool seed_given = false;
   std::string out;
   int width = 0;
   int height = 0;
   double settle_s = 0.0;
+  int measure = 0;
 };
+
+// The framing table of rig::MeasureFraming, as Markdown.
+void PrintFraming(const scenarios::ScenarioSpec& spec, const rig::FramingOptions& options) {
+  std::cout << "| view | object | instances | visible | at the edge | min margin (px) | min across (px) | median "
+               "across (px) | min pixels |\n|:---|:---|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const rig::FramingRow& r : rig::MeasureFraming(spec, options))
+    std::cout << "| " << r.view << " | " << r.kind << " | " << r.instances << " | " << r.visible << " | " << r.at_border
+              << " | " << r.min_margin_px << " | " << r.min_across_px << " | " << r.median_across_px << " | "
+              << r.min_pixels << " |\n";
+}
 
 // <dir>/entities.json: segmentation id -> what it is.
 std::string WriteEntities(const world::World& world, const std::string& dir) {
@@ -61,22 +78,52 @@ std::vector<std::string> WriteViews(const std::vector<robots::CameraFrame>& fram
 
 void AddRenderCommand(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "render", "Render a scene from both cameras into PNGs (rgb, depth, 16-bit depth in mm, segmentation)");
-  cmd->add_option("--scene", args->scene, "scene YAML (e.g. scenarios/scenes/default.yaml)")->required();
-  cmd->add_option("--out", args->out, "output directory")->required();
+  CLI::App* cmd = app.add_subcommand("render",
+                                     "Render a scene, or the first frame of a scenario's episode, from every camera "
+                                     "into PNGs (rgb, depth, 16-bit depth in mm, segmentation)");
+  CLI::Option* scene = cmd->add_option("--scene", args->scene, "scene YAML (e.g. scenarios/scenes/default.yaml)");
+  CLI::Option* scenario =
+      cmd->add_option("--scenario", args->scenario, "a setting name (e.g. dsb_seen) or a scenario file: its episode");
+  scene->excludes(scenario);
+  cmd->add_option("--seed", args->seed, "the episode's seed (with --scenario; default: its first episode's)")
+      ->needs(scenario)
+      ->each([args](const std::string&) { args->seed_given = true; });
+  cmd->add_option("--out", args->out, "output directory (required unless --measure)");
   cmd->add_option("--width", args->width, "image width in px (default: the scene's)")->check(CLI::Range(8, 4096));
   cmd->add_option("--height", args->height, "image height in px (default: the scene's)")->check(CLI::Range(8, 4096));
   cmd->add_option("--settle", args->settle_s, "simulate this long (s) before rendering")->check(CLI::Range(0.0, 60.0));
+  cmd->add_option("--measure", args->measure,
+                  "with --scenario: instead of writing images, print how many px across every kind of object is "
+                  "in each view over the scenario's first N episodes (docs/cameras.md)")
+      ->needs(scenario)
+      ->check(CLI::Range(1, 1000));
   cmd->callback([args] {
-    RequireFile(args->scene, "--scene");
-    rig::SimRig rig(world::LoadSceneConfig(args->scene), args->width, args->height);
+    if (args->scene.empty() == args->scenario.empty()) throw UsageError("render: give --scene or --scenario");
+    if (args->out.empty() && args->measure == 0) throw UsageError("render: --out is required (unless --measure)");
+    std::unique_ptr<scenarios::Task> task;
+    std::string what = args->scene;
+    if (!args->scenario.empty()) {
+      const std::string path = eval::ScenarioPath(args->scenario);
+      RequireFile(path, "--scenario");
+      const scenarios::ScenarioSpec spec = scenarios::LoadScenario(path);
+      if (args->measure > 0) {
+        PrintFraming(spec, {args->measure, args->width, args->height, args->settle_s > 0 ? args->settle_s : 0.5, true});
+        return;
+      }
+      const uint64_t seed = args->seed_given ? args->seed : spec.EpisodeSeed(0);
+      task = std::make_unique<scenarios::Task>(spec, seed);
+      what = spec.name + " seed " + std::to_string(seed);
+    } else {
+      RequireFile(args->scene, "--scene");
+    }
+    rig::SimRig rig(task ? task->scene() : world::LoadSceneConfig(args->scene), args->width, args->height);
+    if (task) task->Build(&rig.world());
     while (rig.world().time_s() < args->settle_s) rig.world().Step();
     MakeDirectories(args->out);
     std::vector<std::string> files = WriteViews(rig.cameras().Capture(), args->out);
     files.push_back(WriteEntities(rig.world(), args->out));
-    std::cout << "rendered " << rig.cameras().cameras().size() << " views of " << args->scene << " at "
-              << rig.cameras().cameras()[0].K.width << "x" << rig.cameras().cameras()[0].K.height << ":\n";
+    std::cout << "rendered " << rig.cameras().cameras().size() << " views of " << what << " at "
+              << rig.cameras().cameras()[0].width << "x" << rig.cameras().cameras()[0].height << ":\n";
     for (const std::string& f : files) std::cout << "  " << f << "\n";
   });
 }

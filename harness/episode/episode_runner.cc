@@ -13,6 +13,7 @@
 #include "harness/episode/sim_ground_truth.h"
 #include "harness/episode/trace_writer.h"
 #include "harness/rig/sim_rig.h"
+#include "robots/cameras/camera_rig_yaml.h"
 #include "scenarios/task.h"
 
 namespace tts::episode {
@@ -69,14 +70,14 @@ class Episode {
   void ProgressCheck();
   void Finish(const std::string& outcome, const std::string& reason, const std::string& error = "");
   double t() const { return rig_->world().time_s(); }
-  // The run's camera size if given, else the controller's, else the scenario's.
+  // The run's camera size if given, else the controller's, else the scenario's rig's.
   int CameraWidth() const {
     if (options_.camera_width > 0) return options_.camera_width;
-    return specs_.camera_width > 0 ? specs_.camera_width : spec_.camera_width;
+    return specs_.camera_width > 0 ? specs_.camera_width : spec_.cameras.front().width;
   }
   int CameraHeight() const {
     if (options_.camera_height > 0) return options_.camera_height;
-    return specs_.camera_height > 0 ? specs_.camera_height : spec_.camera_height;
+    return specs_.camera_height > 0 ? specs_.camera_height : spec_.cameras.front().height;
   }
   int64_t Steps(double seconds) const {
     return std::max<int64_t>(1, std::llround(seconds / rig_->world().config().physics.time_step_s));
@@ -109,6 +110,8 @@ void Episode::Setup() {
   rig_ = std::make_unique<rig::SimRig>(task_.scene(), CameraWidth(), CameraHeight(), options_.embodiment);
   task_.Build(&rig_->world());
   rig_->cameras().SetSegmentation(specs_.needs_segmentation || options_.force_segmentation);
+  // The sensor noise's own stream of the episode seed, apart from the task's draws.
+  rig_->cameras().SeedNoise(seed_ ^ 0x9e3779b97f4a7c15ull);
   applier_ = std::make_unique<ActionApplier>(&rig_->backend());
   control_period_ = Steps(1.0 / specs_.control_rate_hz);
   if (specs_.privileged) ground_truth_ = std::make_unique<SimGroundTruth>(&rig_->world(), &task_);
@@ -193,7 +196,8 @@ void Episode::PerturbationStep() {
                   {"what", e.description},
                   {"added", e.added},
                   {"removed", e.removed},
-                  {"moved", e.moved}});
+                  {"moved", e.moved},
+                  {"complete", e.complete}});
     step_perturbations_.push_back(e.description);
   }
   queue_.Schedule(step_ + control_period_, EventKind::kPerturbation);
@@ -256,6 +260,9 @@ metrics::ResultRecord Episode::Run() {
   ordered_json config;
   config["scenario"] = {{"name", spec_.name}, {"file", spec_.source}, {"yaml", FileText(spec_.source)}};
   config["embodiment"] = rig::ToString(options_.embodiment);
+  std::vector<robots::CameraSpec> cameras = spec_.cameras;
+  robots::SetOutputSize(&cameras, CameraWidth(), CameraHeight());
+  config["cameras"] = robots::CameraRigJson(cameras);
   config["controller"] = {{"name", specs_.name},
                           {"config_file", options_.controller_config_path},
                           {"camera", {CameraWidth(), CameraHeight()}},
@@ -288,6 +295,8 @@ metrics::ResultRecord Episode::Run() {
   } catch (const std::exception& e) {
     Finish(metrics::kOutcomeError, std::string("error: ") + e.what(), e.what());
   }
+  for (const scenarios::PerturbationOutcome& p : task_.PerturbationOutcomes())
+    record_.perturbations.push_back({p.name, scenarios::ToString(p.realized), p.firings, p.expected_firings, p.what});
   const std::vector<Triplet> goal = task_.goal();
   record_.subgoals_total = static_cast<int>(goal.size());
   if (rig_) {

@@ -40,10 +40,11 @@ SimRig::SimRig(const world::SceneConfig& scene, int camera_width, int camera_hei
   }
   backend_->Reset(scene.initial_joints, scene.initial_gripper_width_m);
   world_->AddPreStepHook([b = backend_.get()](double dt) { b->Servo(dt); });
-  cameras_ = std::make_unique<sensors::SimCameras>(
-      world_.get(), sensors::DefaultCameras(camera_width > 0 ? camera_width : scene.camera_width,
-                                            camera_height > 0 ? camera_height : scene.camera_height,
-                                            world_->config().hand_links.camera_mount));
+  std::vector<robots::CameraSpec> cameras = scene.cameras;
+  if (!cameras.empty() && (camera_width > 0 || camera_height > 0))
+    robots::SetOutputSize(&cameras, camera_width > 0 ? camera_width : cameras.front().width,
+                          camera_height > 0 ? camera_height : cameras.front().height);
+  cameras_ = std::make_unique<sensors::SimCameras>(world_.get(), std::move(cameras));
 }
 
 }  // namespace tts::rig

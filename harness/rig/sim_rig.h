@@ -17,7 +17,7 @@ namespace tts::rig {
 
 class SimRig {
  public:
-  // Cameras at the scene's resolution unless width/height > 0 are given.
+  // The scene's camera rig, at the rig's output size unless width/height > 0 are given.
   explicit SimRig(const world::SceneConfig& scene, int camera_width = 0, int camera_height = 0,
                   Embodiment embodiment = Embodiment::kRobot);
 

@@ -2,6 +2,7 @@
 
 #include "common/config/data_path.h"
 #include "common/config/yaml_config.h"
+#include "robots/cameras/camera_rig_yaml.h"
 
 namespace tts::world {
 namespace {
@@ -55,14 +56,6 @@ Eigen::Vector4d ReadColour(const ConfigNode& node) {
 
 }  // namespace
 
-void ReadCameraSize(const ConfigNode& c, int* width, int* height) {
-  c.RequireOnlyKeys({"width", "height"});
-  *width = c.Get("width", *width);
-  *height = c.Get("height", *height);
-  if (*width < 8 || *width > 4096) c["width"].Fail("a width in [8, 4096] px");
-  if (*height < 8 || *height > 4096) c["height"].Fail("a height in [8, 4096] px");
-}
-
 SceneConfig LoadSceneConfig(const std::string& path) {
   const ConfigNode root = ConfigNode::LoadFile(path);
   root.RequireOnlyKeys({"physics", "robot", "table", "cameras", "objects"});
@@ -91,7 +84,7 @@ SceneConfig LoadSceneConfig(const std::string& path) {
     if (t.Has("thickness")) w.table_thickness_m = Positive(t["thickness"]);
     if (t.Has("rgba")) w.table_rgba = ReadColour(t["rgba"]);
   }
-  if (root.Has("cameras")) ReadCameraSize(root["cameras"], &scene.camera_width, &scene.camera_height);
+  if (root.Has("cameras")) scene.cameras = robots::ReadCameraRig(root["cameras"], scene.cameras);
   if (root.Has("objects")) {
     const ConfigNode objects = root["objects"];
     if (!objects.IsSequence()) objects.Fail("a list of objects");

@@ -1,5 +1,5 @@
 #pragma once
-// A scene file: the robot, the table, the objects on it and the cameras' resolution, in YAML
+// A scene file: the robot, the table, the objects on it and the camera rig, in YAML
 // (scenarios/scenes/default.yaml is the documented example). Relative paths are relative to
 // the data root (config::DataRoot()).
 
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "harness/world/world.h"
+#include "robots/cameras/camera_spec.h"
 #include "robots/robot_backend.h"
 
 namespace tts::config {
@@ -20,15 +21,11 @@ struct SceneConfig {
   std::vector<ObjectSpec> objects;
   robots::Vector7d initial_joints = robots::Vector7d::Zero();
   double initial_gripper_width_m = 0.08;
-  int camera_width = 1280;
-  int camera_height = 720;
+  // The cameras (robots/cameras/camera_rig_yaml.h): the default rig unless the file changes it.
+  std::vector<robots::CameraSpec> cameras = robots::DefaultCameraRig(1280, 720);
 };
 
 // Throws config::ConfigError naming the file, the key and what was expected.
 SceneConfig LoadSceneConfig(const std::string& path);
-
-// Reads a `cameras: {width, height}` map (each in [8, 4096] px) into width and height,
-// keeping the values given for absent keys.
-void ReadCameraSize(const config::ConfigNode& cameras, int* width, int* height);
 
 }  // namespace tts::world

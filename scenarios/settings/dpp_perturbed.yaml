@@ -12,16 +12,16 @@ seeds: {base: 7000}
 instruction: "put {placements}"
 
 regions:
-  - {name: objects_area, centre: [0.40, 0.0], size: [0.20, 0.50]}
+  - {name: objects_area, centre: [0.40, 0.0], size: [0.20, 0.44]}
   # Where a snatched target is put back: wider than objects_area, since the hand, low over
   # the table at that moment, keeps part of it busy.
-  - {name: snatch_area, centre: [0.42, 0.0], size: [0.30, 0.64]}
+  - {name: snatch_area, centre: [0.42, 0.0], size: [0.30, 0.56]}
 
 containers:                      # open boxes: floor + 4 walls, static
   - {name: blue_box, label: blue box, inner_size: [0.16, 0.16], height: 0.06, wall: 0.01,
-     rgba: [0.15, 0.35, 0.85, 1], position: [0.61, 0.19]}
+     rgba: [0.15, 0.35, 0.85, 1], position: [0.61, 0.17]}
   - {name: green_box, label: green box, inner_size: [0.16, 0.16], height: 0.06, wall: 0.01,
-     rgba: [0.15, 0.65, 0.30, 1], position: [0.61, -0.19]}
+     rgba: [0.15, 0.65, 0.30, 1], position: [0.61, -0.17]}
 
 specifications:
   - name: vegetables

@@ -12,13 +12,13 @@ seeds: {base: 6000}
 instruction: "put {placements}"
 
 regions:
-  - {name: objects_area, centre: [0.40, 0.0], size: [0.20, 0.50]}
+  - {name: objects_area, centre: [0.40, 0.0], size: [0.20, 0.44]}
 
 containers:                      # open boxes: floor + 4 walls, static
   - {name: blue_box, label: blue box, inner_size: [0.16, 0.16], height: 0.06, wall: 0.01,
-     rgba: [0.15, 0.35, 0.85, 1], position: [0.61, 0.19]}
+     rgba: [0.15, 0.35, 0.85, 1], position: [0.61, 0.17]}
   - {name: green_box, label: green box, inner_size: [0.16, 0.16], height: 0.06, wall: 0.01,
-     rgba: [0.15, 0.65, 0.30, 1], position: [0.61, -0.19]}
+     rgba: [0.15, 0.65, 0.30, 1], position: [0.61, -0.17]}
 
 specifications:
   - name: vegetables

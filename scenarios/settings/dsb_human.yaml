@@ -6,7 +6,11 @@ setting: human
 scene: scenarios/scenes/default.yaml   # robot, table, physics (its objects are not used)
 time_limit_s: 120
 success_hold_s: 1.0
-cameras: {width: 128, height: 128}
+cameras:                               # 128x128; the third-person camera framed for this family
+  width: 128                           # (from the robot's left, over the scale; docs/cameras.md)
+  height: 128
+  rig:
+    - {name: third_person, pose: {position: [0.382, 0.460, 0.800], look_at: [0.511, 0.125, 0.164]}}
 seeds: {base: 9000}                    # episode i: seed 9000 + i
 instruction: "balance the scale by placing weights in the right tray"
 

@@ -1,8 +1,9 @@
 # Dynamic scale balancing, perturbed (Table I "DSB Perturbed"): 2 frogs are added at 6 s
-# (while the first weight is on its way, so the plan made at the start no longer balances)
-# and 2 are taken away when the second weight lands in right_pan (so a weight may have to
-# come back out); every frog count this can give is checked solvable when the episode is
-# drawn. Every key: docs/scenarios.md.
+# (while the first weight is on its way, so the plan made at the start no longer balances),
+# and 2 are taken away the moment the scale first balances (so it tips the other way and a
+# weight usually has to come back out). Both always happen in an episode that succeeds: the
+# tray has a slot for every frog count this can give, every such count is checked solvable
+# when the episode is drawn, and success needs the goal to hold. Every key: docs/scenarios.md.
 # Units: metres, kilograms, radians, seconds; world frame: robot base at the origin, table top
 # z = 0, x forward, y to the robot's left. A frog pile lies in left_pan (+y); the robot is to
 # balance it with weights in right_pan (-y).
@@ -11,7 +12,11 @@ setting: perturbed
 scene: scenarios/scenes/default.yaml   # robot, table, physics (its objects are not used)
 time_limit_s: 150
 success_hold_s: 1.0
-cameras: {width: 128, height: 128}
+cameras:                               # 128x128; the third-person camera framed for this family
+  width: 128                           # (from the robot's left, over the scale; docs/cameras.md)
+  height: 128
+  rig:
+    - {name: third_person, pose: {position: [0.382, 0.460, 0.800], look_at: [0.511, 0.125, 0.164]}}
 seeds: {base: 2000}                    # episode i: seed 2000 + i
 instruction: "balance the scale by placing weights in the right tray"
 
@@ -47,5 +52,5 @@ perturbations:
     trigger: {type: time, time_s: 6}
     effect: {type: add_frogs, count: 2}
   - name: fewer_frogs
-    trigger: {type: weight_placed, k: 2}
+    trigger: {type: goal_holds}
     effect: {type: remove_frogs, count: 2}

@@ -6,7 +6,11 @@ setting: human
 scene: scenarios/scenes/default.yaml
 time_limit_s: 90
 success_hold_s: 1.0
-cameras: {width: 128, height: 128}
+cameras:                               # 128x128; the third-person camera framed for this family
+  width: 128                           # (in front, 43 degrees down, stacks seen from the side; docs/cameras.md)
+  height: 128
+  rig:
+    - {name: third_person, pose: {position: [1.112, -0.129, 0.574], look_at: [0.618, -0.030, 0.099]}}
 seeds: {base: 8000}
 instruction: "stack the blocks from bottom to top: {order}"
 

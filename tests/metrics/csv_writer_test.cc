@@ -59,13 +59,13 @@ TEST(CsvWriter, ParsesBackToTheSameNumbers) {
 
   ASSERT_FALSE(rows.empty());
   EXPECT_EQ(rows[0], (std::vector<std::string>{"controller", "column", "successes", "n", "rate", "ci_low", "ci_high",
-                                               "privileged"}));
+                                               "privileged", "perturbed", "fully_perturbed"}));
   ASSERT_EQ(rows.size(), 1 + t.rows.size() * 8);
   std::size_t at = 1;
   for (const Table1Row& row : t.rows) {
     for (std::size_t c = 0; c < row.cells.size(); ++c, ++at) {
       const auto& f = rows[at];
-      ASSERT_EQ(f.size(), 8u) << out.str();
+      ASSERT_EQ(f.size(), 10u) << out.str();
       const Table1Cell& cell = row.cells[c];
       EXPECT_EQ(f[0], row.controller);
       EXPECT_EQ(f[1], t.columns[c].label);
@@ -92,7 +92,7 @@ TEST(CsvWriter, ParsesBackToTheSameNumbers) {
     EXPECT_EQ(avg[5], "");
   }
   // The quoted name survives, and the expert is marked.
-  EXPECT_NE(out.str().find("\"odd, \"\"quoted\"\" name\",DSB Seen,0,0,,,,false\n"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("\"odd, \"\"quoted\"\" name\",DSB Seen,0,0,,,,false,0,0\n"), std::string::npos) << out.str();
   EXPECT_NE(out.str().find("expert,DPP Perturbed,3,4,0.75,"), std::string::npos) << out.str();
 }
 
@@ -101,7 +101,7 @@ TEST(CsvWriter, RowWithoutEpisodesHasAnEmptyAverage) {
   in.controller_order = {"ghost"};
   std::ostringstream out;
   CsvWriter().Write(BuildTable1({}, in), out);
-  EXPECT_NE(out.str().find("ghost,Average,,,,,,false\n"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("ghost,Average,,,,,,false,,\n"), std::string::npos) << out.str();
 }
 
 }  // namespace

@@ -39,6 +39,8 @@ ResultRecord FullRecord() {
   r.sim_time_s = 41.0 / 3.0;
   r.wall_time_s = 0.1 + 0.2;
   r.error = "physics blow-up: body 3 velocity 1e5 m/s";
+  r.perturbations = {{"more_frogs", "full", 1, 1, {"added 2 frogs to left_pan (now 6 frogs, 0.150 kg)"}},
+                     {"fewer_frogs", "none", 0, 1, {}}};
   r.provenance = {"58809ee", "node-7", "AMD EPYC 7B13", "2025-02-01T08:30:00Z", "0.1.0"};
   return r;
 }
@@ -57,7 +59,7 @@ TEST(ResultRecord, JsonRoundTripKeepsEveryField) {
   const ResultRecord r = FullRecord();
   const std::string text = ToJson(r);
   const ResultRecord back = ResultFromJson(text, "<string>");
-  EXPECT_EQ(back.schema_version, 1);
+  EXPECT_EQ(back.schema_version, 2);
   EXPECT_EQ(back.scenario, r.scenario);
   EXPECT_EQ(back.family, r.family);
   EXPECT_EQ(back.setting, r.setting);
@@ -76,6 +78,7 @@ TEST(ResultRecord, JsonRoundTripKeepsEveryField) {
   EXPECT_EQ(back.sim_time_s, r.sim_time_s);  // exactly: doubles are printed round-trip
   EXPECT_EQ(back.wall_time_s, r.wall_time_s);
   EXPECT_EQ(back.error, r.error);
+  EXPECT_EQ(back.perturbations, r.perturbations);
   EXPECT_EQ(back.provenance.commit, r.provenance.commit);
   EXPECT_EQ(back.provenance.host, r.provenance.host);
   EXPECT_EQ(back.provenance.cpu, r.provenance.cpu);
@@ -87,12 +90,31 @@ TEST(ResultRecord, JsonRoundTripKeepsEveryField) {
 
 TEST(ResultRecord, JsonHasStableKeyOrder) {
   const std::string text = ToJson(FullRecord());
-  const std::vector<std::string> keys = {
-      "schema_version", "scenario",    "family",         "setting",          "controller",
-      "privileged",     "seed",        "episode_index",  "config_hash",      "resolved_config",
-      "success",        "outcome",     "failure_reason", "subgoals_reached", "subgoals_total",
-      "sim_time_s",     "wall_time_s", "\"error\"",      "provenance",       "commit",
-      "host",           "cpu",         "start_time_utc", "tts_version"};
+  const std::vector<std::string> keys = {"schema_version",
+                                         "scenario",
+                                         "family",
+                                         "setting",
+                                         "controller",
+                                         "privileged",
+                                         "seed",
+                                         "episode_index",
+                                         "config_hash",
+                                         "resolved_config",
+                                         "success",
+                                         "outcome",
+                                         "failure_reason",
+                                         "subgoals_reached",
+                                         "subgoals_total",
+                                         "sim_time_s",
+                                         "wall_time_s",
+                                         "\"error\"",
+                                         "perturbations",
+                                         "provenance",
+                                         "commit",
+                                         "host",
+                                         "cpu",
+                                         "start_time_utc",
+                                         "tts_version"};
   std::size_t previous = 0;
   for (const std::string& k : keys) {
     const std::string needle = k.front() == '"' ? k + ":" : "\"" + k + "\":";
@@ -100,7 +122,7 @@ TEST(ResultRecord, JsonHasStableKeyOrder) {
     ASSERT_NE(at, std::string::npos) << needle << " not found in order in\n" << text;
     previous = at;
   }
-  EXPECT_EQ(text.substr(0, 24), "{\n  \"schema_version\": 1,");
+  EXPECT_EQ(text.substr(0, 24), "{\n  \"schema_version\": 2,");
   EXPECT_EQ(text.back(), '\n');
 }
 
@@ -152,7 +174,7 @@ TEST(ResultRecord, InvalidValuesAreRejectedWithTheKey) {
     std::string expected;
   };
   const std::vector<Case> cases = {
-      {"schema_version", 2, "key 'schema_version': expected 1, got 2"},
+      {"schema_version", 3, "key 'schema_version': expected 1 or 2, got 3"},
       {"family", "xyz", "key 'family': expected one of \"dsb\"|\"ss\"|\"dpp\", got \"xyz\""},
       {"setting", "novel", "key 'setting'"},
       {"outcome", "crashed", "key 'outcome'"},
@@ -259,6 +281,32 @@ TEST(LoadResultsDir, SkipsUnreadableFilesAndDeduplicates) {
 TEST(LoadResultsDir, MissingDirectoryThrows) {
   ScopedTempDir dir;
   EXPECT_THROW(LoadResultsDir(dir.File("absent"), nullptr), std::runtime_error);
+}
+
+TEST(ResultRecord, PerturbationsRoundTripAndAreValidated) {
+  ResultRecord r = testing::MakeRecord("expert", "dpp", "perturbed", 7000, true);
+  r.perturbations = {{"snatch", "full", 1, 1, {"took potato out of the gripper"}}};
+  EXPECT_EQ(ResultFromJson(ToJson(r), "<string>"), r);
+  EXPECT_TRUE(r.FullyPerturbed());
+  r.perturbations[0].realized = "half";
+  EXPECT_THROW(ToJson(r), std::invalid_argument);
+  r.perturbations[0] = {"snatch", "none", 1, 1, {}};
+  EXPECT_THROW(ToJson(r), std::invalid_argument);  // none means it never fired
+  r.perturbations[0] = {"snatch", "partial", 2, 1, {}};
+  EXPECT_THROW(ToJson(r), std::invalid_argument);  // more firings than it may have
+  r.perturbations[0] = {"snatch", "partial", 1, 2, {"took it once"}};
+  EXPECT_FALSE(r.FullyPerturbed());
+  EXPECT_EQ(ResultFromJson(ToJson(r), "<string>"), r);
+}
+
+TEST(ResultRecord, Version1RecordsAreReadWithoutPerturbations) {
+  ResultRecord r = testing::MakeRecord("expert", "ss", "seen", 3000, true);
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(ToJson(r));
+  j["schema_version"] = 1;
+  j.erase("perturbations");
+  const ResultRecord back = ResultFromJson(j.dump(), "<v1>");
+  EXPECT_TRUE(back.perturbations.empty());
+  EXPECT_EQ(back.seed, 3000u);
 }
 
 }  // namespace

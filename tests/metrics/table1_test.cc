@@ -163,6 +163,29 @@ TEST(Table1, NoRecordsGiveNoRows) {
   EXPECT_EQ(t.records_used, 0);
 }
 
+// Issue 8: a success on an episode whose perturbations did not all happen in full is no
+// perturbed success; the cell counts it apart and says how many episodes were perturbed.
+TEST(Table1, ASuccessWithoutFullPerturbationIsNotCounted) {
+  std::vector<ResultRecord> records;
+  for (std::uint64_t seed = 0; seed < 4; ++seed) {
+    ResultRecord r = testing::MakeRecord("tts", "dsb", "perturbed", seed, true);
+    r.perturbations = {{"more_frogs", "full", 1, 1, {"added 2 frogs"}}, {"fewer_frogs", "full", 1, 1, {"removed 2"}}};
+    if (seed == 3) r.perturbations[1] = {"fewer_frogs", "none", 0, 1, {}};
+    records.push_back(r);
+  }
+  const Table1 t = BuildTable1(records);
+  ASSERT_EQ(t.rows.size(), 1u);
+  const Table1Cell& cell = t.rows[0].cells[1];  // DSB Perturbed
+  EXPECT_EQ(cell.n, 4);
+  EXPECT_EQ(cell.successes, 3);
+  EXPECT_EQ(cell.perturbed, 4);
+  EXPECT_EQ(cell.fully_perturbed, 3);
+  EXPECT_EQ(cell.unperturbed_successes, 1);
+  ASSERT_EQ(t.rows[0].failures.size(), 1u);
+  EXPECT_EQ(t.rows[0].failures[0].outcome, "success_not_fully_perturbed");
+  EXPECT_NE(t.rows[0].failures[0].reason.find("fewer_frogs none"), std::string::npos);
+}
+
 TEST(NormalizeFailureReason, ReplacesNumbersButNotIdentifiers) {
   EXPECT_EQ(NormalizeFailureReason("error: physics blow-up: body 3 speed 1.5e+03 m/s"),
             "error: physics blow-up: body # speed # m/s");

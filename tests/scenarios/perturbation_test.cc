@@ -80,9 +80,9 @@ TEST(Perturbation, DsbAddsFrogsAtItsTimeOnce) {
   EXPECT_EQ(ew.world.HealthProblem(), "");
 }
 
-// dsb_perturbed: frogs are added at 6 s and two are taken away once two weights are in
-// right_pan; whatever fires, the episode stays solvable.
-TEST(Perturbation, DsbAddsFrogsOnTimeAndRemovesThemWhenTwoWeightsLand) {
+// dsb_perturbed: two frogs are added at 6 s (the tray always has the slots for them) and two
+// are taken away the moment the goal first holds; the episode stays solvable.
+TEST(Perturbation, DsbAddsFrogsOnTimeAndRemovesThemWhenTheScaleFirstBalances) {
   const ScenarioSpec spec = Setting("dsb_perturbed");
   for (int episode = 0; episode < 3; ++episode) {
     Task task(spec, spec.EpisodeSeed(episode));
@@ -93,30 +93,66 @@ TEST(Perturbation, DsbAddsFrogsOnTimeAndRemovesThemWhenTwoWeightsLand) {
     std::vector<PerturbationEvent> events = task.Perturb(&ew.world, 6.0);
     ASSERT_EQ(events.size(), 1u);
     EXPECT_EQ(events[0].name, "more_frogs");
-    EXPECT_LE(events[0].added.size(), 2u);
+    EXPECT_EQ(events[0].added.size(), 2u) << events[0].description;
+    EXPECT_TRUE(events[0].complete);
     ew.Simulate(1.0);
     const int after_adding = PresentFrogs(task, ew.world);
-    EXPECT_EQ(after_adding, initial + static_cast<int>(events[0].added.size()));
-    // Two weights side by side into the right tray.
-    for (int k = 0; k < 2; ++k) {
-      const std::string weight = task.balance()->weights[k].first;
-      Eigen::Isometry3d pose = InteriorPose(ew.world, task.relation_scene().Get("right_pan"));
-      pose.translation() += pose.linear() * Eigen::Vector3d(k == 0 ? -0.035 : 0.035, 0, 0.022);
-      ew.world.SetObjectPose(ew.world.ObjectIndex(weight), pose);
-    }
-    ew.Simulate(1.0);
-    events = task.Perturb(&ew.world, 8.0);
-    ASSERT_EQ(events.size(), 1u);
-    EXPECT_EQ(events[0].name, "fewer_frogs");
-    EXPECT_EQ(events[0].trigger.rfind("weight_placed k=2", 0), 0u) << events[0].trigger;
-    EXPECT_EQ(events[0].removed.size(), 2u);
-    EXPECT_EQ(PresentFrogs(task, ew.world), after_adding - 2);
-    EXPECT_TRUE(task.Perturb(&ew.world, 8.1).empty());
+    EXPECT_EQ(after_adding, initial + 2);
+    // Weights that balance the frogs now into the right tray, side by side across it.
     std::vector<double> masses;
     for (const auto& w : task.balance()->weights) masses.push_back(w.second);
+    const std::optional<std::vector<int>> subset =
+        BalancingSubset(spec.balance, after_adding * task.balance()->frog_mass_kg, masses, 0.02);
+    ASSERT_TRUE(subset.has_value()) << "seed " << task.seed();
+    for (size_t k = 0; k < subset->size(); ++k) {
+      const std::string weight = task.balance()->weights[(*subset)[k]].first;
+      Eigen::Isometry3d pose = InteriorPose(ew.world, task.relation_scene().Get("right_pan"));
+      pose.translation() += pose.linear() * Eigen::Vector3d(-0.05 + 0.05 * k, 0, 0.022);
+      ew.world.SetObjectPose(ew.world.ObjectIndex(weight), pose);
+    }
+    EXPECT_TRUE(task.Perturb(&ew.world, 7.5).empty()) << "not balanced yet: the weights have not settled";
+    ew.Simulate(3.0);
+    ASSERT_TRUE(task.GoalHolds(ew.world)) << "seed " << task.seed();
+    events = task.Perturb(&ew.world, 10.5);
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].name, "fewer_frogs");
+    EXPECT_EQ(events[0].trigger, "goal_holds");
+    EXPECT_EQ(events[0].removed.size(), 2u);
+    EXPECT_EQ(PresentFrogs(task, ew.world), after_adding - 2);
+    EXPECT_TRUE(task.Perturb(&ew.world, 10.6).empty());
+    for (const PerturbationOutcome& o : task.PerturbationOutcomes()) EXPECT_EQ(o.realized, Realized::kFull) << o.name;
     EXPECT_TRUE(
         BalancingSubset(spec.balance, PresentFrogs(task, ew.world) * task.balance()->frog_mass_kg, masses, 0.02))
         << "seed " << task.seed();
+  }
+}
+
+// Every frog count the tray must hold fits: frogs go into slots, never left out for want of
+// room, even with the tray as full as the perturbations can make it.
+TEST(Perturbation, AddedFrogsAlwaysFindASlot) {
+  ScenarioSpec spec = Setting("dsb_perturbed");
+  for (int episode = 0; episode < 20; ++episode) {
+    Task task(spec, spec.EpisodeSeed(episode));
+    EpisodeWorld ew(&task);
+    ew.Simulate(0.5);
+    const int before = PresentFrogs(task, ew.world);
+    const std::vector<PerturbationEvent> events = task.Perturb(&ew.world, 6.0);
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_TRUE(events[0].complete) << "seed " << task.seed() << ": " << events[0].description;
+    EXPECT_EQ(PresentFrogs(task, ew.world), before + 2);
+  }
+}
+
+// Before anything fires, every perturbation is "none"; a record says so.
+TEST(Perturbation, OutcomesStartAsNone) {
+  const ScenarioSpec spec = Setting("dsb_perturbed");
+  Task task(spec, spec.EpisodeSeed(0));
+  const std::vector<PerturbationOutcome> outcomes = task.PerturbationOutcomes();
+  ASSERT_EQ(outcomes.size(), spec.perturbations.size());
+  for (const PerturbationOutcome& o : outcomes) {
+    EXPECT_EQ(o.realized, Realized::kNone);
+    EXPECT_EQ(o.firings, 0);
+    EXPECT_EQ(ToString(o.realized), "none");
   }
 }
 
@@ -144,7 +180,21 @@ TEST(Perturbation, DppTakesTheGraspedTargetOutOfTheGripper) {
     const Eigen::Vector3d at = ew.world.ObjectPose(o).translation();
     EXPECT_LE(std::abs(at.x() - region->centre_m.x()), region->size_m.x() / 2);
     EXPECT_LE(std::abs(at.y() - region->centre_m.y()), region->size_m.y() / 2);
-    EXPECT_GT((at.head<2>() - GripperTcp(ew.world).head<2>()).norm(), 0.08);
+    // Clear of the hand and the fingers by 2.5 cm: it may lie under the raised palm, not under
+    // the fingertips.
+    const Aabb placed = ObjectAabb(ew.world, o);
+    const robots::RobotDescription& d = ew.world.robot().description();
+    const world::HandLinks& links = ew.world.config().hand_links;
+    for (const std::string& link : {links.hand, links.left_finger, links.right_finger}) {
+      const int l = d.LinkIndex(link);
+      Aabb box;
+      for (const robots::Shape& s : d.links[l].collisions)
+        box.Extend(ShapeAabb(s.geometry, ew.world.robot().LinkPose(l) * s.link_T_shape));
+      const Eigen::Vector3d grow = Eigen::Vector3d::Constant(0.025);
+      const bool overlap =
+          ((placed.min.array() < (box.max + grow).array()) && ((box.min - grow).array() < placed.max.array())).all();
+      EXPECT_FALSE(overlap) << target << " put back next to " << link << " (seed " << task.seed() << ")";
+    }
     ew.Simulate(1.0);
     EXPECT_EQ(ew.world.HealthProblem(), "");
     // Once only: grasped again, it stays.

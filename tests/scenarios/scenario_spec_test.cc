@@ -67,14 +67,14 @@ TEST(ScenarioSpec, TheSevenSettingsLoad) {
     EXPECT_EQ(spec.family, s.family) << s.name;
     EXPECT_EQ(spec.setting, s.setting) << s.name;
     EXPECT_GT(spec.time_limit_s, 30) << s.name;
-    EXPECT_EQ(spec.camera_width, 128);
+    EXPECT_EQ(spec.cameras.front().width, 128);
     EXPECT_EQ(spec.EpisodeSeed(3), spec.base_seed + 3);
     EXPECT_EQ(spec.setting == Setting::kPerturbed, !spec.perturbations.empty()) << s.name;
   }
   const ScenarioSpec dsb = LoadScenario("scenarios/settings/dsb_perturbed.yaml");
   ASSERT_EQ(dsb.perturbations.size(), 2u);
   EXPECT_EQ(dsb.perturbations[0].trigger, TriggerType::kTime);
-  EXPECT_EQ(dsb.perturbations[1].trigger, TriggerType::kWeightPlaced);
+  EXPECT_EQ(dsb.perturbations[1].trigger, TriggerType::kGoalHolds);
   EXPECT_EQ(dsb.perturbations[1].effect, EffectType::kRemoveFrogs);
   EXPECT_EQ(dsb.balance.weights.size(), 3u);
   EXPECT_EQ(LoadScenario("scenarios/settings/ss_unseen.yaml").stacking.orders.size(), 5u);
@@ -101,7 +101,7 @@ TEST(ScenarioSpec, AWrongTypeIsRefused) {
                         "size: 0.045, mass: 0.1,\n     rgba: [0.85"),
                  "objects[0].size", "expected a list of 3 numbers");
   EXPECT_REFUSED(Edited("dsb_seen", "count: [3, 5]", "count: many"), "objects[0].count", "whole number");
-  EXPECT_REFUSED(Edited("ss_seen", "cameras: {width: 128, height: 128}", "cameras: {width: 128.5, height: 128}"),
+  EXPECT_REFUSED(Edited("ss_seen", "width: 128 ", "width: 128.5 "),
                  "cameras.width", "whole number");
 }
 
@@ -136,10 +136,10 @@ TEST(ScenarioSpec, AnEmptyStackingOrderIsRefused) {
 
 TEST(ScenarioSpec, AnUnknownPerturbationTriggerOrEffectIsRefused) {
   EXPECT_REFUSED(Edited("dsb_perturbed", "type: time, time_s: 6", "type: sunrise, time_s: 6"),
-                 "perturbations[0].trigger.type", "one of time, target_grasped, weight_placed, placed");
+                 "perturbations[0].trigger.type", "one of time, target_grasped, weight_placed, placed, goal_holds");
   EXPECT_REFUSED(Edited("dsb_perturbed", "type: add_frogs", "type: add_toads"), "perturbations[0].effect.type",
                  "one of add_frogs, remove_frogs, take_from_gripper");
-  EXPECT_REFUSED(Edited("dsb_perturbed", "type: weight_placed, k: 2", "type: weight_placed, k: 4"),
+  EXPECT_REFUSED(Edited("dsb_perturbed", "type: goal_holds", "type: weight_placed, k: 4"),
                  "perturbations[1].trigger.k", "at most the number of weights");
   EXPECT_REFUSED(Edited("dpp_perturbed", "type: take_from_gripper, region: snatch_area", "type: add_frogs, count: 1"),
                  "perturbations[0].effect.type", "add_frogs / remove_frogs are dsb's");

@@ -268,7 +268,7 @@ TEST(Task, BuildNeedsAFreshWorldAndRunsOnce) {
   EXPECT_THROW(task.Build(&ew.world), std::logic_error);
   Task other(spec, 2);
   EXPECT_THROW(other.Build(&ew.world), std::invalid_argument);
-  EXPECT_EQ(task.scene().camera_width, 128);
+  EXPECT_EQ(task.scene().cameras.front().width, 128);
   EXPECT_TRUE(task.scene().objects.empty());
 }
 

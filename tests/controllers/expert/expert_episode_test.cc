@@ -118,5 +118,31 @@ TEST(ExpertEpisodeTest, HumanStyleSameSeedSameTraceOtherSeedOtherMotion) {
   for (const std::string& f : {a, b, robot}) std::filesystem::remove(f);
 }
 
+// Issue 8: every perturbation of a perturbed setting is realized in full on every drawn
+// episode. 50 seeds of each (the evaluation's first 50), the expert driving; each record must
+// list every perturbation of the scenario as "full".
+class PerturbedSettingTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PerturbedSettingTest, EveryPerturbationIsRealizedInFullOver50Seeds) {
+  const scenarios::ScenarioSpec spec = Load(GetParam());
+  ASSERT_FALSE(spec.perturbations.empty());
+  int full = 0;
+  for (int episode = 0; episode < 50; ++episode) {
+    const metrics::ResultRecord r = RunExpert(GetParam(), episode);
+    ASSERT_EQ(r.perturbations.size(), spec.perturbations.size());
+    bool all = true;
+    for (const metrics::PerturbationRecord& p : r.perturbations) {
+      EXPECT_EQ(p.realized, "full") << GetParam() << " seed " << r.seed << ": " << p.name << " fired " << p.firings
+                                    << "/" << p.expected_firings << (p.what.empty() ? "" : ": " + p.what.back());
+      all = all && p.realized == "full";
+    }
+    EXPECT_TRUE(r.success) << GetParam() << " seed " << r.seed << ": " << r.failure_reason;
+    full += all;
+  }
+  EXPECT_EQ(full, 50);
+}
+
+INSTANTIATE_TEST_SUITE_P(Perturbed, PerturbedSettingTest, ::testing::Values("dsb_perturbed", "dpp_perturbed"));
+
 }  // namespace
 }  // namespace tts::controllers::expert

@@ -101,5 +101,21 @@ TEST(TtsCli, RenderWritesBothViews) {
   EXPECT_TRUE(std::filesystem::exists(out + "/entities.json"));
 }
 
+TEST(TtsCli, RenderShowsAScenariosEpisodeAndMeasuresItsFraming) {
+  const std::string out = ::testing::TempDir() + "/tts_render_scenario";
+  CliRun r = Tts("render --scenario ss_seen --seed 3001 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("ss_seen seed 3001 at 128x128"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(out + "/third_person_seg.png"));
+  r = Tts("render --scenario dpp_seen --measure 1");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("| third_person | blue_box | 1 | 1 | 0 |"), std::string::npos) << r.out;
+  r = Tts("render --scenario dpp_seen --scene " + config::ResolveDataPath("scenarios/scenes/default.yaml"));
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  r = Tts("render --scenario dpp_seen");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--out is required"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace tts

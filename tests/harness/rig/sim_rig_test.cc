@@ -44,7 +44,7 @@ TEST(SimRig, RobotEmbodimentIsTheScenesPanda) {
   EXPECT_NE(dynamic_cast<robots::SimRobotBackend*>(&rig.backend()), nullptr);
   EXPECT_EQ(rig.world().robot().description().name, "franka_panda");
   EXPECT_TRUE(rig.world().config().ghost_arm_urdf.empty());
-  EXPECT_EQ(rig.cameras().cameras()[1].mount_link, "panda_hand");
+  EXPECT_EQ(rig.cameras().cameras()[1].mount, robots::kHandMount);
 }
 
 TEST(SimRig, HumanEmbodimentPutsTheHandAtTheReadyPosesTcp) {

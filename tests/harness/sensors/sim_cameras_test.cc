@@ -4,6 +4,11 @@
 
 #include "harness/sensors/sim_cameras.h"
 
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include <gtest/gtest.h>
 
 #include "common/config/data_path.h"
@@ -26,6 +31,13 @@ world::ObjectSpec Box(const std::string& name, const Eigen::Vector3d& size, cons
   o.pose.translation() = centre;
   o.pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return o;
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
 }
 
 uint16_t IdAt(const robots::CameraFrame& f, const Eigen::Vector2d& uv) {
@@ -111,6 +123,91 @@ TEST(SimCameras, EyeInHandViewMovesWithTheHand) {
   EXPECT_GT((uv_after - uv_before).norm(), 10.0);
   EXPECT_EQ(IdAt(before, uv_before), rig.world().ObjectEntityId(0));
   EXPECT_EQ(IdAt(after, uv_after), rig.world().ObjectEntityId(0));
+}
+
+// Cameras as data: moving the third-person camera in the scene YAML moves the image as the
+// camera model says (a known box's top centre lands on its projected pixel, and elsewhere than
+// with the default pose), and every output size keeps square pixels.
+TEST(SimCameras, ACameraMovedInYamlSeesTheSceneFromThere) {
+  const std::string dir = (std::filesystem::temp_directory_path() / "tts_sim_cameras_yaml").string();
+  std::filesystem::create_directories(dir);
+  const std::string text = Slurp(config::ResolveDataPath("scenarios/scenes/default.yaml"));
+  const std::string moved = dir + "/moved.yaml";
+  {
+    std::ofstream f(moved);
+    // Absolute paths, as the copy lives elsewhere.
+    std::string t = text;
+    for (const std::string& rel :
+         {std::string("harness/world/physics.yaml"), std::string("robots/franka_panda/panda.urdf")})
+      t.replace(t.find(rel), rel.size(), config::ResolveDataPath(rel));
+    t.replace(t.find("cameras:"), std::string("cameras:").size(),
+              "cameras:\n  rig:\n    - {name: third_person, pose: {position: [0.45, -0.6, 0.4], look_at: [0.45, "
+              "0.0, 0.05]}}\n  ignored_by_this_test:");
+    t.replace(t.find("  ignored_by_this_test:"), std::string("  ignored_by_this_test:").size(), "");
+    f << t;
+  }
+  world::SceneConfig scene = world::LoadSceneConfig(moved);
+  world::SceneConfig original = DefaultScene();
+  const world::ObjectSpec box = Box("box", {0.06, 0.06, 0.06}, {0.45, 0.0, 0.03}, 0.0);
+  scene.objects = {box};
+  original.objects = {box};
+  rig::SimRig a(scene, 128, 128), b(original, 128, 128);
+  const robots::CameraFrame fa = a.cameras().Capture()[0];
+  const robots::CameraFrame fb = b.cameras().Capture()[0];
+  EXPECT_TRUE(fa.world_T_cam.translation().isApprox(Eigen::Vector3d(0.45, -0.6, 0.4)));
+  EXPECT_DOUBLE_EQ(fa.K.fx, fa.K.fy);
+  const Eigen::Vector3d top(0.45, 0.0, 0.06);
+  const Eigen::Vector2d uv_a = vision::Project(fa.K, fa.world_T_cam, top);
+  const Eigen::Vector2d uv_b = vision::Project(fb.K, fb.world_T_cam, top);
+  // From the side at the box's height the top face's centre is near the image centre.
+  EXPECT_NEAR(uv_a.x(), 64.0, 2.0);
+  EXPECT_GT((uv_a - uv_b).norm(), 5.0);
+  EXPECT_EQ(IdAt(fa, uv_a), a.world().ObjectEntityId(0));
+  EXPECT_EQ(IdAt(fb, uv_b), b.world().ObjectEntityId(0));
+  EXPECT_NEAR(fa.depth_m.at(static_cast<int>(uv_a.x()), static_cast<int>(uv_a.y() + 2)),
+              vision::Depth(fa.world_T_cam, Eigen::Vector3d(0.45, -0.03, 0.05)), 0.03);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SimCameras, NoiseIsOffByDefaultAndDrawnFromTheSeed) {
+  world::SceneConfig scene = DefaultScene();
+  auto capture = [&](const robots::CameraNoise& noise, uint64_t seed) {
+    world::SceneConfig s = scene;
+    for (robots::CameraSpec& c : s.cameras) c.noise = noise;
+    rig::SimRig rig(s, 64, 64);
+    rig.cameras().SeedNoise(seed);
+    return rig.cameras().Capture()[0];
+  };
+  const robots::CameraFrame clean = capture({}, 1), clean_other_seed = capture({}, 2);
+  EXPECT_EQ(clean.rgb.data, clean_other_seed.rgb.data);
+  EXPECT_EQ(clean.depth_m.data, clean_other_seed.depth_m.data);
+  robots::CameraNoise noise;
+  noise.rgb_std = 3.0;
+  noise.depth_std_per_m2 = 0.003;
+  noise.depth_edge_hole_probability = 0.5;
+  const robots::CameraFrame n1 = capture(noise, 7), n1_again = capture(noise, 7), n2 = capture(noise, 8);
+  EXPECT_EQ(n1.rgb.data, n1_again.rgb.data);
+  EXPECT_EQ(n1.depth_m.data, n1_again.depth_m.data);
+  EXPECT_NE(n1.rgb.data, n2.rgb.data);
+  EXPECT_NE(n1.rgb.data, clean.rgb.data);
+  // Depth noise of about k z² around the clean depth, and holes only where there was an edge.
+  double sum_sq = 0, sum_z4 = 0;
+  int holes = 0, n = 0;
+  for (size_t i = 0; i < clean.depth_m.data.size(); ++i) {
+    const float z = clean.depth_m.data[i], zn = n1.depth_m.data[i];
+    if (z <= 0) continue;
+    if (zn == 0.0f) {
+      ++holes;
+      continue;
+    }
+    sum_sq += (zn - z) * (zn - z);
+    sum_z4 += static_cast<double>(z) * z * z * z;
+    ++n;
+  }
+  ASSERT_GT(n, 1000);
+  EXPECT_NEAR(std::sqrt(sum_sq / sum_z4), noise.depth_std_per_m2, 0.0006);
+  EXPECT_GT(holes, 0);
+  EXPECT_LT(holes, n / 4);
 }
 
 }  // namespace

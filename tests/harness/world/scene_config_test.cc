@@ -19,7 +19,7 @@ TEST(SceneConfig, DefaultSceneLoads) {
   EXPECT_EQ(s.objects[0].name, "red_cube");
   EXPECT_EQ(s.objects[0].geometry.type, robots::Geometry::Type::kBox);
   EXPECT_DOUBLE_EQ(s.objects[0].mass_kg, 0.1);
-  EXPECT_EQ(s.camera_width, 1280);
+  EXPECT_EQ(s.cameras.front().width, 1280);
   EXPECT_NEAR(s.initial_joints[3], -2.3561944902, 1e-9);
   EXPECT_NEAR(s.world.physics.time_step_s, 1.0 / 240, 1e-12);
 }

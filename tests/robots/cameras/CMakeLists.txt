@@ -1,0 +1,1 @@
+tts_test(camera_rig_yaml_test SRCS camera_rig_yaml_test.cc DEPS tts_camera_rig)
