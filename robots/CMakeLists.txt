@@ -3,7 +3,7 @@ pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 tts_library(tts_robot_description
   SRCS robot_description.cc urdf_parser.cc
   DEPS Eigen3::Eigen
-  PRIVATE_DEPS tts::urdfdom PkgConfig::TINYXML)
+  PRIVATE_DEPS tts_config tts::urdfdom PkgConfig::TINYXML)
 
 # Camera rigs: what each camera is and where it sits, and their YAML (scenes, scenarios, a real
 # robot's calibration).

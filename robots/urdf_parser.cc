@@ -10,6 +10,9 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "common/config/text_file.h"
+#include "common/config/yaml_config.h"
+
 namespace tts::robots {
 namespace {
 
@@ -236,11 +239,13 @@ RobotDescription ParseUrdf(const std::string& xml, const std::string& source) {
 }
 
 RobotDescription LoadUrdfFile(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw UrdfError(path + ": cannot open the URDF file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return ParseUrdf(text.str(), path);
+  std::string text;
+  try {
+    text = config::ReadTextFile(path);
+  } catch (const config::ConfigError& e) {
+    throw UrdfError(e.what());
+  }
+  return ParseUrdf(text, path);
 }
 
 }  // namespace tts::robots

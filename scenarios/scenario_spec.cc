@@ -9,9 +9,11 @@
 #include <stdexcept>
 
 #include "common/config/data_path.h"
+#include "common/config/text_file.h"
 #include "common/config/yaml_config.h"
 #include "harness/world/scene_config.h"
 #include "robots/cameras/camera_rig_yaml.h"
+#include "scenarios/scenario_limits.h"
 
 namespace tts::scenarios {
 namespace {
@@ -21,6 +23,12 @@ using config::ConfigNode;
 
 // Names the scenario itself gives to things; objects may not take them.
 const std::set<std::string> kReserved = {"gripper", "table", "left_pan", "right_pan", "scale_beam", "scale_stand"};
+
+std::string Text(double v) {
+  std::ostringstream text;
+  text << v;
+  return text.str();
+}
 
 double Positive(const ConfigNode& node, const std::string& what = "a positive number") {
   const double v = node.AsDouble();
@@ -48,7 +56,8 @@ Range ReadRange(const ConfigNode& node, double lo, const std::string& what) {
   return r;
 }
 
-IntRange ReadIntRange(const ConfigNode& node, int lo, const std::string& what) {
+// A whole number or [min, max] with lo <= min <= max <= hi.
+IntRange ReadIntRange(const ConfigNode& node, int lo, int hi, const std::string& what) {
   IntRange r;
   if (node.IsSequence()) {
     if (node.size() != 2) node.Fail(what + " (a whole number or [min, max])");
@@ -57,7 +66,23 @@ IntRange ReadIntRange(const ConfigNode& node, int lo, const std::string& what) {
     r.min = r.max = node.AsInt();
   }
   if (r.min < lo || r.max < r.min) node.Fail(what + " (a whole number, or [min, max] with min <= max)");
+  if (r.max > hi) node.Fail(what + ", at most " + std::to_string(hi) + " (the limit in scenarios/scenario_limits.h)");
   return r;
+}
+
+// An x, y position within the workspace limit.
+Eigen::Vector2d ReadWorkspacePoint(const ConfigNode& node) {
+  const Eigen::Vector2d p = node.AsVector<2>();
+  if (p.cwiseAbs().maxCoeff() > kScenarioLimits.max_workspace_m)
+    node.Fail("x, y within " + Text(kScenarioLimits.max_workspace_m) + " m of the robot base (m)");
+  return p;
+}
+
+// An angle in radians, within one turn either way.
+double ReadAngle(const ConfigNode& node) {
+  const double a = node.AsDouble();
+  if (std::abs(a) > 2 * M_PI) node.Fail("an angle in [-2 pi, 2 pi] (rad)");
+  return a;
 }
 
 Eigen::Vector4d ReadColour(const ConfigNode& node) {
@@ -134,7 +159,7 @@ ObjectTemplate ReadObject(const ConfigNode& o) {
   if (o.Has("rpy")) t.rpy_rad = o["rpy"].AsVector<3>();
   if (o.Has("yaw")) t.yaw_rad = ReadRange(o["yaw"], -1e9, "a yaw (rad)");
   if (o.Has("region")) t.region = ReadName(o["region"]);
-  if (o.Has("count")) t.count = ReadIntRange(o["count"], 1, "a count >= 1");
+  if (o.Has("count")) t.count = ReadIntRange(o["count"], 1, kScenarioLimits.max_count, "a count >= 1");
   return t;
 }
 
@@ -150,8 +175,8 @@ ContainerSpec ReadContainer(const ConfigNode& c) {
   if (s.wall_m >= s.height_m) c["wall"].Fail("a wall thinner than the box is high");
   if (c.Has("mass")) s.mass_kg = NonNegative(c["mass"], "a mass >= 0 kg (0: static)");
   if (c.Has("rgba")) s.rgba = ReadColour(c["rgba"]);
-  s.position_m = c["position"].AsVector<2>();
-  if (c.Has("yaw")) s.yaw_rad = c["yaw"].AsDouble();
+  s.position_m = ReadWorkspacePoint(c["position"]);
+  if (c.Has("yaw")) s.yaw_rad = ReadAngle(c["yaw"]);
   return s;
 }
 
@@ -160,9 +185,14 @@ BalanceSpec ReadBalance(const ConfigNode& b) {
                      "angular_damping", "beam_rgba", "stand_rgba", "level_tolerance", "solvable_margin", "frogs",
                      "weights", "max_redraws"});
   BalanceSpec s;
-  if (b.Has("position")) s.position_m = b["position"].AsVector<2>();
+  if (b.Has("position")) s.position_m = ReadWorkspacePoint(b["position"]);
   if (b.Has("pivot_height")) s.pivot_height_m = Positive(b["pivot_height"], "a positive height (m)");
-  if (b.Has("arm_length")) s.arm_length_m = Positive(b["arm_length"], "a positive length (m)");
+  if (b.Has("arm_length")) {
+    s.arm_length_m = Positive(b["arm_length"], "a positive length (m)");
+    if (s.arm_length_m > kScenarioLimits.max_scale_arm_m)
+      b["arm_length"].Fail("at most " + Text(kScenarioLimits.max_scale_arm_m) +
+                           " m (a scale the arm can reach both pans of)");
+  }
   if (b.Has("tray_inner"))
     s.tray_inner_m = ReadPositive2(b["tray_inner"], "two positive lengths (m): across, along the beam");
   if (b.Has("tray_rim")) s.tray_rim_m = Positive(b["tray_rim"], "a positive height (m)");
@@ -182,7 +212,8 @@ BalanceSpec ReadBalance(const ConfigNode& b) {
   }
   if (b.Has("max_redraws")) {
     s.max_redraws = b["max_redraws"].AsInt();
-    if (s.max_redraws < 1) b["max_redraws"].Fail("a whole number >= 1");
+    if (s.max_redraws < 1 || s.max_redraws > kScenarioLimits.max_redraws)
+      b["max_redraws"].Fail("a whole number from 1 to " + std::to_string(kScenarioLimits.max_redraws));
   }
   if (s.arm_length_m <= s.tray_inner_m.y() / 2 + 0.03)
     b["arm_length"].Fail("an arm longer than half a tray plus the stand's yoke (" +
@@ -213,7 +244,8 @@ PerturbationSpec ReadPerturbation(const ConfigNode& p, size_t index) {
   s.name = p.Has("name") ? ReadName(p["name"]) : "perturbation_" + std::to_string(index);
   if (p.Has("repeat")) {
     s.repeat = p["repeat"].AsInt();
-    if (s.repeat < 1) p["repeat"].Fail("a whole number >= 1");
+    if (s.repeat < 1 || s.repeat > kScenarioLimits.max_repeat)
+      p["repeat"].Fail("a whole number from 1 to " + std::to_string(kScenarioLimits.max_repeat));
   }
   const ConfigNode t = p["trigger"];
   if (!t.IsMap()) t.Fail("a map with 'type' (time, target_grasped, weight_placed, placed, goal_holds)");
@@ -243,7 +275,7 @@ PerturbationSpec ReadPerturbation(const ConfigNode& p, size_t index) {
   if (effect == "add_frogs" || effect == "remove_frogs") {
     e.RequireOnlyKeys({"type", "count"});
     s.effect = effect == "add_frogs" ? EffectType::kAddFrogs : EffectType::kRemoveFrogs;
-    s.count = ReadIntRange(e["count"], 1, "a count >= 1");
+    s.count = ReadIntRange(e["count"], 1, kScenarioLimits.max_count, "a count >= 1");
   } else if (effect == "take_from_gripper") {
     e.RequireOnlyKeys({"type", "region"});
     s.effect = EffectType::kTakeFromGripper;
@@ -332,11 +364,7 @@ const RegionSpec* ScenarioSpec::Region(const std::string& region_name) const {
 
 ScenarioSpec LoadScenario(const std::string& path) {
   const std::string resolved = config::ResolveDataPath(path);
-  std::ifstream file(resolved);
-  if (!file) throw ConfigError(resolved + ": cannot open the scenario file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return ParseScenario(text.str(), resolved);
+  return ParseScenario(config::ReadTextFile(resolved), resolved);
 }
 
 ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
@@ -383,6 +411,8 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
   }
 
   spec.time_limit_s = Positive(root["time_limit_s"], "a positive time limit (s)");
+  if (spec.time_limit_s > kScenarioLimits.max_time_limit_s)
+    root["time_limit_s"].Fail("a time limit of at most " + Text(kScenarioLimits.max_time_limit_s) + " s");
   if (root.Has("success_hold_s")) spec.success_hold_s = NonNegative(root["success_hold_s"], "a time >= 0 s");
   // The scene's rig at 128×128 unless the scenario's `cameras:` says otherwise.
   spec.cameras = scene.cameras;
@@ -440,8 +470,12 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
           "a name not used by another object or by the scene (gripper, table, left_pan, right_pan, scale_beam, "
           "scale_stand)");
     names.insert(t.name);
+    // Several instances are named name_1, name_2, ...: those names must be free as well, and stay so.
     if (t.count.max > 1)
-      for (int k = 1; k <= t.count.max; ++k) names.insert(t.name + "_" + std::to_string(k));
+      for (int k = 1; k <= t.count.max; ++k)
+        if (!names.insert(t.name + "_" + std::to_string(k)).second)
+          o["count"].Fail("a count whose instance names (" + t.name + "_1 ... " + t.name + "_" +
+                          std::to_string(t.count.max) + ") no other object uses");
     const bool dsb_frogs = spec.family == Family::kDsb && root.Has("balance") && root["balance"].Has("frogs") &&
                            root["balance"]["frogs"].AsString() == t.name;
     if (t.region.empty()) {
@@ -561,6 +595,8 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
   if (root.Has("perturbations")) {
     const ConfigNode ps = root["perturbations"];
     if (!ps.IsSequence()) ps.Fail("a list of perturbations {name, trigger, effect}");
+    if (ps.size() > static_cast<size_t>(kScenarioLimits.max_perturbations))
+      ps.Fail("at most " + std::to_string(kScenarioLimits.max_perturbations) + " perturbations");
     std::set<std::string> pnames;
     for (size_t i = 0; i < ps.size(); ++i) {
       PerturbationSpec p = ReadPerturbation(ps[i], i);
@@ -580,6 +616,16 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
       spec.perturbations.push_back(p);
     }
   }
+
+  // The most objects an episode can hold: every count at its maximum, and every frog that
+  // perturbations can add.
+  long most = 0;
+  for (const ObjectTemplate& t : spec.objects) most += t.count.max;
+  for (const PerturbationSpec& p : spec.perturbations)
+    if (p.effect == EffectType::kAddFrogs) most += static_cast<long>(p.count.max) * p.repeat;
+  if (most > kScenarioLimits.max_objects)
+    objects.Fail("objects whose counts (and the frogs perturbations add) come to at most " +
+                 std::to_string(kScenarioLimits.max_objects) + " (they come to " + std::to_string(most) + ")");
   return spec;
 }
 

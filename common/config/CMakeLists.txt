@@ -1,5 +1,5 @@
 tts_library(tts_config
-  SRCS yaml_config.cc data_path.cc
+  SRCS yaml_config.cc data_path.cc text_file.cc
   DEPS Eigen3::Eigen yaml-cpp)
 # The data root compiled in (the source tree); only data_path.cc sees it, so that the other
 # objects do not depend on where the tree is checked out.

@@ -2,30 +2,72 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <set>
+
+#include "common/config/text_file.h"
 
 namespace tts::config {
 
-ConfigNode ConfigNode::LoadFile(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw ConfigError(path + ": cannot open the file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return Parse(text.str(), path);
+ConfigNode ConfigNode::LoadFile(const std::string& path) { return Parse(ReadTextFile(path), path); }
+
+namespace {
+
+// Refuses what yaml-cpp accepts but a config never means: a key that is not a plain scalar
+// (`? [a, b]`), and a key given twice in one map (yaml-cpp keeps both and lookups see the first).
+void CheckKeys(const YAML::Node& node, const std::string& source, const std::string& path) {
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) CheckKeys(node[i], source, path + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& kv : node) {
+    const std::string line = std::to_string(kv.first.Mark().line + 1);
+    if (!kv.first.IsScalar())
+      throw ConfigError(source + ": line " + line + (path.empty() ? "" : " (under '" + path + "')") +
+                        ": a key must be a plain name, not a list or a map");
+    const std::string key = kv.first.Scalar();
+    const std::string child = path.empty() ? key : path + "." + key;
+    if (!seen.insert(key).second) throw ConfigError(source + ": line " + line + ": key '" + child + "' is given twice");
+    CheckKeys(kv.second, source, child);
+  }
 }
 
+}  // namespace
+
 ConfigNode ConfigNode::Parse(const std::string& text, const std::string& source) {
+  if (const size_t line = FirstInvalidUtf8Line(text))
+    throw ConfigError(source + ": line " + std::to_string(line) + " is not valid UTF-8 (config files must be UTF-8)");
+  YAML::Node root;
   try {
-    return ConfigNode(YAML::Load(text), source, "");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(source + ": not valid YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
+  CheckKeys(root, source, "");
+  return ConfigNode(root, source, "");
 }
 
 std::string ConfigNode::Describe() const {
   if (!node_.IsDefined() || node_.IsNull()) return "nothing";
-  if (node_.IsScalar()) return "'" + node_.Scalar() + "'";
+  if (node_.IsScalar()) {
+    // One line, and short: a value is echoed to say what was found, not to reprint it.
+    std::string shown;
+    for (char c : node_.Scalar()) {
+      if (shown.size() >= 60 && (static_cast<unsigned char>(c) & 0xC0) != 0x80) {  // not mid-character
+        shown += "...";
+        break;
+      }
+      if (c == '\n') {
+        shown += "\\n";
+      } else if (static_cast<unsigned char>(c) < 0x20) {
+        shown += '?';
+      } else {
+        shown += c;
+      }
+    }
+    return "'" + shown + "'";
+  }
   if (node_.IsSequence()) return "a list";
   return "a map";
 }

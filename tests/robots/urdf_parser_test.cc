@@ -142,5 +142,14 @@ TEST(UrdfParser, BadFilesNameTheFileAndElement) {
 
 TEST(UrdfParser, MissingFileIsAnError) { EXPECT_THROW(LoadUrdfFile("/nonexistent/robot.urdf"), UrdfError); }
 
+TEST(UrdfParser, ADeviceIsRefusedBeforeAnythingIsRead) {
+  try {
+    LoadUrdfFile("/dev/zero");
+    ADD_FAILURE() << "/dev/zero loaded";
+  } catch (const UrdfError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero: not a regular file"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace tts::robots

@@ -101,8 +101,7 @@ TEST(ScenarioSpec, AWrongTypeIsRefused) {
                         "size: 0.045, mass: 0.1,\n     rgba: [0.85"),
                  "objects[0].size", "expected a list of 3 numbers");
   EXPECT_REFUSED(Edited("dsb_seen", "count: [3, 5]", "count: many"), "objects[0].count", "whole number");
-  EXPECT_REFUSED(Edited("ss_seen", "width: 128 ", "width: 128.5 "),
-                 "cameras.width", "whole number");
+  EXPECT_REFUSED(Edited("ss_seen", "width: 128 ", "width: 128.5 "), "cameras.width", "whole number");
 }
 
 TEST(ScenarioSpec, ABadShapeIsRefused) {
@@ -139,8 +138,8 @@ TEST(ScenarioSpec, AnUnknownPerturbationTriggerOrEffectIsRefused) {
                  "perturbations[0].trigger.type", "one of time, target_grasped, weight_placed, placed, goal_holds");
   EXPECT_REFUSED(Edited("dsb_perturbed", "type: add_frogs", "type: add_toads"), "perturbations[0].effect.type",
                  "one of add_frogs, remove_frogs, take_from_gripper");
-  EXPECT_REFUSED(Edited("dsb_perturbed", "type: goal_holds", "type: weight_placed, k: 4"),
-                 "perturbations[1].trigger.k", "at most the number of weights");
+  EXPECT_REFUSED(Edited("dsb_perturbed", "type: goal_holds", "type: weight_placed, k: 4"), "perturbations[1].trigger.k",
+                 "at most the number of weights");
   EXPECT_REFUSED(Edited("dpp_perturbed", "type: take_from_gripper, region: snatch_area", "type: add_frogs, count: 1"),
                  "perturbations[0].effect.type", "add_frogs / remove_frogs are dsb's");
   EXPECT_REFUSED(Edited("dpp_perturbed", "type: target_grasped", "type: time"), "perturbations[0].trigger.time_s",
@@ -165,6 +164,42 @@ TEST(ScenarioSpec, NamesThatReferToNothingAreRefused) {
       "regions[0].size", "reach");
   EXPECT_REFUSED(Edited("ss_seen", "scene: scenarios/scenes/default.yaml", "scene: scenarios/scenes/none.yaml"),
                  "scene", "cannot open");
+}
+
+TEST(ScenarioSpec, ValuesPastTheLimitsAreRefused) {
+  // Each of these once ran for ever or allocated until the machine's memory was gone.
+  EXPECT_REFUSED(Edited("ss_seen", "time_limit_s: 90", "time_limit_s: 1e12"), "time_limit_s", "at most 3600 s");
+  EXPECT_REFUSED(Edited("dsb_seen", "count: [3, 5]", "count: 2147483647"), "objects[0].count", "at most 20");
+  EXPECT_REFUSED(Edited("dsb_seen", "count: [3, 5]", "count: [1, 100000000]"), "objects[0].count", "at most 20");
+  EXPECT_REFUSED(Edited("dsb_perturbed", "{type: add_frogs, count: 2}", "{type: add_frogs, count: [1, 2147483647]}"),
+                 "perturbations[0].effect.count", "at most 20");
+  EXPECT_REFUSED(Edited("dsb_seen", "tray_rim: 0.025", "tray_rim: 0.025\n  max_redraws: 2000000000"),
+                 "balance.max_redraws", "from 1 to 10000");
+  EXPECT_REFUSED(Edited("dsb_seen", "arm_length: 0.16", "arm_length: 50"), "balance.arm_length", "at most 0.3 m");
+  EXPECT_REFUSED(Edited("dpp_seen", "position: [0.61, 0.17]", "position: [9e18, 0.17]"), "containers[0].position",
+                 "within 1.5 m");
+  EXPECT_REFUSED(
+      Edited("dsb_perturbed", "{type: remove_frogs, count: 2}", "{type: add_frogs, count: 20}\n    repeat: 3"),
+      "objects", "at most 60");
+}
+
+TEST(ScenarioSpec, InstanceNamesMayNotCollide) {
+  // extra_1 first, then `extra` with three instances named extra_1..extra_3.
+  const std::string extra =
+      "  - {name: extra_1, shape: box, size: [0.04, 0.04, 0.04], region: blocks_area}\n"
+      "  - {name: extra, shape: box, size: [0.04, 0.04, 0.04], region: blocks_area, count: 3}\n";
+  EXPECT_REFUSED(Edited("ss_seen", "objects:\n", "objects:\n" + extra), "objects[1].count", "no other object uses");
+}
+
+TEST(ScenarioSpec, AFileThatIsNoTextFileIsRefused) {
+  try {
+    LoadScenario("/dev/zero");
+    ADD_FAILURE() << "/dev/zero loaded";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero: not a regular file"), std::string::npos) << e.what();
+  }
+  EXPECT_REFUSED(Edited("ss_seen", "scene: scenarios/scenes/default.yaml", "scene: /dev/zero"), "scene",
+                 "not a regular file");
 }
 
 TEST(ScenarioSpec, MissingFilesAndBadYamlAreRefused) {

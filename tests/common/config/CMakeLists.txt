@@ -1,0 +1,2 @@
+tts_test(config_text_file_test SRCS text_file_test.cc DEPS tts_config)
+tts_test(config_yaml_config_test SRCS yaml_config_test.cc DEPS tts_config)
