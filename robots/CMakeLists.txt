@@ -1,7 +1,7 @@
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 
 tts_library(tts_robot_description
-  SRCS robot_description.cc urdf_parser.cc
+  SRCS robot_description.cc urdf_parser.cc urdf_checks.cc
   DEPS Eigen3::Eigen
   PRIVATE_DEPS tts_config tts::urdfdom PkgConfig::TINYXML)
 

@@ -12,6 +12,7 @@
 
 #include "common/config/text_file.h"
 #include "common/config/yaml_config.h"
+#include "robots/urdf_checks.h"
 
 namespace tts::robots {
 namespace {
@@ -27,19 +28,30 @@ class MessageCollector final : public console_bridge::OutputHandler {
 
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages_ += (messages_.empty() ? "" : "; ") + text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors_ = true;
   }
   const std::string& messages() const { return messages_; }
+  // urdfdom logs an error and goes on when it cannot read an element (a mass of "abc" loads as 0).
+  bool errors() const { return errors_; }
 
  private:
   std::string messages_;
+  bool errors_ = false;
 };
 
 // (link name, "visual"|"collision", index among that link's elements of that kind)
 using ShapeKey = std::tuple<std::string, std::string, int>;
 
+// How many <inertial>, <visual> and <collision> elements a link has in the file, to notice
+// when urdfdom drops one it could not parse (it logs and goes on).
+struct ElementCounts {
+  int inertial = 0, visual = 0, collision = 0;
+};
+
 // urdfdom does not know <capsule>. Rewrite each into a <cylinder> of the same radius and
 // length for urdfdom, and remember where they were so the shapes can be turned back.
-std::string RewriteCapsules(const std::string& xml, const std::string& source, std::set<ShapeKey>* capsules) {
+std::string RewriteCapsules(const std::string& xml, const std::string& source, std::set<ShapeKey>* capsules,
+                            std::map<std::string, ElementCounts>* counts) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error())
@@ -49,6 +61,12 @@ std::string RewriteCapsules(const std::string& xml, const std::string& source, s
   if (!robot || std::string(robot->Value()) != "robot") throw UrdfError(source + ": the root element must be <robot>");
   for (TiXmlElement* link = robot->FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
     const char* link_name = link->Attribute("name");
+    ElementCounts& count = (*counts)[link_name ? link_name : ""];
+    for (TiXmlElement* e = link->FirstChildElement("inertial"); e; e = e->NextSiblingElement("inertial"))
+      ++count.inertial;
+    for (TiXmlElement* e = link->FirstChildElement("visual"); e; e = e->NextSiblingElement("visual")) ++count.visual;
+    for (TiXmlElement* e = link->FirstChildElement("collision"); e; e = e->NextSiblingElement("collision"))
+      ++count.collision;
     for (const char* kind : {"visual", "collision"}) {
       int index = 0;
       for (TiXmlElement* e = link->FirstChildElement(kind); e; e = e->NextSiblingElement(kind), ++index) {
@@ -76,28 +94,24 @@ Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
 
 std::string Where(const std::string& source, const std::string& element) { return source + ": " + element + ": "; }
 
-Geometry ToGeometry(const urdf::Geometry& g, bool is_capsule, const std::string& where) {
+Geometry ToGeometry(const urdf::Geometry& g, bool is_capsule) {
   Geometry out;
   switch (g.type) {
     case urdf::Geometry::BOX: {
       const auto& box = static_cast<const urdf::Box&>(g);
       out.type = Geometry::Type::kBox;
       out.box_size_m << box.dim.x, box.dim.y, box.dim.z;
-      if (out.box_size_m.minCoeff() <= 0) throw UrdfError(where + "<box size> must be three positive lengths");
       break;
     }
     case urdf::Geometry::SPHERE:
       out.type = Geometry::Type::kSphere;
       out.radius_m = static_cast<const urdf::Sphere&>(g).radius;
-      if (out.radius_m <= 0) throw UrdfError(where + "<sphere radius> must be positive");
       break;
     case urdf::Geometry::CYLINDER: {
       const auto& cylinder = static_cast<const urdf::Cylinder&>(g);
       out.type = is_capsule ? Geometry::Type::kCapsule : Geometry::Type::kCylinder;
       out.radius_m = cylinder.radius;
       out.length_m = cylinder.length;
-      if (out.radius_m <= 0 || out.length_m < 0)
-        throw UrdfError(where + "radius must be positive and length non-negative");
       break;
     }
     case urdf::Geometry::MESH: {
@@ -116,16 +130,16 @@ Link ToLink(const urdf::Link& in, const std::string& source, const std::set<Shap
   link.name = in.name;
   if (in.inertial) {
     const urdf::Inertial& i = *in.inertial;
-    if (i.mass < 0) throw UrdfError(Where(source, "link '" + in.name + "' <inertial>") + "mass is negative");
     link.inertial.mass_kg = i.mass;
     link.inertial.link_T_com = ToIsometry(i.origin);
     link.inertial.inertia_com << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
   }
   for (size_t k = 0; k < in.visual_array.size(); ++k) {
     const urdf::Visual& v = *in.visual_array[k];
-    const std::string where = Where(source, "link '" + in.name + "' <visual> " + std::to_string(k));
+    if (!v.geometry)
+      throw UrdfError(Where(source, "link '" + in.name + "' <visual> " + std::to_string(k)) + "no <geometry>");
     Shape shape;
-    shape.geometry = ToGeometry(*v.geometry, capsules.count({in.name, "visual", k}) > 0, where);
+    shape.geometry = ToGeometry(*v.geometry, capsules.count({in.name, "visual", k}) > 0);
     shape.link_T_shape = ToIsometry(v.origin);
     if (v.material) {
       const urdf::Color& c = v.material->color;
@@ -135,9 +149,10 @@ Link ToLink(const urdf::Link& in, const std::string& source, const std::set<Shap
   }
   for (size_t k = 0; k < in.collision_array.size(); ++k) {
     const urdf::Collision& c = *in.collision_array[k];
-    const std::string where = Where(source, "link '" + in.name + "' <collision> " + std::to_string(k));
+    if (!c.geometry)
+      throw UrdfError(Where(source, "link '" + in.name + "' <collision> " + std::to_string(k)) + "no <geometry>");
     Shape shape;
-    shape.geometry = ToGeometry(*c.geometry, capsules.count({in.name, "collision", k}) > 0, where);
+    shape.geometry = ToGeometry(*c.geometry, capsules.count({in.name, "collision", k}) > 0);
     shape.link_T_shape = ToIsometry(c.origin);
     link.collisions.push_back(shape);
   }
@@ -189,17 +204,21 @@ Joint ToJoint(const urdf::Joint& in, const std::string& source) {
 }  // namespace
 
 RobotDescription ParseUrdf(const std::string& xml, const std::string& source) {
+  CheckXmlShape(xml, source);
   std::set<ShapeKey> capsules;
-  const std::string rewritten = RewriteCapsules(xml, source, &capsules);
+  std::map<std::string, ElementCounts> counts;
+  const std::string rewritten = RewriteCapsules(xml, source, &capsules, &counts);
 
   urdf::ModelInterfaceSharedPtr model;
   std::string messages;
+  bool errors = false;
   {
     MessageCollector collector;
     model = urdf::parseURDF(rewritten);
     messages = collector.messages();
+    errors = collector.errors();
   }
-  if (!model) throw UrdfError(source + ": invalid URDF: " + messages);
+  if (!model || errors) throw UrdfError(source + ": invalid URDF: " + messages);
 
   RobotDescription robot;
   robot.name = model->getName();
@@ -209,11 +228,26 @@ RobotDescription ParseUrdf(const std::string& xml, const std::string& source) {
   std::vector<urdf::LinkConstSharedPtr> queue{model->getRoot()};
   for (size_t head = 0; head < queue.size(); ++head) {
     const urdf::Link& in = *queue[head];
+    if (link_index.count(in.name))
+      throw UrdfError(Where(source, "link '" + in.name + "'") + "reached twice from the root: the joints form a cycle");
+    if (link_index.size() >= kUrdfLimits.max_links)
+      throw UrdfError(source + ": more than " + std::to_string(kUrdfLimits.max_links) +
+                      " links (the limit in robots/urdf_checks.h)");
+    const ElementCounts& count = counts[in.name];
+    if (count.inertial != (in.inertial ? 1 : 0) || count.visual != static_cast<int>(in.visual_array.size()) ||
+        count.collision != static_cast<int>(in.collision_array.size()))
+      throw UrdfError(Where(source, "link '" + in.name + "'") +
+                      "an <inertial>, <visual> or <collision> element could not be read" +
+                      (messages.empty() ? std::string() : " (" + messages + ")"));
     link_index[in.name] = static_cast<int>(robot.links.size());
     robot.links.push_back(ToLink(in, source, capsules));
     if (in.parent_joint) {
       Joint joint = ToJoint(*in.parent_joint, source);
-      joint.parent_link = link_index.at(in.parent_joint->parent_link_name);
+      const auto parent = link_index.find(in.parent_joint->parent_link_name);
+      if (parent == link_index.end())  // urdfdom keeps the last of several parents
+        throw UrdfError(Where(source, "link '" + in.name + "'") +
+                        "is the child of more than one joint: the joints form a cycle, not a tree");
+      joint.parent_link = parent->second;
       joint.child_link = link_index.at(in.name);
       robot.links.back().parent_joint = static_cast<int>(robot.joints.size());
       robot.joints.push_back(joint);
@@ -235,6 +269,7 @@ RobotDescription ParseUrdf(const std::string& xml, const std::string& source) {
     mimic.offset = in->mimic->offset;
     joint.mimic = mimic;
   }
+  CheckDescription(robot);
   return robot;
 }
 

@@ -140,6 +140,72 @@ TEST(UrdfParser, BadFilesNameTheFileAndElement) {
               "joint 'j'");
 }
 
+// Each of these once crashed, hung, allocated without bound or loaded as something else.
+TEST(UrdfParser, WhatUrdfdomDropsOrAcceptsIsRefused) {
+  const std::string two_links =
+      "<link name='b'/><joint name='j' type='fixed'><parent link='a'/><child link='b'/></joint>";
+  ExpectError(Robot("<link name='a'><inertial><mass value='abc'/><inertia ixx='1' ixy='0' ixz='0' iyy='1' "
+                    "iyz='0' izz='1'/></inertial></link>"),
+              "Link [a]");
+  ExpectError(Robot("<link name='a'><inertial><mass value='nan'/><inertia ixx='1' ixy='0' ixz='0' iyy='1' "
+                    "iyz='0' izz='1'/></inertial></link>"),
+              "Link [a]");
+  ExpectError(Robot("<link name='a'><inertial><mass value='1'/><inertia ixx='nan' ixy='0' ixz='0' iyy='1' "
+                    "iyz='0' izz='1'/></inertial></link>"),
+              "inertia element ixx");
+  ExpectError(Robot("<link name='a'><collision><geometry><box size='0.16 0.14'/></geometry></collision></link>"),
+              "Link [a]");
+  ExpectError(Robot("<link name='a'><collision><geometry><box/></geometry></collision></link>"), "Link [a]");
+  ExpectError(Robot("<link name='a'><visual><geometry><pyramid/></geometry></visual></link>"), "Link [a]");
+  ExpectError(Robot("<link name='a'><visual><geometry><sphere radius='nan'/></geometry></visual></link>"), "radius");
+  ExpectError(Robot("<link name='a'><visual><geometry><cylinder radius='0.1' length='0'/></geometry></visual></link>"),
+              "length");
+  ExpectError(
+      Robot("<link name='a'/><link name='b'/><joint name='j' type='revolute'><parent link='a'/>"
+            "<child link='b'/><axis xyz='0 0 1'/><limit lower='-1' upper='1' effort='1' velocity='-2'/></joint>"),
+      "joint 'j' <limit>");
+  EXPECT_NO_THROW(ParseUrdf(Robot("<link name='a'/>" + two_links), "ok.urdf"));
+}
+
+TEST(UrdfParser, CyclesOfJointsOrMimicsAreRefused) {
+  const std::string chain =
+      "<link name='a'/><link name='b'/><link name='c'/>"
+      "<joint name='ab' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/>"
+      "<limit lower='-1' upper='1' effort='1' velocity='1'/>MIMIC_AB</joint>"
+      "<joint name='bc' type='revolute'><parent link='b'/><child link='c'/><axis xyz='0 0 1'/>"
+      "<limit lower='-1' upper='1' effort='1' velocity='1'/>MIMIC_BC</joint>";
+  auto with = [&](const std::string& ab, const std::string& bc, const std::string& extra = "") {
+    std::string xml = chain + extra;
+    xml.replace(xml.find("MIMIC_AB"), 8, ab);
+    xml.replace(xml.find("MIMIC_BC"), 8, bc);
+    return Robot(xml);
+  };
+  EXPECT_NO_THROW(ParseUrdf(with("", "<mimic joint='ab'/>"), "ok.urdf"));
+  ExpectError(with("<mimic joint='ab'/>", ""), "mimics itself");
+  ExpectError(with("<mimic joint='bc'/>", "<mimic joint='ab'/>"), "mimics itself");
+  // A fixed joint from c back to b: a stays the root, b gets a second parent.
+  ExpectError(with("", "", "<joint name='cb' type='fixed'><parent link='c'/><child link='b'/></joint>"), "cycle");
+  // All the way back to a: no root at all.
+  ExpectError(with("", "", "<joint name='ca' type='fixed'><parent link='c'/><child link='a'/></joint>"), "root");
+}
+
+TEST(UrdfParser, DeepOrHugeFilesAreRefusedBeforeParsing) {
+  std::string deep;
+  for (int i = 0; i < 100000; ++i) deep += "<x>";
+  for (int i = 0; i < 100000; ++i) deep += "</x>";
+  ExpectError(Robot("<link name='a'>" + deep + "</link>"), "nested more than 32 deep");
+  std::string many = "<link name='l0'/>";
+  for (int i = 1; i <= 3000; ++i)
+    many += "<link name='l" + std::to_string(i) + "'/><joint name='j" + std::to_string(i) +
+            "' type='fixed'><parent link='l" + std::to_string(i - 1) + "'/><child link='l" + std::to_string(i) +
+            "'/></joint>";
+  ExpectError(Robot(many), "links");
+  // Comments, CDATA and quoted '>' do not count as elements or nesting.
+  EXPECT_NO_THROW(ParseUrdf(Robot("<!-- <a><b><c> --><link name='a'><visual name='x>y'><geometry>"
+                                  "<sphere radius='0.1'/></geometry></visual></link>"),
+                            "ok.urdf"));
+}
+
 TEST(UrdfParser, MissingFileIsAnError) { EXPECT_THROW(LoadUrdfFile("/nonexistent/robot.urdf"), UrdfError); }
 
 TEST(UrdfParser, ADeviceIsRefusedBeforeAnythingIsRead) {
