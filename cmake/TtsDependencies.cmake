@@ -31,3 +31,27 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)
 
 # HDF5 through its C API (datasets in harness/dataset/; ids stay inside that library's .cc files).
 find_package(HDF5 REQUIRED COMPONENTS C)
+
+# libfranka (optional): the franka backend (robots/franka/) and the FCI emulator. A robot PC has
+# Franka's own packages; scripts/install_libfranka.sh builds 0.9.2 (the Panda's) from its
+# tarball. The emulator speaks the wire protocol of the research_interface headers of libfranka's
+# `common` submodule, which libfranka does not install: they are looked for in the unpacked
+# sources the install script keeps (PREFIX/src/libfranka-VERSION), or TTS_FRANKA_COMMON_INCLUDE_DIR.
+option(TTS_WITH_FRANKA "Build the franka backend and the FCI emulator when libfranka is found" ON)
+set(TTS_HAVE_FRANKA OFF)
+if(TTS_WITH_FRANKA)
+  find_package(Franka QUIET)
+endif()
+if(Franka_FOUND)
+  set(TTS_HAVE_FRANKA ON)
+  get_filename_component(_tts_franka_prefix "${Franka_DIR}/../../.." ABSOLUTE)
+  find_path(TTS_FRANKA_COMMON_INCLUDE_DIR research_interface/robot/service_types.h
+            HINTS "${_tts_franka_prefix}/src/libfranka-${Franka_VERSION}/common/include" NO_DEFAULT_PATH)
+  message(STATUS "libfranka ${Franka_VERSION} found (${Franka_DIR}): building the franka backend; "
+                 "research_interface headers: ${TTS_FRANKA_COMMON_INCLUDE_DIR}")
+elseif(TTS_WITH_FRANKA)
+  message(STATUS "libfranka not found: the franka backend and the FCI emulator are left out "
+                 "(scripts/install_libfranka.sh builds libfranka 0.9.2, or point Franka_DIR at an installed one)")
+else()
+  message(STATUS "TTS_WITH_FRANKA=OFF: the franka backend and the FCI emulator are left out")
+endif()

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package the build, the tests and the benchmarks need. Idempotent:
 # packages already present are left alone and nothing is downloaded then. Run as root.
+# Then libfranka (optional, for the franka backend and the FCI emulator): built from its
+# tarball by scripts/install_libfranka.sh when none is installed (libpoco-dev is its dependency).
 set -euo pipefail
 
 PACKAGES=(
@@ -9,6 +11,7 @@ PACKAGES=(
   libosmesa6-dev libpng-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libopencv-dev libompl-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libpoco-dev
 )
 
 missing=()
@@ -17,13 +20,15 @@ for p in "${PACKAGES[@]}"; do
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install_deps: all ${#PACKAGES[@]} packages present"
-  exit 0
+else
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "install_deps: missing ${missing[*]}; run as root (or sudo $0)" >&2
+    exit 1
+  fi
+  echo "install_deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q
+  apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
-if [ "$(id -u)" -ne 0 ]; then
-  echo "install_deps: missing ${missing[*]}; run as root (or sudo $0)" >&2
-  exit 1
-fi
-echo "install_deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-apt-get update -q
-apt-get install -y -q --no-install-recommends "${missing[@]}"
+
+bash "$(dirname "$0")/install_libfranka.sh"
