@@ -20,3 +20,8 @@ tts_library(tts_bullet_robot
 tts_library(tts_sim_backend
   SRCS sim/sim_gripper.cc sim/sim_robot_backend.cc sim/human_hand_backend.cc
   DEPS tts_bullet_robot tts_kinematics)
+
+# The safety layer in front of every backend (sim and franka) and the servo-rate joint limiter.
+tts_library(tts_safety
+  SRCS safety/safety_limits.cc safety/safe_backend.cc safety/joint_limiter.cc
+  DEPS tts_kinematics tts_config)

@@ -14,6 +14,7 @@
 #include "harness/episode/trace_writer.h"
 #include "harness/rig/sim_rig.h"
 #include "robots/cameras/camera_rig_yaml.h"
+#include "robots/safety/safe_backend.h"
 #include "scenarios/task.h"
 
 namespace tts::episode {
@@ -69,6 +70,8 @@ class Episode {
   void PerturbationStep();
   void ProgressCheck();
   void Finish(const std::string& outcome, const std::string& reason, const std::string& error = "");
+  // Writes the safety layer's clips, refusals and stops since the last call to the trace.
+  void TraceSafetyEvents();
   double t() const { return rig_->world().time_s(); }
   // The run's camera size if given, else the controller's, else the scenario's rig's.
   int CameraWidth() const {
@@ -92,6 +95,8 @@ class Episode {
   TraceWriter trace_;
   std::unique_ptr<rig::SimRig> rig_;
   std::unique_ptr<SimGroundTruth> ground_truth_;
+  std::unique_ptr<robots::SafeBackend> safety_;
+  bool awaiting_action_ = false;  // held during modelled compute time
   std::unique_ptr<ActionApplier> applier_;
   EventQueue queue_;
   int64_t step_ = 0;
@@ -112,8 +117,17 @@ void Episode::Setup() {
   rig_->cameras().SetSegmentation(specs_.needs_segmentation || options_.force_segmentation);
   // The sensor noise's own stream of the episode seed, apart from the task's draws.
   rig_->cameras().SeedNoise(seed_ ^ 0x9e3779b97f4a7c15ull);
-  applier_ = std::make_unique<ActionApplier>(&rig_->backend());
   control_period_ = Steps(1.0 / specs_.control_rate_hz);
+  robots::RobotBackend* backend = &rig_->backend();
+  if (options_.embodiment == rig::Embodiment::kRobot) {
+    const robots::SafetyLimits limits = options_.safety_limits_path.empty()
+                                            ? robots::PandaSafetyLimits()
+                                            : robots::LoadSafetyLimits(options_.safety_limits_path);
+    safety_ = std::make_unique<robots::SafeBackend>(&rig_->backend(), rig_->backend().ik(), limits,
+                                                    1.0 / specs_.control_rate_hz);
+    backend = safety_.get();
+  }
+  applier_ = std::make_unique<ActionApplier>(backend);
   if (specs_.privileged) ground_truth_ = std::make_unique<SimGroundTruth>(&rig_->world(), &task_);
 
   controllers::EpisodeInfo info;
@@ -172,6 +186,8 @@ void Episode::ControlStep() {
     // The decision takes modelled compute time: the robot holds still, the clock runs on,
     // and the action comes when the computation would have finished.
     applier_->Hold();
+    awaiting_action_ = true;
+    TraceSafetyEvents();
     trace_.Write(t(), "compute", {{"seconds", report.compute_time_s}});
     const int64_t latency = Steps(report.compute_time_s);
     queue_.Schedule(step_ + latency, EventKind::kApplyAction);
@@ -183,8 +199,16 @@ void Episode::ControlStep() {
 }
 
 void Episode::ApplyPending() {
+  awaiting_action_ = false;
   const ApplyResult r = applier_->Apply(pending_action_);
+  TraceSafetyEvents();
   if (!r.ik_ok) trace_.Write(t(), "ik_failure", {{"note", "TCP target unreachable; the arm kept its previous target"}});
+}
+
+void Episode::TraceSafetyEvents() {
+  if (!safety_) return;
+  for (const robots::SafetyEvent& e : safety_->TakeEvents())
+    trace_.Write(t(), "safety", {{"kind", e.kind}, {"detail", e.detail}});
 }
 
 void Episode::PerturbationStep() {
@@ -204,6 +228,12 @@ void Episode::PerturbationStep() {
 }
 
 void Episode::ProgressCheck() {
+  if (safety_) {
+    // The harness holds the arm on purpose while a decision takes modelled compute time.
+    if (!awaiting_action_) safety_->Watchdog();
+    safety_->CheckState();
+    TraceSafetyEvents();
+  }
   world::World& world = rig_->world();
   const std::string problem = world.HealthProblem();
   if (!problem.empty()) {

@@ -51,6 +51,10 @@ struct RunOptions {
   std::string controller_config_path;  // recorded in the resolved config
   // Who acts: the Panda, or the human hand (harness/rig/embodiment.h).
   rig::Embodiment embodiment = rig::Embodiment::kRobot;
+  // The Panda's commands pass the safety layer (robots/safety/safe_backend.h) with the limits
+  // of this file; empty: robots/safety/panda_safety.yaml. The human hand is a kinematic
+  // demonstrator, not a robot: its commands go to it directly.
+  std::string safety_limits_path;
 };
 
 metrics::ResultRecord RunEpisode(const scenarios::ScenarioSpec& scenario, uint64_t seed,

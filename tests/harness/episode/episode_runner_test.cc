@@ -1,10 +1,12 @@
 // The episode runner: same seed, same trace; the idle controller never succeeds; modelled
-// compute time holds the robot while the clock runs.
+// compute time holds the robot while the clock runs; the safety layer sits between the
+// controller and the arm.
 
 #include "harness/episode/episode_runner.h"
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -69,6 +71,46 @@ class Crasher final : public controllers::Controller {
  private:
   int steps_ = 0;
 };
+
+// Dives for the table, then asks for NaN: every command the safety layer must clip or refuse.
+class Diver final : public controllers::Controller {
+ public:
+  double min_tcp_z = 1e9;
+  controllers::ControllerSpecs specs() const override {
+    controllers::ControllerSpecs s;
+    s.name = "diver";
+    return s;
+  }
+  void Reset(const controllers::EpisodeInfo&, const controllers::GroundTruth*) override { steps_ = 0; }
+  controllers::Action Step(const controllers::Observation& o, controllers::StepReport*) override {
+    min_tcp_z = std::min(min_tcp_z, o.robot.base_T_tcp.translation().z());
+    if (steps_ == 0) start_ = o.robot.base_T_tcp;
+    controllers::Action a;
+    // Straight down at 0.75 m/s from the start pose to 0.2 m under the table top.
+    a.base_T_tcp_target = start_;
+    a.base_T_tcp_target.translation().z() = std::max(-0.2, start_.translation().z() - 0.05 * steps_);
+    if (++steps_ % 7 == 0) a.base_T_tcp_target.translation().x() = std::numeric_limits<double>::quiet_NaN();
+    a.gripper_width_m = o.robot.gripper_width_m;
+    return a;
+  }
+
+ private:
+  int steps_ = 0;
+  Eigen::Isometry3d start_ = Eigen::Isometry3d::Identity();
+};
+
+TEST(EpisodeRunner, TheSafetyLayerClipsAndRefusesAndTheTraceSaysSo) {
+  Diver diver;
+  RunOptions o;
+  o.trace_path = ::testing::TempDir() + "/diver.jsonl";
+  RunEpisode(ShortScenario("ss_seen", 4.0), 0, &diver, o);
+  const std::string trace = Slurp(o.trace_path);
+  EXPECT_NE(trace.find("\"clipped_table\""), std::string::npos);
+  EXPECT_NE(trace.find("\"refused_non_finite\""), std::string::npos);
+  // The observations it got never had the TCP under the table plane (z = 0).
+  EXPECT_GE(diver.min_tcp_z, 0.0);
+  EXPECT_LT(diver.min_tcp_z, 0.02);  // it did get down to the keep-out
+}
 
 TEST(EpisodeRunner, AControllerThatThrowsEndsTheEpisodeAsAnErrorNotACrash) {
   Crasher crasher;
