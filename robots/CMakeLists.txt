@@ -25,3 +25,8 @@ tts_library(tts_sim_backend
 tts_library(tts_safety
   SRCS safety/safety_limits.cc safety/safe_backend.cc safety/joint_limiter.cc
   DEPS tts_kinematics tts_config)
+
+if(TTS_HAVE_FRANKA AND TTS_FRANKA_COMMON_INCLUDE_DIR)
+  find_package(Threads REQUIRED)
+  add_subdirectory(franka)
+endif()
