@@ -1,7 +1,7 @@
 # One-line declarations of the project's targets.
 #
 #   tts_library(NAME SRCS a.cc b.cc DEPS other_lib Eigen3::Eigen)
-#   tts_test(NAME SRCS a_test.cc DEPS lib)      -> GoogleTest binary registered with CTest
+#   tts_test(NAME SRCS a_test.cc DEPS lib [PROPERTIES P V ...])  -> GoogleTest binary registered with CTest
 #   tts_benchmark(NAME SRCS a_bench.cc DEPS lib)
 #   tts_binary(NAME SRCS main.cc DEPS lib)
 #   tts_interface_library(NAME DEPS lib)     -> headers only, no sources
@@ -19,13 +19,13 @@ function(tts_library name)
 endfunction()
 
 function(tts_test name)
-  cmake_parse_arguments(ARG "" "" "SRCS;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SRCS;DEPS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SRCS})
   _tts_common(${name})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} tts_config GTest::gtest GTest::gtest_main)
   include(GoogleTest)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "TTS_DATA_DIR=${TTS_SOURCE_DATA_DIR}")
+                       PROPERTIES ENVIRONMENT "TTS_DATA_DIR=${TTS_SOURCE_DATA_DIR}" ${ARG_PROPERTIES})
 endfunction()
 
 function(tts_benchmark name)

@@ -60,8 +60,7 @@ TEST(FciEmulatorServer, LibfrankaConnectsMovesTheSimulatedArmAndMeetsReflexesAnd
       // libfranka's rate limiter and low-pass filter start from the q_d of the latest state,
       // which is one command stale whenever this non-real-time machine answers a state late;
       // the profile is smooth by itself, so both are off (docs/hardware.md).
-      robot.control(smooth, franka::ControllerMode::kJointImpedance, /*limit_rate=*/false,
-                    franka::kMaxCutoffFrequency);
+      robot.control(smooth, franka::ControllerMode::kJointImpedance, /*limit_rate=*/false, franka::kMaxCutoffFrequency);
     } catch (const franka::Exception& e) {
       FAIL() << e.what() << "; the emulator says: " << emulator.stats().last_reflex;
     }
