@@ -11,6 +11,9 @@
 #include "harness/cli/dataset_command.h"
 #include "harness/cli/demo_command.h"
 #include "harness/cli/eval_command.h"
+#ifdef TTS_HAVE_FRANKA
+#include "harness/cli/franka_command.h"
+#endif
 #include "harness/cli/render_command.h"
 #include "harness/cli/robot_command.h"
 #include "robots/urdf_parser.h"
@@ -20,6 +23,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   tts::cli::AddRenderCommand(app);
   tts::cli::AddRobotCommand(app);
+#ifdef TTS_HAVE_FRANKA
+  tts::cli::AddFrankaEmulatorCommand(app);
+  tts::cli::AddRobotMoveCommand(*app.get_subcommand("robot"));
+#endif
   tts::cli::AddDemoCommand(app);
   tts::cli::AddEvalCommands(app);
   tts::cli::AddCollectCommand(app);

@@ -49,7 +49,8 @@ void AddChainOptions(CLI::App* cmd, RobotArgs* a) {
 
 void AddRobotCommand(CLI::App& app) {
   auto args = std::make_shared<RobotArgs>();
-  CLI::App* robot = app.add_subcommand("robot", "Robot kinematics: forward and inverse, TCP in the base frame");
+  CLI::App* robot = app.add_subcommand(
+      "robot", "Robot kinematics (forward, inverse; TCP in the base frame) and, with libfranka, scripted moves");
   robot->require_subcommand(1);
 
   CLI::App* fk =

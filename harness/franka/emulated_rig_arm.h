@@ -1,0 +1,42 @@
+#pragma once
+// The simulated Panda of a scene's SimRig as the FCI emulator's arm (robots/franka/
+// emulated_arm.h): commands go to the sim backend's joint servo, physics steps as the
+// emulator's 1 kHz clock makes them due (every 1/240 s of it).
+
+#include <memory>
+#include <mutex>
+
+#include "harness/rig/sim_rig.h"
+#include "robots/franka/emulated_arm.h"
+
+namespace tts::franka_emulator {
+
+class EmulatedRigArm final : public robots::EmulatedArm {
+ public:
+  explicit EmulatedRigArm(const world::SceneConfig& scene) : rig_(scene, 64, 64) {}
+
+  robots::RobotState Read() override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return rig_.backend().ReadState();
+  }
+  void Command(const robots::Vector7d& q) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    rig_.backend().CommandJoints(q);
+  }
+  void Advance(double dt_s) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    due_s_ += dt_s;
+    const double step = rig_.world().config().physics.time_step_s;
+    while (due_s_ >= step) {
+      rig_.world().Step();
+      due_s_ -= step;
+    }
+  }
+
+ private:
+  std::mutex mutex_;
+  rig::SimRig rig_;
+  double due_s_ = 0.0;
+};
+
+}  // namespace tts::franka_emulator
