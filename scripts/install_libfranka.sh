@@ -18,7 +18,11 @@ repo="$(cd "$(dirname "$0")/.." && pwd)"
 version="${TTS_LIBFRANKA_VERSION:-0.9.2}"
 prefix="${TTS_LIBFRANKA_PREFIX:-/usr/local}"
 
-for dir in /usr/local /usr /opt/openrobots "$prefix"; do
+# An explicit prefix (a side installation, e.g. another version for a compile check) is looked at
+# alone; otherwise any installed libfranka counts.
+search=(/usr/local /usr /opt/openrobots "$prefix")
+if [ -n "${TTS_LIBFRANKA_PREFIX:-}" ]; then search=("$prefix"); fi
+for dir in "${search[@]}"; do
   for cfg in "$dir"/lib/cmake/Franka/FrankaConfig.cmake "$dir"/lib/*/cmake/Franka/FrankaConfig.cmake \
     "$dir"/share/franka/cmake/FrankaConfig.cmake; do
     if [ -f "$cfg" ]; then
