@@ -15,10 +15,13 @@ using h5::Loc;
 
 namespace {
 
-constexpr int kImageGzipLevel = 4;
-// Depth is stored to 0.1 mm (HDF5's scale-offset filter, decimal scale 4, before gzip): float32
-// mantissa noise makes exact depth compress to no better than ~1/4; 0.1 mm is far below what
-// any consumer of the depth needs (the track visibility test allows 5 mm) and halves the file.
+// zlib's default level: on the textured renders it stores 8% less than level 4 (level 9: 1%
+// less again at about twice the time; measured on ss_robot demo_0 with h5repack).
+constexpr int kImageGzipLevel = 6;
+// Depth is stored to 0.1 mm (HDF5's scale-offset filter, decimal scale 4, then gzip without
+// shuffle: shuffling the packed integers made depth a third larger): float32 mantissa noise
+// makes exact depth compress to no better than ~1/4; 0.1 mm is far below what any consumer of
+// the depth needs (the track visibility test allows 5 mm).
 constexpr int kDepthDecimals = 4;
 constexpr hsize_t kLowDimChunkRows = 256;
 
@@ -26,8 +29,8 @@ constexpr hsize_t kLowDimChunkRows = 256;
 class Column {
  public:
   Column() = default;
-  // image: one chunk per frame, shuffle + gzip; decimals >= 0 adds lossy scale-offset
-  // (floats kept to that many decimal places).
+  // image: one chunk per frame, shuffle + gzip; decimals >= 0: lossy scale-offset (floats kept
+  // to that many decimal places) + gzip instead.
   Column(hid_t parent, const std::string& name, hid_t file_type, hid_t mem_type, std::vector<hsize_t> frame_dims,
          bool image, const Loc& loc, int decimals = -1)
       : mem_type_(mem_type), frame_dims_(std::move(frame_dims)) {
@@ -46,7 +49,7 @@ class Column {
     if (decimals >= 0)
       CheckStatus(H5Pset_scaleoffset(dcpl.get(), H5Z_SO_FLOAT_DSCALE, decimals), loc_, "cannot set scale-offset");
     if (image) {
-      CheckStatus(H5Pset_shuffle(dcpl.get()), loc_, "cannot set shuffle");
+      if (decimals < 0) CheckStatus(H5Pset_shuffle(dcpl.get()), loc_, "cannot set shuffle");
       CheckStatus(H5Pset_deflate(dcpl.get(), kImageGzipLevel), loc_, "cannot set gzip");
     }
     ds_ = Check(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
