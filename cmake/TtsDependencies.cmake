@@ -31,3 +31,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)
 
 # HDF5 through its C API (datasets in harness/dataset/; ids stay inside that library's .cc files).
 find_package(HDF5 REQUIRED COMPONENTS C)
+
+# LibTorch (Debian's libtorch-dev, CPU only) for the learned models of controllers/tts/. Its
+# headers are slow to compile: only the *_torch.cc model files include them.
+find_package(Torch REQUIRED)

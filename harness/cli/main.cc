@@ -13,6 +13,7 @@
 #include "harness/cli/eval_command.h"
 #include "harness/cli/render_command.h"
 #include "harness/cli/robot_command.h"
+#include "harness/cli/train_command.h"
 #include "robots/urdf_parser.h"
 
 int main(int argc, char** argv) {
@@ -24,6 +25,8 @@ int main(int argc, char** argv) {
   tts::cli::AddEvalCommands(app);
   tts::cli::AddCollectCommand(app);
   tts::cli::AddDatasetCommand(app);
+  tts::cli::AddTrainCommand(app);
+  tts::cli::AddRelationCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

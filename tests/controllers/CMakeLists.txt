@@ -1,1 +1,2 @@
 add_subdirectory(expert)
+add_subdirectory(tts)

@@ -1,0 +1,139 @@
+#include "harness/cli/train_command.h"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "common/config/data_path.h"
+#include "common/config/yaml_config.h"
+#include "controllers/tts/relation/ltp_config.h"
+#include "controllers/tts/relation/ltp_model.h"
+#include "harness/cli/cli_support.h"
+#include "harness/episode/provenance.h"
+#include "harness/learn/ltp_evaluation.h"
+#include "harness/learn/ltp_examples.h"
+#include "metrics/table2.h"
+
+namespace tts::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A config's data file: absolute as given, else under --data-dir (default: the data root).
+std::string ResolveData(const std::string& file, const std::string& data_dir) {
+  if (fs::path(file).is_absolute()) return file;
+  return data_dir.empty() ? config::ResolveDataPath(file) : (fs::path(data_dir) / file).string();
+}
+
+struct TrainArgs {
+  std::string model;
+  std::string config;
+  std::string out;
+  std::string data_dir;
+  int64_t stop_after = 0;
+};
+
+void RunTrainLtp(const TrainArgs& a) {
+  const relation::LtpConfig cfg = relation::LoadLtpConfig(a.config);
+  if (cfg.data.files.empty()) throw UsageError(a.config + ": key 'data.files' lists no dataset");
+  std::vector<std::string> files;
+  for (const auto& f : cfg.data.files) {
+    files.push_back(ResolveData(f, a.data_dir));
+    RequireFile(files.back(), a.config + ": data.files");
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const learn::LtpTrainingData data = learn::LoadTrainingData(files, cfg.data, cfg.features);
+  const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const auto& l : data.summary) std::cerr << "train: " << l << "\n";
+  std::cerr << "train: " << data.train.size() << " training examples from " << data.train_demos << " demos, "
+            << data.val.size() << " validation examples from " << data.val_demos << " demos (read in " << load_s
+            << " s)\n";
+  MakeDirectories(a.out);
+  const std::string commit = episode::CurrentProvenance().commit;
+  const auto r = relation::TrainLtp(cfg, data.train, data.val, commit, a.out, a.stop_after);
+  std::printf("%s: ltp trained to step %lld (%s), %.1f samples/s, validation accuracy %.4f -> %s/ltp.pt\n",
+              a.out.c_str(), static_cast<long long>(r.steps), r.resumed ? "resumed" : "from scratch", r.samples_per_s,
+              r.val_accuracy, a.out.c_str());
+}
+
+struct EvalArgs {
+  std::string checkpoint;
+  std::vector<std::string> data;
+  std::string out;
+  learn::LtpEvalOptions options;
+  int threads = 1;
+};
+
+}  // namespace
+
+void AddTrainCommand(CLI::App& app) {
+  auto a = std::make_shared<TrainArgs>();
+  CLI::App* cmd = app.add_subcommand("train", "Train a learned model of the TTS stack (resumable: rerun after a kill)");
+  cmd->add_option("model", a->model, "model: ltp")->required()->check(CLI::IsMember({"ltp"}));
+  cmd->add_option("--config", a->config, "model config (YAML), e.g. controllers/configs/ltp.yaml")->required();
+  cmd->add_option("--out", a->out, "output directory (checkpoint, curves); rerun with the same to resume")->required();
+  cmd->add_option("--data-dir", a->data_dir, "directory of the config's relative data files (default: the data root)");
+  cmd->add_option("--stop-after", a->stop_after, "stop after this many steps of this run (then rerun to resume)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->callback([a] {
+    RequireFile(a->config, "--config");
+    if (a->model == "ltp") RunTrainLtp(*a);
+  });
+}
+
+void AddRelationCommand(CLI::App& app) {
+  CLI::App* rel = app.add_subcommand("relation", "The relation predictor: evaluate it (Table II)");
+  rel->require_subcommand(1);
+  auto a = std::make_shared<EvalArgs>();
+  CLI::App* cmd = rel->add_subcommand("eval", "Table II's only_ltp row on the held-out (non-annotated) demos");
+  cmd->add_option("--checkpoint", a->checkpoint, "LTP checkpoint (ltp.pt)")->required();
+  cmd->add_option("--data", a->data, "datasets (.h5)")->required();
+  cmd->add_option("--out", a->out, "directory for table2_only_ltp.md/.csv/.json")->required();
+  cmd->add_option("--check-every", a->options.check_every, "frames between checks")->capture_default_str();
+  cmd->add_option("--window", a->options.flag_window, "checks the windowed argmax needs")->capture_default_str();
+  cmd->add_option("--max-demos", a->options.max_demos_per_file, "held-out demos per file (0: all)")
+      ->capture_default_str();
+  cmd->add_option("--threads", a->threads, "LibTorch threads")->capture_default_str();
+  cmd->callback([a] {
+    RequireFile(a->checkpoint, "--checkpoint");
+    for (const auto& f : a->data) RequireFile(f, "--data");
+    if (a->options.check_every < 1) throw UsageError("--check-every: must be >= 1");
+    if (a->options.flag_window < 1) throw UsageError("--window: must be >= 1");
+    relation::SetNumThreads(a->threads);
+    auto ltp = relation::LtpPredictor::Load(a->checkpoint);
+    const auto rows = learn::EvaluateLtp(*ltp, a->data, a->options);
+    MakeDirectories(a->out);
+    const auto prov = episode::CurrentProvenance();
+    std::vector<std::string> header = {
+        "# Table II — relation predictor, only_ltp, on held-out demos",
+        "",
+        "Held-out: every demo without @annotated (never trained on). Perception: the stand-in "
+        "(renderer instance masks with their nouns, no degradation). Check every " +
+            std::to_string(a->options.check_every) + " frames, windowed argmax over " +
+            std::to_string(a->options.flag_window) +
+            " checks; a change counts as detected by a flag of the same "
+            "pair and relation from 0.5 s before to 1 s after it.",
+        "",
+        "Checkpoint: `" + a->checkpoint + "` (data hash " + ltp->meta().data_hash + ", trained at " +
+            ltp->meta().commit + "). Evaluated at " + prov.commit + " on " + prov.host + " (" + prov.cpu + "), " +
+            prov.start_time_utc + ". Compute per check: perception + features + LTP, " + std::to_string(a->threads) +
+            " thread(s).",
+        "",
+        "Data: " + [&] {
+          std::string s;
+          for (const auto& f : a->data) s += (s.empty() ? "" : ", ") + fs::path(f).filename().string();
+          return s;
+        }()};
+    std::ofstream md(fs::path(a->out) / "table2_only_ltp.md");
+    metrics::WriteTable2Markdown(rows, header, md);
+    std::ofstream csv(fs::path(a->out) / "table2_only_ltp.csv");
+    metrics::WriteTable2Csv(rows, csv);
+    metrics::WriteTable2Markdown(rows, {}, std::cout);
+  });
+}
+
+}  // namespace tts::cli

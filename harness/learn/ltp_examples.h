@@ -1,0 +1,42 @@
+#pragma once
+// LTP examples from a recorded dataset (docs/dataset.md): each chosen frame goes through the
+// perception stand-in (the instance masks with their nouns) and the LTP's featurizer, and
+// carries the true relations of the demo's recorded pairs whose two instances were perceived.
+// Only demos with @annotated may give training labels; SelectDemos says which are which.
+
+#include <string>
+#include <vector>
+
+#include "controllers/tts/perception/perception_stand_in.h"
+#include "controllers/tts/relation/ltp_model.h"
+#include "harness/dataset/dataset_reader.h"
+
+namespace tts::learn {
+
+// The stand-in's label map of a demo: each instance's segmentation id -> its name (the noun).
+perception::LabelMap LabelMapOf(const dataset::DemoInfo& demo);
+
+// A frame of a demo as the camera frames a controller would get (segmentation included).
+std::vector<robots::CameraFrame> CameraFramesOf(const dataset::DemoInfo& demo, const dataset::Sample& sample);
+
+// The demo's recorded pair codes mapped to the global vocabulary (a demo stores its own).
+// Throws std::runtime_error naming the file and demo for a relation not in R.
+std::vector<int> GlobalCodes(const std::string& file, const dataset::DemoInfo& demo);
+
+// Examples from frames 0, stride, 2 stride, ... of `demo`; `demo_id` tags them for the split.
+std::vector<relation::LtpExample> ExtractExamples(const dataset::DatasetReader& reader, const dataset::DemoInfo& demo,
+                                                  int stride, const relation::LtpFeatureConfig& features, int demo_id);
+
+struct LtpTrainingData {
+  std::vector<relation::LtpExample> train, val;
+  int train_demos = 0, val_demos = 0;
+  std::vector<std::string> summary;  // one line per file: demos used for train / val
+};
+
+// Training and validation examples of the annotated demos of `files` (split by demo: the last
+// `validation_demos` annotated demos of each file validate). Throws std::runtime_error naming
+// the file if it has fewer annotated demos than validation_demos + 1.
+LtpTrainingData LoadTrainingData(const std::vector<std::string>& files, const relation::LtpDataConfig& data,
+                                 const relation::LtpFeatureConfig& features);
+
+}  // namespace tts::learn

@@ -1,0 +1,74 @@
+#include "metrics/table2.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+
+#include "metrics/wilson.h"
+
+namespace tts::metrics {
+
+namespace {
+
+std::string Rate(int k, int n) {
+  if (n == 0) return "—";
+  const Interval ci = Wilson(k, n);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.1f%% (%d/%d) [%.1f–%.1f]", 100.0 * k / n, k, n, 100 * ci.low, 100 * ci.high);
+  return buf;
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+double Mean(const std::vector<double>& v) {
+  return v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+}
+
+}  // namespace
+
+void WriteTable2Markdown(const std::vector<Table2Row>& rows, const std::vector<std::string>& header,
+                         std::ostream& out) {
+  for (const auto& h : header) out << h << "\n";
+  if (!header.empty()) out << "\n";
+  out << "| mode | family | rollouts | relation accuracy | change recall | change precision | delay mean / median "
+         "(s) | verifier calls / rollout | compute / check (ms) | compute / rollout (s) |\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    char delay[64], calls[32], ms[32], roll[32];
+    std::snprintf(delay, sizeof delay, "%.2f / %.2f", Mean(r.changes.delays_s), Median(r.changes.delays_s));
+    std::snprintf(calls, sizeof calls, "%.1f", r.rollouts ? static_cast<double>(r.verifier_calls) / r.rollouts : 0.0);
+    std::snprintf(ms, sizeof ms, "%.2f", r.compute_ms_per_check);
+    std::snprintf(roll, sizeof roll, "%.3f", r.compute_ms_per_check * r.checks_per_rollout / 1000.0);
+    out << "| " << r.mode << " | " << r.family << " | " << r.rollouts << " | " << Rate(r.pair_correct, r.pair_checks)
+        << " | " << Rate(r.changes.detected, r.changes.true_changes) << " | "
+        << Rate(r.changes.matched_flags, r.changes.flags) << " | " << delay << " | " << calls << " | " << ms << " | "
+        << roll << " |\n";
+  }
+  out << "\nCells: rate (k/n) [95% Wilson interval]. Relation accuracy is over (check, pair) entries whose "
+         "two instances were perceived.\n";
+}
+
+void WriteTable2Csv(const std::vector<Table2Row>& rows, std::ostream& out) {
+  out << "mode,family,rollouts,pair_checks,pair_correct,accuracy,accuracy_low,accuracy_high,unperceived_checks,"
+         "true_changes,detected,recall,recall_low,recall_high,flags,matched_flags,precision,precision_low,"
+         "precision_high,delay_mean_s,delay_median_s,verifier_calls,compute_ms_per_check,checks_per_rollout\n";
+  for (const auto& r : rows) {
+    auto rate = [&](int k, int n) {
+      const Interval ci = Wilson(k, n);
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%.6f,%.6f,%.6f", n ? static_cast<double>(k) / n : 0.0, ci.low, ci.high);
+      return std::string(buf);
+    };
+    out << r.mode << "," << r.family << "," << r.rollouts << "," << r.pair_checks << "," << r.pair_correct << ","
+        << rate(r.pair_correct, r.pair_checks) << "," << r.unperceived_checks << "," << r.changes.true_changes << ","
+        << r.changes.detected << "," << rate(r.changes.detected, r.changes.true_changes) << "," << r.changes.flags
+        << "," << r.changes.matched_flags << "," << rate(r.changes.matched_flags, r.changes.flags) << ","
+        << Mean(r.changes.delays_s) << "," << Median(r.changes.delays_s) << "," << r.verifier_calls << ","
+        << r.compute_ms_per_check << "," << r.checks_per_rollout << "\n";
+  }
+}
+
+}  // namespace tts::metrics

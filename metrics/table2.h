@@ -1,0 +1,31 @@
+#pragma once
+// The paper's Table II (relation predictor modes) as Markdown and CSV: per mode and family,
+// relation accuracy over the checked pairs, change recall / precision with n and 95% Wilson
+// intervals, the delay of detected changes, verifier calls and compute time per rollout.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "metrics/relation_metrics.h"
+
+namespace tts::metrics {
+
+struct Table2Row {
+  std::string mode;     // "only_ltp" | "only_verifier" | "cascade"
+  std::string family;   // "dsb" | "ss" | "dpp" | "all"
+  int rollouts = 0;     // held-out demos (or episodes)
+  int pair_checks = 0;  // checked (pair, check) entries with a true relation
+  int pair_correct = 0;
+  int unperceived_checks = 0;  // pair checks skipped: an instance of the pair not perceived
+  ChangeMatch changes;
+  int verifier_calls = 0;
+  double compute_ms_per_check = 0;  // measured, one core
+  double checks_per_rollout = 0;
+};
+
+// Header lines (what, which data, which perception) go before the table.
+void WriteTable2Markdown(const std::vector<Table2Row>& rows, const std::vector<std::string>& header, std::ostream& out);
+void WriteTable2Csv(const std::vector<Table2Row>& rows, std::ostream& out);
+
+}  // namespace tts::metrics
