@@ -67,8 +67,8 @@ void BM_LtpCheck(benchmark::State& state) {
   perception::PerceptionStandIn p({}, 1);
   const auto labels = Labels(n);
   for (auto _ : state) {
-    const auto input = relation::BuildLtpInput(
-        views, {p.Perceive(views[0], labels), p.Perceive(views[1], labels)}, ltp->config().features);
+    const auto input = relation::BuildLtpInput(views, {p.Perceive(views[0], labels), p.Perceive(views[1], labels)},
+                                               ltp->config().features);
     benchmark::DoNotOptimize(ltp->Logits(input));
   }
 }

@@ -19,7 +19,8 @@ ChangeMatch MatchChanges(const std::vector<RelationEvent>& truth, const std::vec
   m.true_changes = static_cast<int>(t.size());
   m.flags = static_cast<int>(f.size());
   for (const auto* c : t) {
-    for (size_t k = 0; k < f.size(); ++k) {
+    bool found = false;
+    for (size_t k = 0; k < f.size() && !found; ++k) {
       const auto* g = f[k];
       if (used[k] || g->subject != c->subject || g->object != c->object || g->to != c->to) continue;
       if (g->t_s < c->t_s - early_s || g->t_s > c->t_s + late_s) continue;
@@ -27,8 +28,9 @@ ChangeMatch MatchChanges(const std::vector<RelationEvent>& truth, const std::vec
       ++m.detected;
       ++m.matched_flags;
       m.delays_s.push_back(g->t_s - c->t_s);
-      break;
+      found = true;
     }
+    if (!found) m.missed.push_back(*c);
   }
   return m;
 }
@@ -39,6 +41,7 @@ void Accumulate(ChangeMatch* a, const ChangeMatch& b) {
   a->flags += b.flags;
   a->matched_flags += b.matched_flags;
   a->delays_s.insert(a->delays_s.end(), b.delays_s.begin(), b.delays_s.end());
+  a->missed.insert(a->missed.end(), b.missed.begin(), b.missed.end());
 }
 
 }  // namespace tts::metrics

@@ -23,7 +23,8 @@ struct ChangeMatch {
   int detected = 0;  // true changes matched by a flag
   int flags = 0;
   int matched_flags = 0;
-  std::vector<double> delays_s;  // of the detected changes
+  std::vector<double> delays_s;       // of the detected changes
+  std::vector<RelationEvent> missed;  // true changes no flag matched
 };
 
 // One demo's changes and flags (any order). Throws std::invalid_argument if early_s or late_s < 0.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <numeric>
 
 #include "metrics/wilson.h"
@@ -29,8 +30,8 @@ double Mean(const std::vector<double>& v) {
 
 }  // namespace
 
-void WriteTable2Markdown(const std::vector<Table2Row>& rows, const std::vector<std::string>& header,
-                         std::ostream& out) {
+void WriteTable2Markdown(const std::vector<Table2Row>& rows, const std::vector<std::string>& header, std::ostream& out,
+                         const std::vector<std::string>& relation_names) {
   for (const auto& h : header) out << h << "\n";
   if (!header.empty()) out << "\n";
   out << "| mode | family | rollouts | relation accuracy | change recall | change precision | delay mean / median "
@@ -49,6 +50,23 @@ void WriteTable2Markdown(const std::vector<Table2Row>& rows, const std::vector<s
   }
   out << "\nCells: rate (k/n) [95% Wilson interval]. Relation accuracy is over (check, pair) entries whose "
          "two instances were perceived.\n";
+  // Which true changes were missed, by (subject kind, new relation): where recall is lost.
+  for (const auto& r : rows) {
+    if (r.family != "all" || r.changes.missed.empty()) continue;
+    std::map<std::string, int> by;
+    for (const auto& e : r.changes.missed) {
+      const std::string subject =
+          e.subject == "gripper" ? "gripper" : (e.subject == "left_pan" ? "left_pan" : "object");
+      by[subject + " -> " +
+         (e.to >= 0 && e.to < static_cast<int>(relation_names.size()) ? relation_names[e.to] : "?")]++;
+    }
+    std::vector<std::pair<int, std::string>> sorted;
+    for (const auto& [k, v] : by) sorted.push_back({-v, k});
+    std::sort(sorted.begin(), sorted.end());
+    out << "\nMissed changes (" << r.mode << ", all families), by subject and new relation:";
+    for (const auto& [v, k] : sorted) out << " " << k << " " << -v << ";";
+    out << "\n";
+  }
 }
 
 void WriteTable2Csv(const std::vector<Table2Row>& rows, std::ostream& out) {

@@ -24,8 +24,10 @@ struct Table2Row {
   double checks_per_rollout = 0;
 };
 
-// Header lines (what, which data, which perception) go before the table.
-void WriteTable2Markdown(const std::vector<Table2Row>& rows, const std::vector<std::string>& header, std::ostream& out);
+// Header lines (what, which data, which perception) go before the table; `relation_names`
+// (code -> name) names the missed changes listed after it.
+void WriteTable2Markdown(const std::vector<Table2Row>& rows, const std::vector<std::string>& header, std::ostream& out,
+                         const std::vector<std::string>& relation_names = {});
 void WriteTable2Csv(const std::vector<Table2Row>& rows, std::ostream& out);
 
 }  // namespace tts::metrics

@@ -9,7 +9,7 @@ PACKAGES=(
   libosmesa6-dev libpng-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libopencv-dev libompl-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libtorch-dev libopenblas0-pthread gnuplot-nox
+  libtorch-dev libopenblas0-pthread gnuplot-nox graphviz
 )
 
 missing=()

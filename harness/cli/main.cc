@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   tts::cli::AddDatasetCommand(app);
   tts::cli::AddTrainCommand(app);
   tts::cli::AddRelationCommand(app);
+  tts::cli::AddGraphCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -10,12 +10,15 @@
 
 #include "common/config/data_path.h"
 #include "common/config/yaml_config.h"
+#include "common/relations/vocabulary.h"
 #include "controllers/tts/relation/ltp_config.h"
 #include "controllers/tts/relation/ltp_model.h"
 #include "harness/cli/cli_support.h"
 #include "harness/episode/provenance.h"
+#include "harness/inspect/graph_dot.h"
 #include "harness/learn/ltp_evaluation.h"
 #include "harness/learn/ltp_examples.h"
+#include "harness/learn/temporal_graph.h"
 #include "metrics/table2.h"
 
 namespace tts::cli {
@@ -68,7 +71,77 @@ struct EvalArgs {
   int threads = 1;
 };
 
+struct GraphArgs {
+  std::string checkpoint;
+  std::vector<std::string> data;
+  std::string out;
+  bool with_gripper = false;
+  learn::LtpEvalOptions options;
+};
+
+// DIR/NAME.json, .dot and, through Graphviz's dot, .png.
+void WriteGraph(const inspect::TransitionGraph& g, const fs::path& dir, const std::string& name,
+                const std::string& title) {
+  std::ofstream(dir / (name + ".json")) << learn::GraphJson(g) << "\n";
+  inspect::DotOptions o;
+  o.title = title;
+  const fs::path dot = dir / (name + ".dot"), png = dir / (name + ".png");
+  {
+    std::ofstream out(dot);
+    inspect::WriteDot(g, out, o);
+  }
+  const std::string cmd = "dot -Tpng '" + dot.string() + "' -o '" + png.string() + "' 2>/dev/null";
+  if (std::system(cmd.c_str()) != 0) std::cerr << "graph: Graphviz's dot failed or is missing; " << dot << " written\n";
+}
+
 }  // namespace
+
+void AddGraphCommand(CLI::App& app) {
+  CLI::App* graph = app.add_subcommand("graph", "The temporal graph of TTS's planner");
+  graph->require_subcommand(1);
+  auto a = std::make_shared<GraphArgs>();
+  CLI::App* cmd = graph->add_subcommand(
+      "build",
+      "Build the temporal graph of each dataset from the LTP's perceived changes (JSON, DOT, PNG), "
+      "and compare it with the graph of the true labels");
+  cmd->add_option("--checkpoint", a->checkpoint, "LTP checkpoint (ltp.pt)")->required();
+  cmd->add_option("--data", a->data, "datasets (.h5), e.g. the human videos of each family")->required();
+  cmd->add_option("--out", a->out, "output directory")->required();
+  cmd->add_flag("--with-gripper", a->with_gripper, "keep the gripper's own transitions");
+  cmd->add_option("--check-every", a->options.check_every, "frames between checks")->capture_default_str();
+  cmd->add_option("--window", a->options.flag_window, "checks the windowed argmax needs")->capture_default_str();
+  cmd->callback([a] {
+    RequireFile(a->checkpoint, "--checkpoint");
+    for (const auto& f : a->data) RequireFile(f, "--data");
+    relation::SetNumThreads(1);
+    auto ltp = relation::LtpPredictor::Load(a->checkpoint);
+    MakeDirectories(a->out);
+    inspect::GraphFilter filter;
+    filter.drop_gripper = !a->with_gripper;
+    std::ofstream md(fs::path(a->out) / "graph_agreement.md");
+    md << "# Temporal graphs from perceived changes vs from the true labels\n\n"
+       << "LTP checkpoint `" << a->checkpoint << "` (data hash " << ltp->meta().data_hash << "), check every "
+       << a->options.check_every << " frames, window " << a->options.flag_window << "; gripper transitions "
+       << (a->with_gripper ? "kept" : "left out") << ". Edges compared by their end triplets.\n\n"
+       << "| data | demos | nodes perceived / true / common | edges perceived / true / common | edge precision | "
+          "edge recall |\n|---|---|---|---|---|---|\n";
+    for (const auto& file : a->data) {
+      const auto g = learn::BuildPerceivedGraph(*ltp, file, a->options, filter);
+      const auto agr = learn::CompareGraphs(g.perceived, g.truth);
+      const std::string stem = fs::path(file).stem().string();
+      WriteGraph(g.perceived, a->out, stem + "_perceived",
+                 stem + ": from the LTP's flags, " + std::to_string(g.demos) + " demos");
+      WriteGraph(g.truth, a->out, stem + "_true",
+                 stem + ": from the true labels, " + std::to_string(g.demos) + " demos");
+      char line[512];
+      std::snprintf(line, sizeof line, "| %s | %d | %d / %d / %d | %d / %d / %d | %.3f | %.3f |\n", stem.c_str(),
+                    g.demos, agr.perceived_nodes, agr.true_nodes, agr.common_nodes, agr.perceived_edges, agr.true_edges,
+                    agr.common_edges, agr.edge_precision(), agr.edge_recall());
+      md << line;
+      std::printf("%s", line);
+    }
+  });
+}
 
 void AddTrainCommand(CLI::App& app) {
   auto a = std::make_shared<TrainArgs>();
@@ -129,10 +202,10 @@ void AddRelationCommand(CLI::App& app) {
           return s;
         }()};
     std::ofstream md(fs::path(a->out) / "table2_only_ltp.md");
-    metrics::WriteTable2Markdown(rows, header, md);
+    metrics::WriteTable2Markdown(rows, header, md, relations::Vocabulary());
     std::ofstream csv(fs::path(a->out) / "table2_only_ltp.csv");
     metrics::WriteTable2Csv(rows, csv);
-    metrics::WriteTable2Markdown(rows, {}, std::cout);
+    metrics::WriteTable2Markdown(rows, {}, std::cout, relations::Vocabulary());
   });
 }
 

@@ -17,10 +17,50 @@ std::string FamilyOf(const std::string& scenario) {
 }
 }  // namespace
 
+DemoRun RunLtpOverDemo(relation::LtpPredictor& ltp, const dataset::DatasetReader& reader, const dataset::DemoInfo& demo,
+                       const LtpEvalOptions& o) {
+  const int R = static_cast<int>(relations::Vocabulary().size());
+  DemoRun run;
+  run.family = FamilyOf(demo.spec.scenario);
+  const auto labels = LabelMapOf(demo);
+  const auto codes = GlobalCodes(reader.path(), demo);
+  perception::PerceptionStandIn perception({}, demo.spec.seed);
+  relation::ChangeFlagger flagger(o.flag_window);
+  dataset::Sample sample;
+  for (int t = 0; t < demo.num_samples; t += o.check_every) {
+    reader.ReadSample(demo, t, &sample);
+    const auto frames = CameraFramesOf(demo, sample);
+    const auto c0 = std::chrono::steady_clock::now();
+    std::vector<std::vector<perception::InstanceView>> per_view;
+    for (const auto& f : frames) per_view.push_back(perception.Perceive(f, labels));
+    const auto input = relation::BuildLtpInput(frames, per_view, ltp.config().features);
+    const auto logits = ltp.Logits(input);
+    run.compute_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+    ++run.checks;
+    const int n = input.size();
+    for (size_t p = 0; p < demo.spec.relation_pairs.size(); ++p) {
+      const auto& pair = demo.spec.relation_pairs[p];
+      const int i = input.index_of(pair.subject), j = input.index_of(pair.object);
+      if (i < 0 || j < 0) {
+        ++run.unperceived_checks;
+        continue;
+      }
+      const size_t off = (static_cast<size_t>(i) * n + j) * R;
+      const int arg = relation::FeasibleArgmax(&logits[off], &input.feasible[off], R);
+      ++run.pair_checks;
+      if (arg == codes.at(sample.relations.at(p))) ++run.pair_correct;
+      if (arg < 0) continue;
+      if (auto f = flagger.Observe(pair.subject, pair.object, arg)) {
+        run.flags.push_back({t, t, f->subject, relations::Name(f->from), relations::Name(f->to), f->object});
+      }
+    }
+  }
+  return run;
+}
+
 std::vector<metrics::Table2Row> EvaluateLtp(relation::LtpPredictor& ltp, const std::vector<std::string>& files,
                                             const LtpEvalOptions& o) {
   std::map<std::string, metrics::Table2Row> rows;
-  const int R = static_cast<int>(relations::Vocabulary().size());
   double compute_s = 0;
   long checks_total = 0;
   for (const auto& file : files) {
@@ -30,48 +70,21 @@ std::vector<metrics::Table2Row> EvaluateLtp(relation::LtpPredictor& ltp, const s
       if (demo.spec.annotated) continue;  // trained on: never evaluated
       if (o.max_demos_per_file > 0 && used >= o.max_demos_per_file) break;
       ++used;
-      const std::string family = FamilyOf(demo.spec.scenario);
-      metrics::Table2Row& row = rows[family];
+      const DemoRun run = RunLtpOverDemo(ltp, reader, demo, o);
+      metrics::Table2Row& row = rows[run.family];
       row.mode = "only_ltp";
-      row.family = family;
+      row.family = run.family;
       ++row.rollouts;
-      const auto labels = LabelMapOf(demo);
-      const auto codes = GlobalCodes(file, demo);
-      perception::PerceptionStandIn perception({}, demo.spec.seed);
-      relation::ChangeFlagger flagger(o.flag_window);
+      row.pair_checks += run.pair_checks;
+      row.pair_correct += run.pair_correct;
+      row.unperceived_checks += run.unperceived_checks;
+      row.checks_per_rollout += run.checks;
+      compute_s += run.compute_s;
+      checks_total += run.checks;
       std::vector<metrics::RelationEvent> flags, truth;
-      dataset::Sample sample;
-      int checks = 0;
-      for (int t = 0; t < demo.num_samples; t += o.check_every) {
-        reader.ReadSample(demo, t, &sample);
-        const auto frames = CameraFramesOf(demo, sample);
-        const auto c0 = std::chrono::steady_clock::now();
-        std::vector<std::vector<perception::InstanceView>> per_view;
-        for (const auto& f : frames) per_view.push_back(perception.Perceive(f, labels));
-        const auto input = relation::BuildLtpInput(frames, per_view, ltp.config().features);
-        const auto logits = ltp.Logits(input);
-        compute_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
-        ++checks;
-        const int n = input.size();
-        for (size_t p = 0; p < demo.spec.relation_pairs.size(); ++p) {
-          const auto& pair = demo.spec.relation_pairs[p];
-          const int i = input.index_of(pair.subject), j = input.index_of(pair.object);
-          if (i < 0 || j < 0) {
-            ++row.unperceived_checks;
-            continue;
-          }
-          const size_t off = (static_cast<size_t>(i) * n + j) * R;
-          const int arg = relation::FeasibleArgmax(&logits[off], &input.feasible[off], R);
-          ++row.pair_checks;
-          if (arg == codes.at(sample.relations.at(p))) ++row.pair_correct;
-          if (arg < 0) continue;
-          if (auto f = flagger.Observe(pair.subject, pair.object, arg)) {
-            flags.push_back({f->subject, f->object, f->to, t / o.frame_rate_hz});
-          }
-        }
+      for (const auto& f : run.flags) {
+        flags.push_back({f.subject, f.object, relations::Code(f.relation_to), f.frame_end / o.frame_rate_hz});
       }
-      checks_total += checks;
-      row.checks_per_rollout += checks;
       for (const auto& tr : demo.transitions) {
         truth.push_back({tr.subject, tr.object, relations::Code(tr.relation_to), tr.frame_end / o.frame_rate_hz});
       }

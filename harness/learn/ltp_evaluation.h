@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "controllers/tts/relation/ltp_model.h"
+#include "harness/dataset/dataset_reader.h"
 #include "metrics/table2.h"
 
 namespace tts::learn {
@@ -20,6 +21,18 @@ struct LtpEvalOptions {
   double late_s = 1.0;         // and follow it by this much (the "within 1 s")
   int max_demos_per_file = 0;  // 0 = all held-out demos
 };
+
+// What running the LTP over one demo at the check cadence gives.
+struct DemoRun {
+  std::string family;  // the scenario name's prefix
+  int checks = 0;
+  int pair_checks = 0, pair_correct = 0, unperceived_checks = 0;
+  double compute_s = 0;  // perception + features + LTP
+  // The windowed-argmax flags as transitions (frame_start = frame_end = the check's frame).
+  std::vector<dataset::Transition> flags;
+};
+DemoRun RunLtpOverDemo(relation::LtpPredictor& ltp, const dataset::DatasetReader& reader, const dataset::DemoInfo& demo,
+                       const LtpEvalOptions& options);
 
 // One row per family found (by the scenario name's prefix) and an "all" row.
 std::vector<metrics::Table2Row> EvaluateLtp(relation::LtpPredictor& ltp, const std::vector<std::string>& files,

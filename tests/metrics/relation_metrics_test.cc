@@ -25,6 +25,9 @@ TEST(MatchChanges, RecallPrecisionAndDelay) {
   EXPECT_EQ(m.matched_flags, 1);
   ASSERT_EQ(m.delays_s.size(), 1u);
   EXPECT_NEAR(m.delays_s[0], 0.4, 1e-12);
+  ASSERT_EQ(m.missed.size(), 2u);
+  EXPECT_EQ(m.missed[0].t_s, 3.0);
+  EXPECT_EQ(m.missed[1].t_s, 5.0);
   EXPECT_THROW(MatchChanges(truth, flags, -1, 1), std::invalid_argument);
 }
 

@@ -15,6 +15,8 @@ namespace tts::relation {
 
 namespace {
 
+constexpr double kPairGeometryScale = 10.0;
+
 int NumRelations() { return static_cast<int>(relations::Vocabulary().size()); }
 
 // Crops -> per-view feature vector: three stride-2 convolutions and a global average.
@@ -46,7 +48,9 @@ struct LtpNetImpl : torch::nn::Module {
         torch::nn::TransformerEncoderLayerOptions(c.width, c.heads).dim_feedforward(c.feedforward).dropout(c.dropout);
     encoder = register_module("encoder",
                               torch::nn::TransformerEncoder(torch::nn::TransformerEncoderOptions(layer, c.layers)));
-    pair1 = register_module("pair1", torch::nn::Linear(2 * c.width, c.width));
+    // The pair head also sees the difference of the two tokens' raw geometry (world centroids,
+    // heights, boxes), scaled up: a scale's state or "on" hinge on centimetres.
+    pair1 = register_module("pair1", torch::nn::Linear(2 * c.width + kNumViews * kGeometrySize, c.width));
     pair2 = register_module("pair2", torch::nn::Linear(c.width, NumRelations()));
   }
   // crops [B,N,V,C,P,P], geometry [B,N,V,G], kinds [B,N] int64, pad [B,N] bool (true = padding),
@@ -62,7 +66,9 @@ struct LtpNetImpl : torch::nn::Module {
     const int64_t d = cfg.width;
     auto hi = h.unsqueeze(2).expand({B, N, N, d});
     auto hj = h.unsqueeze(1).expand({B, N, N, d});
-    auto logits = pair2(torch::relu(pair1(torch::cat({hi, hj}, 3))));
+    auto g = geometry.reshape({B, N, kNumViews * kGeometrySize});
+    auto dg = kPairGeometryScale * (g.unsqueeze(2) - g.unsqueeze(1));  // [B,N,N,V*G]: g_i - g_j
+    auto logits = pair2(torch::relu(pair1(torch::cat({hi, hj, dg}, 3))));
     return logits.masked_fill(feasible.logical_not(), kInfeasibleLogit);
   }
   LtpNetworkConfig cfg;
