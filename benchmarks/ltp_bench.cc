@@ -52,7 +52,7 @@ void BM_LtpNetwork(benchmark::State& state) {
   const auto views = Views(n);
   perception::PerceptionStandIn p({}, 1);
   const auto labels = Labels(n);
-  const auto input = relation::BuildLtpInput(views, {p.Perceive(views[0], labels), p.Perceive(views[1], labels)},
+  const auto input = relation::BuildLtpInput(views, {p.Perceive(views[0], labels), p.Perceive(views[1], labels)}, 0.04,
                                              ltp->config().features);
   for (auto _ : state) benchmark::DoNotOptimize(ltp->Logits(input));
   state.counters["params"] = static_cast<double>(ltp->num_parameters());
@@ -68,7 +68,7 @@ void BM_LtpCheck(benchmark::State& state) {
   const auto labels = Labels(n);
   for (auto _ : state) {
     const auto input = relation::BuildLtpInput(views, {p.Perceive(views[0], labels), p.Perceive(views[1], labels)},
-                                               ltp->config().features);
+                                               0.04, ltp->config().features);
     benchmark::DoNotOptimize(ltp->Logits(input));
   }
 }

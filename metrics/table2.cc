@@ -52,7 +52,7 @@ void WriteTable2Markdown(const std::vector<Table2Row>& rows, const std::vector<s
          "two instances were perceived.\n";
   // Which true changes were missed, by (subject kind, new relation): where recall is lost.
   for (const auto& r : rows) {
-    if (r.family != "all" || r.changes.missed.empty()) continue;
+    if (r.family != "all") continue;
     std::map<std::string, int> by;
     for (const auto& e : r.changes.missed) {
       const std::string subject =
@@ -63,6 +63,11 @@ void WriteTable2Markdown(const std::vector<Table2Row>& rows, const std::vector<s
     std::vector<std::pair<int, std::string>> sorted;
     for (const auto& [k, v] : by) sorted.push_back({-v, k});
     std::sort(sorted.begin(), sorted.end());
+    std::vector<std::pair<int, std::string>> conf;
+    for (const auto& [k, v] : r.confusions) conf.push_back({-v, k});
+    std::sort(conf.begin(), conf.end());
+    out << "\nWrong checks (" << r.mode << ", all families), true -> predicted:";
+    for (const auto& [v, k] : conf) out << " " << k << " " << -v << ";";
     out << "\nMissed changes (" << r.mode << ", all families), by subject and new relation:";
     for (const auto& [v, k] : sorted) out << " " << k << " " << -v << ";";
     out << "\n";

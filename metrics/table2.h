@@ -3,6 +3,7 @@
 // relation accuracy over the checked pairs, change recall / precision with n and 95% Wilson
 // intervals, the delay of detected changes, verifier calls and compute time per rollout.
 
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -22,6 +23,8 @@ struct Table2Row {
   int verifier_calls = 0;
   double compute_ms_per_check = 0;  // measured, one core
   double checks_per_rollout = 0;
+  // Wrong pair checks by "true -> predicted" relation name.
+  std::map<std::string, int> confusions;
 };
 
 // Header lines (what, which data, which perception) go before the table; `relation_names`

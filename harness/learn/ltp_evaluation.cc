@@ -33,7 +33,7 @@ DemoRun RunLtpOverDemo(relation::LtpPredictor& ltp, const dataset::DatasetReader
     const auto c0 = std::chrono::steady_clock::now();
     std::vector<std::vector<perception::InstanceView>> per_view;
     for (const auto& f : frames) per_view.push_back(perception.Perceive(f, labels));
-    const auto input = relation::BuildLtpInput(frames, per_view, ltp.config().features);
+    const auto input = relation::BuildLtpInput(frames, per_view, sample.gripper_width_m, ltp.config().features);
     const auto logits = ltp.Logits(input);
     run.compute_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
     ++run.checks;
@@ -48,7 +48,12 @@ DemoRun RunLtpOverDemo(relation::LtpPredictor& ltp, const dataset::DatasetReader
       const size_t off = (static_cast<size_t>(i) * n + j) * R;
       const int arg = relation::FeasibleArgmax(&logits[off], &input.feasible[off], R);
       ++run.pair_checks;
-      if (arg == codes.at(sample.relations.at(p))) ++run.pair_correct;
+      const int truth = codes.at(sample.relations.at(p));
+      if (arg == truth) {
+        ++run.pair_correct;
+      } else {
+        ++run.confusions[relations::Name(truth) + " -> " + (arg < 0 ? std::string("none") : relations::Name(arg))];
+      }
       if (arg < 0) continue;
       if (auto f = flagger.Observe(pair.subject, pair.object, arg)) {
         run.flags.push_back({t, t, f->subject, relations::Name(f->from), relations::Name(f->to), f->object});
@@ -79,6 +84,7 @@ std::vector<metrics::Table2Row> EvaluateLtp(relation::LtpPredictor& ltp, const s
       row.pair_correct += run.pair_correct;
       row.unperceived_checks += run.unperceived_checks;
       row.checks_per_rollout += run.checks;
+      for (const auto& [k, v] : run.confusions) row.confusions[k] += v;
       compute_s += run.compute_s;
       checks_total += run.checks;
       std::vector<metrics::RelationEvent> flags, truth;
@@ -105,6 +111,7 @@ std::vector<metrics::Table2Row> EvaluateLtp(relation::LtpPredictor& ltp, const s
     all.pair_correct += row.pair_correct;
     all.unperceived_checks += row.unperceived_checks;
     metrics::Accumulate(&all.changes, row.changes);
+    for (const auto& [k, v] : row.confusions) all.confusions[k] += v;
     out.push_back(row);
   }
   all.compute_ms_per_check = ms;

@@ -4,6 +4,7 @@
 // is compared with the true relation, and the windowed-argmax flags are matched to the
 // dataset's debounced true changes (/transitions; the change is at a segment's frame_end).
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,8 @@ struct DemoRun {
   std::string family;  // the scenario name's prefix
   int checks = 0;
   int pair_checks = 0, pair_correct = 0, unperceived_checks = 0;
-  double compute_s = 0;  // perception + features + LTP
+  double compute_s = 0;                   // perception + features + LTP
+  std::map<std::string, int> confusions;  // wrong checks, "true -> predicted"
   // The windowed-argmax flags as transitions (frame_start = frame_end = the check's frame).
   std::vector<dataset::Transition> flags;
 };

@@ -55,7 +55,7 @@ std::vector<relation::LtpExample> ExtractExamples(const dataset::DatasetReader& 
     std::vector<std::vector<perception::InstanceView>> per_view;
     for (const auto& f : frames) per_view.push_back(perception.Perceive(f, labels));
     relation::LtpExample ex;
-    ex.input = relation::BuildLtpInput(frames, per_view, features);
+    ex.input = relation::BuildLtpInput(frames, per_view, sample.gripper_width_m, features);
     ex.demo = demo_id;
     for (size_t p = 0; p < demo.spec.relation_pairs.size(); ++p) {
       const int i = ex.input.index_of(demo.spec.relation_pairs[p].subject);

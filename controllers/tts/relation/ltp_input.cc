@@ -114,7 +114,7 @@ void FillView(const robots::CameraFrame& frame, const perception::InstanceView& 
 }  // namespace
 
 LtpInput BuildLtpInput(const std::vector<robots::CameraFrame>& views,
-                       const std::vector<std::vector<perception::InstanceView>>& instances,
+                       const std::vector<std::vector<perception::InstanceView>>& instances, double gripper_width_m,
                        const LtpFeatureConfig& config) {
   if (views.size() != kNumViews || instances.size() != kNumViews) {
     throw std::invalid_argument("LTP input: expected " + std::to_string(kNumViews) + " views, got " +
@@ -124,6 +124,7 @@ LtpInput BuildLtpInput(const std::vector<robots::CameraFrame>& views,
   if (config.crop_px < 4) throw std::invalid_argument("LTP input: crop_px must be >= 4");
   LtpInput in;
   in.crop_px = config.crop_px;
+  in.gripper_width_m = static_cast<float>(gripper_width_m);
   std::map<std::string, int> index;
   for (const auto& view : instances) {
     for (const auto& inst : view) index.emplace(inst.label, 0);

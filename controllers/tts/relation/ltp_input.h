@@ -23,6 +23,7 @@ struct LtpFeatureConfig {
 inline constexpr int kCropChannels = 4;
 inline constexpr int kGeometrySize = 15;
 inline constexpr int kNumViews = 2;
+inline constexpr int kProprioSize = 1;  // per token: the gripper's opening (0 for other tokens)
 // What kind of thing a token is; decides the feasible relations of its pairs.
 enum class InstanceKind : int { kGripper = 0, kLeftPan = 1, kRightPan = 2, kObject = 3 };
 inline constexpr int kNumKinds = 4;
@@ -36,6 +37,9 @@ struct LtpInput {
   std::vector<float> crops;
   // N x kNumViews x kGeometrySize
   std::vector<float> geometry;
+  // Proprioception: the gripper's opening (m; a human video's hand aperture), which the
+  // gripper's token carries (grasped vs over is hard to see in a crop).
+  float gripper_width_m = 0;
   // N x N x |R|: 1 where relation r is feasible for (i, j); all 0 on the diagonal.
   std::vector<uint8_t> feasible;
   int size() const { return static_cast<int>(labels.size()); }
@@ -45,10 +49,11 @@ struct LtpInput {
 // Sizes a model of this config takes per token (what a checkpoint records as input_shape).
 std::vector<int64_t> LtpInputShape(const LtpFeatureConfig& config);
 
-// `views[k]` with its perceived instances `instances[k]` (same number of views, kNumViews).
+// `views[k]` with its perceived instances `instances[k]` (same number of views, kNumViews), and
+// the gripper's opening from proprioception.
 // Throws std::invalid_argument on a view count other than kNumViews.
 LtpInput BuildLtpInput(const std::vector<robots::CameraFrame>& views,
-                       const std::vector<std::vector<perception::InstanceView>>& instances,
+                       const std::vector<std::vector<perception::InstanceView>>& instances, double gripper_width_m,
                        const LtpFeatureConfig& config);
 
 // The feasibility mask of a set of labels (N x N x |R|), as BuildLtpInput fills it.

@@ -42,7 +42,7 @@ TORCH_MODULE(CropCnn);
 struct LtpNetImpl : torch::nn::Module {
   explicit LtpNetImpl(const LtpNetworkConfig& c) : cfg(c) {
     cnn = register_module("cnn", CropCnn(c.cnn_channels));
-    const int token_in = kNumViews * (c.cnn_channels + kGeometrySize) + kNumKinds;
+    const int token_in = kNumViews * (c.cnn_channels + kGeometrySize) + kNumKinds + kProprioSize;
     embed = register_module("embed", torch::nn::Linear(token_in, c.width));
     auto layer =
         torch::nn::TransformerEncoderLayerOptions(c.width, c.heads).dim_feedforward(c.feedforward).dropout(c.dropout);
@@ -55,12 +55,12 @@ struct LtpNetImpl : torch::nn::Module {
   }
   // crops [B,N,V,C,P,P], geometry [B,N,V,G], kinds [B,N] int64, pad [B,N] bool (true = padding),
   // feasible [B,N,N,R] bool -> logits [B,N,N,R].
-  torch::Tensor forward(torch::Tensor crops, torch::Tensor geometry, torch::Tensor kinds, torch::Tensor pad,
-                        torch::Tensor feasible) {
+  torch::Tensor forward(torch::Tensor crops, torch::Tensor geometry, torch::Tensor kinds, torch::Tensor proprio,
+                        torch::Tensor pad, torch::Tensor feasible) {
     const int64_t B = crops.size(0), N = crops.size(1), P = crops.size(4);
     auto f = cnn(crops.reshape({B * N * kNumViews, kCropChannels, P, P})).reshape({B, N, -1});
     auto k = torch::one_hot(kinds, kNumKinds).to(torch::kFloat);
-    auto tokens = embed(torch::cat({f, geometry.reshape({B, N, -1}), k}, 2));  // [B,N,d]
+    auto tokens = embed(torch::cat({f, geometry.reshape({B, N, -1}), k, proprio}, 2));  // [B,N,d]
     auto h = encoder->forward(tokens.transpose(0, 1), /*src_mask=*/torch::Tensor(), /*src_key_padding_mask=*/pad)
                  .transpose(0, 1);
     const int64_t d = cfg.width;
@@ -79,7 +79,7 @@ struct LtpNetImpl : torch::nn::Module {
 TORCH_MODULE(LtpNet);
 
 struct Batch {
-  torch::Tensor crops, geometry, kinds, pad, feasible;
+  torch::Tensor crops, geometry, kinds, proprio, pad, feasible;
 };
 
 Batch MakeBatch(const std::vector<const LtpInput*>& inputs, int crop_px) {
@@ -92,11 +92,13 @@ Batch MakeBatch(const std::vector<const LtpInput*>& inputs, int crop_px) {
   b.crops = torch::zeros({B, N, kNumViews, kCropChannels, crop_px, crop_px});
   b.geometry = torch::zeros({B, N, kNumViews, kGeometrySize});
   b.kinds = torch::full({B, N}, static_cast<int64_t>(InstanceKind::kObject), torch::kInt64);
+  b.proprio = torch::zeros({B, N, kProprioSize});
   b.pad = torch::ones({B, N}, torch::kBool);
   b.feasible = torch::zeros({B, N, N, R}, torch::kBool);
   float* cp = b.crops.data_ptr<float>();
   float* gp = b.geometry.data_ptr<float>();
   int64_t* kp = b.kinds.data_ptr<int64_t>();
+  float* wp = b.proprio.data_ptr<float>();
   bool* pp = b.pad.data_ptr<bool>();
   bool* fp = b.feasible.data_ptr<bool>();
   for (int64_t e = 0; e < B; ++e) {
@@ -110,6 +112,8 @@ Batch MakeBatch(const std::vector<const LtpInput*>& inputs, int crop_px) {
     std::copy(in.geometry.begin(), in.geometry.end(), gp + e * N * kNumViews * kGeometrySize);
     for (int64_t i = 0; i < n; ++i) {
       kp[e * N + i] = in.kinds[i];
+      // Decimetres, so the opening (0-0.08 m) spans a useful range.
+      if (in.kinds[i] == static_cast<int>(InstanceKind::kGripper)) wp[e * N + i] = 10.0f * in.gripper_width_m;
       pp[e * N + i] = false;
       for (int64_t j = 0; j < n; ++j) {
         for (int r = 0; r < R; ++r) fp[((e * N + i) * N + j) * R + r] = in.feasible[(i * n + j) * R + r] != 0;
@@ -133,7 +137,7 @@ class LtpTask final : public learning::TrainTask {
     std::vector<const LtpInput*> inputs;
     for (const auto* e : ex) inputs.push_back(&e->input);
     Batch b = MakeBatch(inputs, crop_px_);
-    auto logits = net_->forward(b.crops, b.geometry, b.kinds, b.pad, b.feasible);
+    auto logits = net_->forward(b.crops, b.geometry, b.kinds, b.proprio, b.pad, b.feasible);
     const int64_t N = logits.size(1);
     std::vector<int64_t> rows, targets;
     for (size_t e = 0; e < ex.size(); ++e) {
@@ -191,7 +195,7 @@ class TorchLtpPredictor final : public LtpPredictor {
     const int64_t n = input.size();
     if (n == 0) return {};
     Batch b = MakeBatch({&input}, config_.features.crop_px);
-    auto logits = net_->forward(b.crops, b.geometry, b.kinds, b.pad, b.feasible).contiguous();
+    auto logits = net_->forward(b.crops, b.geometry, b.kinds, b.proprio, b.pad, b.feasible).contiguous();
     const float* p = logits.data_ptr<float>();
     return std::vector<float>(p, p + n * n * NumRelations());
   }
@@ -249,6 +253,7 @@ std::string HashExamples(const std::vector<LtpExample>& train, const std::vector
       for (const auto& l : e.input.labels) h.Update(l.data(), l.size() + 1);
       h.UpdateVector(e.input.crops);
       h.UpdateVector(e.input.geometry);
+      h.Update(&e.input.gripper_width_m, sizeof e.input.gripper_width_m);
       for (const auto& l : e.labels) {
         const int v[3] = {l.subject, l.object, l.code};
         h.Update(v, sizeof v);

@@ -62,7 +62,8 @@ TEST(BuildLtpInput, OneTokenPerLabelWithCropsAndWorldGeometry) {
                                                                    p.Perceive(views[1], labels)};
   LtpFeatureConfig cfg;
   cfg.crop_px = 8;
-  const LtpInput in = BuildLtpInput(views, inst, cfg);
+  const LtpInput in = BuildLtpInput(views, inst, 0.04, cfg);
+  EXPECT_FLOAT_EQ(in.gripper_width_m, 0.04f);
   ASSERT_EQ(in.labels, (std::vector<std::string>{"gripper", "red_block"}));
   EXPECT_EQ(in.kinds, (std::vector<int>{0, 3}));
   EXPECT_EQ(in.crops.size(), 2u * kNumViews * kCropChannels * 8 * 8);
@@ -80,7 +81,7 @@ TEST(BuildLtpInput, OneTokenPerLabelWithCropsAndWorldGeometry) {
   const size_t plane = 64, crop0 = (1 * kNumViews + 0) * kCropChannels * plane;
   EXPECT_EQ(in.crops[crop0 + 3 * plane + 4 * 8 + 4], 1.0f);
   EXPECT_EQ(in.crops[crop0 + 0 * plane + 4 * 8 + 4], 1.0f);
-  EXPECT_THROW(BuildLtpInput({views[0]}, {inst[0]}, cfg), std::invalid_argument);
+  EXPECT_THROW(BuildLtpInput({views[0]}, {inst[0]}, 0.04, cfg), std::invalid_argument);
 }
 
 }  // namespace
