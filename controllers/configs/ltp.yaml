@@ -13,12 +13,12 @@ network:
   dropout: 0.1
   cnn_channels: 32
 data:
-  files: [data/dsb_robot.h5, data/dsb_human.h5, data/ss_robot.h5, data/ss_human.h5,
-          data/dpp_robot.h5, data/dpp_human.h5]
+  # relative to --data-dir (default: data/ of the source tree, where scripts/collect.sh writes)
+  files: [dsb_robot.h5, dsb_human.h5, ss_robot.h5, ss_human.h5, dpp_robot.h5, dpp_human.h5]
   stride: 3
   validation_demos: 1
 training:
-  epochs: 8
+  epochs: 4
   batch_size: 32
   learning_rate: 0.0005
   weight_decay: 0.0001

@@ -26,10 +26,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A config's data file: absolute as given, else under --data-dir (default: the data root).
+// A config's data file: absolute as given, else under --data-dir (default: data/ under the data root,
+// where scripts/collect.sh writes).
 std::string ResolveData(const std::string& file, const std::string& data_dir) {
   if (fs::path(file).is_absolute()) return file;
-  return data_dir.empty() ? config::ResolveDataPath(file) : (fs::path(data_dir) / file).string();
+  return data_dir.empty() ? config::ResolveDataPath("data/" + file) : (fs::path(data_dir) / file).string();
 }
 
 struct TrainArgs {
@@ -110,6 +111,7 @@ void AddGraphCommand(CLI::App& app) {
   cmd->add_flag("--with-gripper", a->with_gripper, "keep the gripper's own transitions");
   cmd->add_option("--check-every", a->options.check_every, "frames between checks")->capture_default_str();
   cmd->add_option("--window", a->options.flag_window, "checks the windowed argmax needs")->capture_default_str();
+  cmd->add_option("--max-demos", a->options.max_demos_per_file, "first demos per file (0: all)")->capture_default_str();
   cmd->callback([a] {
     RequireFile(a->checkpoint, "--checkpoint");
     for (const auto& f : a->data) RequireFile(f, "--data");
@@ -149,7 +151,8 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_option("model", a->model, "model: ltp")->required()->check(CLI::IsMember({"ltp"}));
   cmd->add_option("--config", a->config, "model config (YAML), e.g. controllers/configs/ltp.yaml")->required();
   cmd->add_option("--out", a->out, "output directory (checkpoint, curves); rerun with the same to resume")->required();
-  cmd->add_option("--data-dir", a->data_dir, "directory of the config's relative data files (default: the data root)");
+  cmd->add_option("--data-dir", a->data_dir,
+                  "directory of the config's relative data files (default: data/ of the source tree)");
   cmd->add_option("--stop-after", a->stop_after, "stop after this many steps of this run (then rerun to resume)")
       ->check(CLI::NonNegativeNumber);
   cmd->callback([a] {

@@ -11,6 +11,7 @@ PerceivedGraph BuildPerceivedGraph(relation::LtpPredictor& ltp, const std::strin
   dataset::DatasetReader reader(file);
   std::vector<std::vector<dataset::Transition>> perceived, truth;
   for (const auto& demo : reader.demos()) {
+    if (options.max_demos_per_file > 0 && static_cast<int>(perceived.size()) >= options.max_demos_per_file) break;
     const DemoRun run = RunLtpOverDemo(ltp, reader, demo, options);
     perceived.push_back(inspect::Filtered(run.flags, filter));
     truth.push_back(inspect::Filtered(demo.transitions, filter));

@@ -19,7 +19,8 @@ struct PerceivedGraph {
   int demos = 0;
 };
 
-// Both graphs of every demo of `file` (annotated or not: a graph uses no labels).
+// Both graphs of every demo of `file` (annotated or not: a graph uses no labels), or of its first
+// options.max_demos_per_file.
 PerceivedGraph BuildPerceivedGraph(relation::LtpPredictor& ltp, const std::string& file, const LtpEvalOptions& options,
                                    const inspect::GraphFilter& filter);
 

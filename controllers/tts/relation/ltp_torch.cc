@@ -191,7 +191,7 @@ class TorchLtpPredictor final : public LtpPredictor {
     net_->eval();
   }
   std::vector<float> Logits(const LtpInput& input) override {
-    torch::NoGradGuard no_grad;
+    c10::InferenceMode inference;  // no autograd bookkeeping at all (cheaper than NoGradGuard)
     const int64_t n = input.size();
     if (n == 0) return {};
     Batch b = MakeBatch({&input}, config_.features.crop_px);
