@@ -187,8 +187,12 @@ void AddRelationCommand(CLI::App& app) {
     std::vector<std::string> header = {
         "# Table II — relation predictor, only_ltp, on held-out demos",
         "",
-        "Held-out: every demo without @annotated (never trained on). Perception: the stand-in "
-        "(renderer instance masks with their nouns, no degradation). Check every " +
+        std::string(a->options.max_demos_per_file > 0
+                        ? "Held-out: the first " + std::to_string(a->options.max_demos_per_file) +
+                              " demos without @annotated of each file (never trained on). "
+                        : "Held-out: every demo without @annotated (never trained on). ") +
+            "Perception: the stand-in "
+            "(renderer instance masks with their nouns, no degradation). Check every " +
             std::to_string(a->options.check_every) + " frames, windowed argmax over " +
             std::to_string(a->options.flag_window) +
             " checks; a change counts as detected by a flag of the same "
