@@ -55,3 +55,7 @@ elseif(TTS_WITH_FRANKA)
 else()
   message(STATUS "TTS_WITH_FRANKA=OFF: the franka backend and the FCI emulator are left out")
 endif()
+
+# LibTorch (Debian's libtorch-dev, CPU only) for the learned models of controllers/tts/. Its
+# headers are slow to compile: only the *_torch.cc model files include them.
+find_package(Torch REQUIRED)

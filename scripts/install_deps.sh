@@ -12,6 +12,7 @@ PACKAGES=(
   libopencv-dev libompl-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libpoco-dev
+  libtorch-dev libopenblas0-pthread gnuplot-nox graphviz
 )
 
 missing=()
