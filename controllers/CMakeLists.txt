@@ -20,7 +20,7 @@ endforeach()
 tts_library(tts_controller_expert
   SRCS expert/arm_model.cc expert/ompl_planner.cc expert/trajectory.cc expert/primitive_executor.cc
        expert/scene_geometry.cc expert/task_logic.cc expert/scale_logic.cc expert/human_style.cc
-       expert/expert_controller.cc
+       expert/expert_options.cc expert/expert_controller.cc
   DEPS tts_controller_api tts_kinematics tts_config ${TTS_OMPL_LIBRARIES})
 target_include_directories(tts_controller_expert SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 

@@ -4,30 +4,27 @@
 #include <stdexcept>
 
 #include "controllers/expert/expert_controller.h"
+#include "controllers/expert/expert_options.h"
 #include "controllers/idle/idle_controller.h"
 
 namespace tts::controllers {
 namespace {
 
-// For controllers without settings: a config file given anyway is refused rather than
-// silently ignored.
-void RequireNoConfig(const std::string& name, const std::string& config_path) {
-  if (!config_path.empty())
-    throw std::invalid_argument("controller '" + name + "' has no settings; leave out its config file ('" +
-                                config_path + "')");
-}
-
 const std::map<std::string, ControllerFactory>& Factories() {
   static const std::map<std::string, ControllerFactory> factories = {
       {"idle",
-       [](const std::string& config) {
-         RequireNoConfig("idle", config);
-         return std::make_unique<IdleController>();
+       [](const config::ConfigNode& settings) {
+         // No settings: any key is refused rather than silently ignored.
+         if (!settings.IsNull() && !settings.IsMap()) settings.Fail("a map of settings");
+         if (settings.IsMap() && !settings.Keys().empty())
+           throw config::ConfigError(settings.source() + ": controller 'idle' has no settings (got key '" +
+                                     settings.Keys().front() + "')");
+         return ConfiguredController{std::make_unique<IdleController>(), nlohmann::ordered_json::object()};
        }},
       {"expert",
-       [](const std::string& config) {
-         RequireNoConfig("expert", config);
-         return std::make_unique<expert::ExpertController>();
+       [](const config::ConfigNode& settings) {
+         const expert::ExpertOptions options = expert::ReadExpertOptions(settings);
+         return ConfiguredController{std::make_unique<expert::ExpertController>(options), config::DumpFields(options)};
        }},
   };
   return factories;
@@ -35,7 +32,7 @@ const std::map<std::string, ControllerFactory>& Factories() {
 
 }  // namespace
 
-std::unique_ptr<Controller> MakeController(const std::string& name, const std::string& config_path) {
+ConfiguredController MakeConfiguredController(const std::string& name, const ControllerConfigSource& source) {
   const auto& f = Factories();
   const auto it = f.find(name);
   if (it == f.end()) {
@@ -43,7 +40,11 @@ std::unique_ptr<Controller> MakeController(const std::string& name, const std::s
     for (const auto& [n, _] : f) known += (known.empty() ? "" : ", ") + n;
     throw std::invalid_argument("unknown controller '" + name + "' (known: " + known + ")");
   }
-  return it->second(config_path);
+  return it->second(config::ConfigNode::LoadWithOverrides(source.file, source.overrides));
+}
+
+std::unique_ptr<Controller> MakeController(const std::string& name, const std::string& config_path) {
+  return MakeConfiguredController(name, {config_path, {}}).controller;
 }
 
 std::vector<std::string> ControllerNames() {

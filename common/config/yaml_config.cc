@@ -23,6 +23,50 @@ ConfigNode ConfigNode::Parse(const std::string& text, const std::string& source)
   }
 }
 
+ConfigNode ConfigNode::LoadWithOverrides(const std::string& path, const std::vector<std::string>& overrides) {
+  ConfigNode base = path.empty() ? Parse("{}", "<defaults>") : LoadFile(path);
+  if (base.IsNull()) base.node_ = YAML::Node(YAML::NodeType::Map);
+  if (overrides.empty()) return base;
+  std::string source = base.source_ + " with";
+  for (const std::string& o : overrides) source += " --set " + o;
+  YAML::Node root = YAML::Clone(base.node_);
+  for (const std::string& o : overrides) {
+    const size_t eq = o.find('=');
+    if (eq == std::string::npos || eq == 0) throw ConfigError("--set '" + o + "': expected key.path=value");
+    const std::string key = o.substr(0, eq);
+    std::vector<std::string> parts;
+    for (size_t start = 0;;) {
+      const size_t dot = key.find('.', start);
+      parts.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+      if (parts.back().empty()) throw ConfigError("--set '" + o + "': empty part in key '" + key + "'");
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    YAML::Node value;
+    try {
+      value = YAML::Load(o.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      throw ConfigError("--set '" + o + "': the value is not valid YAML: " + e.msg);
+    }
+    // yaml-cpp nodes are handles: walk down by reassigning a handle, creating maps as needed.
+    std::vector<YAML::Node> chain{root};
+    for (size_t i = 0; i + 1 < parts.size(); ++i) {
+      YAML::Node child = chain.back()[parts[i]];
+      if (child.IsDefined() && !child.IsNull() && !child.IsMap())
+        throw ConfigError("--set '" + o + "': '" + parts[i] + "' is not a map of settings");
+      if (!child.IsDefined() || child.IsNull()) {
+        chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+        child = chain.back()[parts[i]];
+      }
+      chain.push_back(child);
+    }
+    if (!chain.back().IsMap() && !chain.back().IsNull())
+      throw ConfigError("--set '" + o + "': the config is not a map of settings");
+    chain.back()[parts.back()] = value;
+  }
+  return ConfigNode(root, source, "");
+}
+
 std::string ConfigNode::Describe() const {
   if (!node_.IsDefined() || node_.IsNull()) return "nothing";
   if (node_.IsScalar()) return "'" + node_.Scalar() + "'";

@@ -22,6 +22,11 @@ class ConfigNode {
   // Throws ConfigError if the file cannot be read or is not valid YAML.
   static ConfigNode LoadFile(const std::string& path);
   static ConfigNode Parse(const std::string& text, const std::string& source);
+  // A file (empty path: an empty document) with command-line overrides applied on top, each
+  // "key.path=value" (the value read as YAML, e.g. 0.1, true, [1, 2]). Missing maps on the
+  // path are created. The source in errors names the file and the overrides. Throws
+  // ConfigError for an override without '=' or an empty key, or a path through a non-map.
+  static ConfigNode LoadWithOverrides(const std::string& path, const std::vector<std::string>& overrides);
 
   bool Has(const std::string& key) const;
   ConfigNode operator[](const std::string& key) const;  // must exist
@@ -29,6 +34,7 @@ class ConfigNode {
   size_t size() const;                                  // of a sequence (0 if absent)
   bool IsSequence() const { return node_.IsSequence(); }
   bool IsMap() const { return node_.IsMap(); }
+  bool IsNull() const { return !node_.IsDefined() || node_.IsNull(); }
   std::vector<std::string> Keys() const;  // of a map, in file order
 
   double AsDouble() const;  // finite: NaN and infinities are refused

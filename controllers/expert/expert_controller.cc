@@ -12,8 +12,6 @@
 namespace tts::controllers::expert {
 namespace {
 
-constexpr double kOpenWidth = 0.08;
-
 std::string Mm(double m) {
   std::ostringstream s;
   s << std::lround(m * 1000) << " mm";
@@ -114,14 +112,14 @@ bool ExpertController::HeldInHand(const Observation& obs) const {
   const ObjectTruth o = truth_->Object(held_);
   if (!o.present) return false;
   const double d = (WorldBox(o).centre() - WorldTcp(obs).translation()).norm();
-  return d < options_.lost_distance_m && obs.robot.gripper_width_m > 0.003;
+  return d < options_.lost_distance_m && obs.robot.gripper_width_m > options_.min_held_width_m;
 }
 
 void ExpertController::Replan(const std::string& why, StepReport* report) {
   report->events.push_back("replan: " + why);
   executor_.Clear();
   // Open (nothing is held any more) and decide again from the state as it is now.
-  executor_.Push(Primitive::Gripper("open", kOpenWidth, options_.grasp_force_n));
+  executor_.Push(Primitive::Gripper("open", options_.open_width_m, options_.grasp_force_n));
   held_.clear();
   phase_ = Phase::kIdle;
 }
@@ -133,10 +131,10 @@ void ExpertController::Fail(const std::string& why, StepReport* report) {
     report->failure_reason = why;
   }
   executor_.Clear();
-  if (!held_.empty()) executor_.Push(Primitive::Gripper("open", kOpenWidth, options_.grasp_force_n));
+  if (!held_.empty()) executor_.Push(Primitive::Gripper("open", options_.open_width_m, options_.grasp_force_n));
   held_.clear();
   phase_ = Phase::kIdle;
-  retry_at_s_ = t_s_ + 0.5;
+  retry_at_s_ = t_s_ + options_.retry_delay_s;
 }
 
 void ExpertController::StartPick(const Observation& obs, StepReport* report) {
@@ -147,11 +145,13 @@ void ExpertController::StartPick(const Observation& obs, StepReport* report) {
   decision_ = *d;
   report->events.push_back("decide: " + d->why);
   const ObjectTruth object = truth_->Object(d->object);
-  const std::optional<Grasp> g = TopDownGrasp(object, 0.075, Bearing(object.world_T_object.translation()));
+  const std::optional<Grasp> g =
+      TopDownGrasp(object, options_.max_grasp_width_m, Bearing(object.world_T_object.translation()));
   if (!g) return Fail("no top-down grasp fits " + d->object, report);
   grasp_ = *g;
-  const double opening = std::min(kOpenWidth, grasp_.width_m + 0.02);
-  if (obs.robot.gripper_width_m < opening - 0.005 || obs.robot.gripper_width_m > opening + 0.015)
+  const double opening = std::min(options_.open_width_m, grasp_.width_m + options_.grasp_opening_margin_m);
+  if (obs.robot.gripper_width_m < opening - options_.reopen_below_m ||
+      obs.robot.gripper_width_m > opening + options_.reopen_above_m)
     executor_.Push(Primitive::Gripper("open", opening, options_.grasp_force_n));
   Eigen::Isometry3d hover = grasp_.Pose();
   hover.translation().z() += options_.hover_m;
@@ -170,8 +170,9 @@ void ExpertController::Advance(const Observation& obs, StepReport* report) {
     case Phase::kToPick: {
       // The object may have moved meanwhile (knocked, perturbed): then decide again.
       const ObjectTruth object = truth_->Object(decision_.object);
-      const std::optional<Grasp> g = TopDownGrasp(object, 0.075, Bearing(object.world_T_object.translation()));
-      if (!object.present || !g || (g->tcp_world - grasp_.tcp_world).norm() > 0.01) {
+      const std::optional<Grasp> g =
+          TopDownGrasp(object, options_.max_grasp_width_m, Bearing(object.world_T_object.translation()));
+      if (!object.present || !g || (g->tcp_world - grasp_.tcp_world).norm() > options_.moved_tolerance_m) {
         phase_ = Phase::kIdle;
         report->events.push_back("replan: " + decision_.object + " moved");
         return;
@@ -183,16 +184,16 @@ void ExpertController::Advance(const Observation& obs, StepReport* report) {
       return;
     }
     case Phase::kDescend:
-      executor_.Push(Primitive::Gripper("grasp", 0.0, options_.grasp_force_n, 0.3));
+      executor_.Push(Primitive::Gripper("grasp", 0.0, options_.grasp_force_n, options_.grasp_hold_s));
       phase_ = Phase::kGrasp;
       return;
     case Phase::kGrasp: {
       held_ = decision_.object;
-      if (!HeldInHand(obs) || obs.robot.gripper_width_m < 0.2 * grasp_.width_m) {
+      if (!HeldInHand(obs) || obs.robot.gripper_width_m < options_.missed_grasp_fraction * grasp_.width_m) {
         held_.clear();
         report->events.push_back("replan: grasp of " + decision_.object + " missed (width " +
                                  Mm(obs.robot.gripper_width_m) + ")");
-        executor_.Push(Primitive::Gripper("open", kOpenWidth, options_.grasp_force_n));
+        executor_.Push(Primitive::Gripper("open", options_.open_width_m, options_.grasp_force_n));
         Eigen::Isometry3d up = CommandedWorldTcp();
         up.translation().z() += options_.hover_m;
         Linear(obs, up, options_.descend_speed_mps);
@@ -238,7 +239,7 @@ void ExpertController::Advance(const Observation& obs, StepReport* report) {
       release << place->point_world.head<2>() - turned, place->point_world.z() + place->clearance_m + below;
       Eigen::Isometry3d release_pose = TopDownPose(release, yaw + turn);
       Eigen::Isometry3d hover = release_pose;
-      hover.translation().z() += std::max(0.10, options_.hover_m - 0.02);
+      hover.translation().z() += std::max(options_.place_hover_min_m, options_.hover_m - options_.place_hover_drop_m);
       if (style_) hover = SlantedHover(obs, release_pose, hover);
       std::string why;
       if (!Transit(obs, hover, {}, &why)) {
@@ -246,7 +247,7 @@ void ExpertController::Advance(const Observation& obs, StepReport* report) {
         release.head<2>() = place->point_world.head<2>() - offset;
         release_pose = TopDownPose(release, yaw);
         hover = release_pose;
-        hover.translation().z() += std::max(0.10, options_.hover_m - 0.02);
+        hover.translation().z() += std::max(options_.place_hover_min_m, options_.hover_m - options_.place_hover_drop_m);
         if (style_) hover = SlantedHover(obs, release_pose, hover);
         if (!Transit(obs, hover, {}, &why)) return Fail("no path over " + place->destination + ": " + why, report);
       }
@@ -255,7 +256,8 @@ void ExpertController::Advance(const Observation& obs, StepReport* report) {
       grasp_.world_R_tcp = release_pose.linear();
       subgoal_ = place->over;
       placed_ = place->placed;
-      release_opening_ = place->release_opening_m > 0 ? place->release_opening_m : obs.robot.gripper_width_m + 0.03;
+      release_opening_ = place->release_opening_m > 0 ? place->release_opening_m
+                                                      : obs.robot.gripper_width_m + options_.release_margin_m;
       phase_ = Phase::kToPlace;
       return;
     }
@@ -265,15 +267,15 @@ void ExpertController::Advance(const Observation& obs, StepReport* report) {
       phase_ = Phase::kLower;
       return;
     case Phase::kLower:
-      executor_.Push(
-          Primitive::Gripper("release", std::min(kOpenWidth, release_opening_), options_.grasp_force_n, 0.2));
+      executor_.Push(Primitive::Gripper("release", std::min(options_.open_width_m, release_opening_),
+                                        options_.grasp_force_n, options_.release_hold_s));
       phase_ = Phase::kRelease;
       return;
     case Phase::kRelease: {
       subgoal_ = Triplet{"gripper", "not_grasped", held_};
       held_.clear();
       Eigen::Isometry3d up = CommandedWorldTcp();
-      up.translation().z() += 0.10;
+      up.translation().z() += options_.retreat_m;
       Linear(obs, up, options_.descend_speed_mps);
       failures_ = 0;
       phase_ = Phase::kRetreat;
@@ -302,10 +304,11 @@ bool ExpertController::Transit(const Observation& obs, const Eigen::Isometry3d& 
   if (std::optional<Vector7d> qc = arm_.Solve(executor_.arm_target(), q, seed_ + queries_++)) q = *qc;
   const Vector7d q_commanded = q;
   const double high = std::max(start_world.translation().z(), goal_world.translation().z());
-  if (start_world.translation().z() < high - 0.02) {
+  if (start_world.translation().z() < high - options_.height_tolerance_m) {
     Eigen::Isometry3d up = start_world;
     up.translation().z() = high;
-    if (!LinearPath(base_T_world * start_world, base_T_world * up, q, options_.descend_speed_mps * 2, &targets, &q)) {
+    if (!LinearPath(base_T_world * start_world, base_T_world * up, q,
+                    options_.descend_speed_mps * options_.rise_speed_factor, &targets, &q)) {
       *why = "no straight rise";
       return false;
     }
@@ -313,12 +316,14 @@ bool ExpertController::Transit(const Observation& obs, const Eigen::Isometry3d& 
   const Vector7d start = q;
   // Leaving the start's neighbourhood is allowed even if it touches something (a released
   // object just below the fingers).
-  auto valid_from_start = [&](const Vector7d& x) { return (x - start).cwiseAbs().maxCoeff() < 0.05 || valid(x); };
+  auto valid_from_start = [&](const Vector7d& x) {
+    return (x - start).cwiseAbs().maxCoeff() < options_.start_free_rad || valid(x);
+  };
   std::optional<Vector7d> goal;
   Eigen::Isometry3d over = goal_world;
   over.translation().z() = std::max(high, goal_world.translation().z());
-  for (int raise = 0; raise < 4 && !goal; ++raise) {
-    if (raise > 0) over.translation().z() += 0.04;
+  for (int raise = 0; raise < options_.hover_raise_tries && !goal; ++raise) {
+    if (raise > 0) over.translation().z() += options_.hover_raise_step_m;
     for (const Vector7d& seed : {start, Vector7d(robots::PandaReadyPose())}) {
       std::optional<Vector7d> qg = arm_.Solve(base_T_world * over, seed, seed_ + queries_++);
       if (qg && valid(*qg)) {
@@ -341,15 +346,16 @@ bool ExpertController::Transit(const Observation& obs, const Eigen::Isometry3d& 
   limits.max_velocity = arm_.max_velocity() * options_.transit_velocity_scale;
   limits.max_acceleration = ArmModel::MaxAcceleration() * options_.transit_accel_scale;
   limits.max_tcp_speed_mps = options_.transit_tcp_speed_mps;
-  limits.max_tcp_accel_mps2 = 1.5;
-  const std::vector<Vector7d> dense = Densify(path.waypoints, 0.02);
+  limits.max_tcp_accel_mps2 = options_.transit_tcp_accel_mps2;
+  const std::vector<Vector7d> dense = Densify(path.waypoints, options_.densify_rad);
   std::vector<Eigen::Vector3d> tcp;
   for (const Vector7d& x : dense) tcp.push_back(arm_.FK(x).translation());
   for (const Vector7d& x : TimeParameterize(dense, limits, 1.0 / options_.control_rate_hz, &tcp))
     targets.push_back(arm_.FK(x));
   q = *goal;
-  if (over.translation().z() > goal_world.translation().z() + 0.02 &&
-      !LinearPath(base_T_world * over, base_T_world * goal_world, q, options_.descend_speed_mps * 2, &targets, &q)) {
+  if (over.translation().z() > goal_world.translation().z() + options_.height_tolerance_m &&
+      !LinearPath(base_T_world * over, base_T_world * goal_world, q,
+                  options_.descend_speed_mps * options_.rise_speed_factor, &targets, &q)) {
     *why = "no straight descent to the hover pose";
     return false;
   }
@@ -372,7 +378,8 @@ bool ExpertController::LinearPath(const Eigen::Isometry3d& from, const Eigen::Is
                                   double speed_mps, std::vector<Eigen::Isometry3d>* targets, Vector7d* q_to) {
   const double distance = (to.translation() - from.translation()).norm();
   const double angle = Eigen::AngleAxisd(from.linear().transpose() * to.linear()).angle();
-  const int n = std::max(2, static_cast<int>(std::ceil(std::max(distance / 0.005, angle / 0.02))));
+  const int n = std::max(
+      2, static_cast<int>(std::ceil(std::max(distance / options_.linear_step_m, angle / options_.linear_step_rad))));
   const Eigen::Quaterniond q0(from.linear()), q1(to.linear());
   std::vector<Vector7d> path{q_from};
   std::vector<Eigen::Vector3d> tcp{from.translation()};
@@ -382,15 +389,16 @@ bool ExpertController::LinearPath(const Eigen::Isometry3d& from, const Eigen::Is
     pose.translation() = (1 - s) * from.translation() + s * to.translation();
     pose.linear() = q0.slerp(s, q1).toRotationMatrix();
     const std::optional<Vector7d> q = arm_.Solve(pose, path.back(), seed_ + queries_++);
-    if (!q || (*q - path.back()).cwiseAbs().maxCoeff() > 0.3) return false;  // unreachable or a branch jump
+    if (!q || (*q - path.back()).cwiseAbs().maxCoeff() > options_.max_joint_jump_rad)
+      return false;  // unreachable or a branch jump
     path.push_back(*q);
     tcp.push_back(pose.translation());
   }
   TimingLimits limits;
   limits.max_velocity = arm_.max_velocity() * options_.linear_velocity_scale;
-  limits.max_acceleration = ArmModel::MaxAcceleration() * 0.3;
+  limits.max_acceleration = ArmModel::MaxAcceleration() * options_.linear_accel_scale;
   limits.max_tcp_speed_mps = speed_mps;
-  limits.max_tcp_accel_mps2 = 0.5;
+  limits.max_tcp_accel_mps2 = options_.linear_tcp_accel_mps2;
   for (const Vector7d& q : TimeParameterize(path, limits, 1.0 / options_.control_rate_hz, &tcp))
     targets->push_back(arm_.FK(q));
   *q_to = path.back();
@@ -403,7 +411,7 @@ Eigen::Isometry3d ExpertController::SlantedHover(const Observation& obs, const E
   for (const double scale : {1.0, 0.5}) {
     Eigen::Isometry3d candidate = hover_world;
     candidate.translation().head<2>() += scale * offset;
-    if (SegmentFree(obs, candidate, end_world, 0.02)) {
+    if (SegmentFree(obs, candidate, end_world, options_.segment_check_short_m)) {
       style_events_.push_back("slanted approach, " + Mm(scale * offset.norm()) + " aside");
       return candidate;
     }
@@ -417,7 +425,7 @@ bool ExpertController::SegmentFree(const Observation& obs, const Eigen::Isometry
   const Eigen::Isometry3d base_T_world = world_T_base_.inverse();
   const double length = (to_world.translation() - from_world.translation()).norm();
   if (length <= short_m) return true;
-  const int n = std::max(1, static_cast<int>(std::ceil((length - short_m) / 0.01)));
+  const int n = std::max(1, static_cast<int>(std::ceil((length - short_m) / options_.segment_check_step_m)));
   const Eigen::Quaterniond r0(from_world.linear()), r1(to_world.linear());
   Vector7d q = obs.robot.q;
   for (int k = 0; k <= n; ++k) {
@@ -426,7 +434,9 @@ bool ExpertController::SegmentFree(const Observation& obs, const Eigen::Isometry
     pose.translation() = (1 - s) * from_world.translation() + s * to_world.translation();
     pose.linear() = r0.slerp(s, r1).toRotationMatrix();
     const std::optional<Vector7d> qk = arm_.Solve(base_T_world * pose, q, seed_ + queries_++);
-    if (!qk || (k > 0 && (*qk - q).cwiseAbs().maxCoeff() > 0.3) || !truth_->ArmCollisionFree(*qk, {})) return false;
+    if (!qk || (k > 0 && (*qk - q).cwiseAbs().maxCoeff() > options_.max_joint_jump_rad) ||
+        !truth_->ArmCollisionFree(*qk, {}))
+      return false;
     q = *qk;
   }
   return true;
@@ -452,7 +462,8 @@ void ExpertController::AddPathNoise(const Vector7d& q_start, std::vector<Eigen::
       wavy[i].translation() += offset;
       const std::optional<Vector7d> qi = arm_.Solve(wavy[i], q, seed_ + queries_++);
       const bool check = i % 3 == 0 && offset.norm() > 1e-3;
-      ok = qi && (*qi - q).cwiseAbs().maxCoeff() < 0.3 && (!check || truth_->ArmCollisionFree(*qi, {}));
+      ok = qi && (*qi - q).cwiseAbs().maxCoeff() < options_.max_joint_jump_rad &&
+           (!check || truth_->ArmCollisionFree(*qi, {}));
       if (ok) q = *qi;
     }
     if (ok) {

@@ -27,6 +27,7 @@
 
 #include "controllers/controller.h"
 #include "controllers/expert/arm_model.h"
+#include "controllers/expert/expert_options.h"
 #include "controllers/expert/human_style.h"
 #include "controllers/expert/ompl_planner.h"
 #include "controllers/expert/primitive_executor.h"
@@ -35,23 +36,6 @@
 #include "controllers/expert/trajectory.h"
 
 namespace tts::controllers::expert {
-
-struct ExpertOptions {
-  double control_rate_hz = 15.0;
-  double hover_m = 0.12;                 // pre-grasp height above the grasp (pick_demo)
-  double descend_speed_mps = 0.15;       // approach and lift (pick_demo)
-  double lower_speed_mps = 0.08;         // lowering a held object onto its support
-  double grasp_force_n = 40.0;           // pick_demo
-  double transit_velocity_scale = 0.35;  // of the joint velocity limits
-  double transit_accel_scale = 0.3;
-  double transit_tcp_speed_mps = 0.6;
-  double linear_velocity_scale = 0.5;
-  double lost_distance_m = 0.06;      // object centre this far from the TCP: not in the hand
-  int max_consecutive_failures = 12;  // planning/grasp failures in a row before giving up
-  PlannerOptions planner;
-  bool human_style = false;  // demonstrate like a person (above); for the human hand
-  HumanStyleOptions human_style_options;
-};
 
 class ExpertController final : public Controller {
  public:

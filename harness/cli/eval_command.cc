@@ -23,6 +23,7 @@ struct EvalArgs {
   std::vector<std::string> scenarios;
   std::string controller;
   std::string config;
+  std::vector<std::string> overrides;
   int episodes = 20;
   int jobs = 1;
   std::string out;
@@ -37,18 +38,27 @@ struct RunArgs {
   std::string scenario;
   std::string controller;
   std::string config;
+  std::vector<std::string> overrides;
   uint64_t seed = 0;
   std::string video;
   std::string trace;
 };
 
-std::unique_ptr<controllers::Controller> Controller(const std::string& name, const std::string& config) {
+controllers::ConfiguredController Controller(const std::string& name, const std::string& config,
+                                             const std::vector<std::string>& overrides) {
   if (!config.empty()) RequireFile(config, "--config");
   try {
-    return controllers::MakeController(name, config);
+    return controllers::MakeConfiguredController(name, {config, overrides});
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
+}
+
+void AddSetOption(CLI::App* cmd, std::vector<std::string>* overrides) {
+  cmd->add_option("--set", *overrides,
+                  "override a controller setting, key.path=value (repeatable; unknown keys are refused)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
 void AddEval(CLI::App& app) {
@@ -60,6 +70,7 @@ void AddEval(CLI::App& app) {
       ->expected(1, -1);
   cmd->add_option("--controller", a->controller, "controller name")->required();
   cmd->add_option("--config", a->config, "controller YAML");
+  AddSetOption(cmd, &a->overrides);
   cmd->add_option("--episodes", a->episodes, "episodes per scenario")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -67,12 +78,13 @@ void AddEval(CLI::App& app) {
   cmd->add_option("--out", a->out, "results directory")->required();
   cmd->add_flag("--no-traces", a->no_traces, "do not write per-episode traces");
   cmd->callback([a] {
-    Controller(a->controller, a->config);  // fail fast on a bad name or config
+    Controller(a->controller, a->config, a->overrides);  // fail fast on a bad name, config or override
     for (const std::string& s : a->scenarios) RequireFile(eval::ScenarioPath(s), "--scenario");
     eval::SweepOptions o;
     o.scenarios = a->scenarios;
     o.controller = a->controller;
     o.controller_config = a->config;
+    o.controller_overrides = a->overrides;
     o.episodes = a->episodes;
     o.jobs = a->jobs;
     o.out_dir = a->out;
@@ -115,6 +127,7 @@ void AddRun(CLI::App& app) {
   cmd->add_option("--scenario", a->scenario, "setting name or file")->required();
   cmd->add_option("--controller", a->controller, "controller name")->required();
   cmd->add_option("--config", a->config, "controller YAML");
+  AddSetOption(cmd, &a->overrides);
   cmd->add_option("--seed", a->seed, "episode seed")->capture_default_str();
   cmd->add_option("--video", a->video, "output video (.mp4)");
   cmd->add_option("--trace", a->trace, "output trace (.jsonl)");
@@ -122,16 +135,19 @@ void AddRun(CLI::App& app) {
     const std::string path = eval::ScenarioPath(a->scenario);
     RequireFile(path, "--scenario");
     const scenarios::ScenarioSpec spec = scenarios::LoadScenario(path);
-    std::unique_ptr<controllers::Controller> controller = Controller(a->controller, a->config);
+    controllers::ConfiguredController made = Controller(a->controller, a->config, a->overrides);
+    controllers::Controller* controller = made.controller.get();
     episode::RunOptions run;
     run.trace_path = a->trace;
     run.controller_config_path = a->config;
+    run.controller_overrides = a->overrides;
+    run.controller_settings = made.settings;
     std::unique_ptr<episode::VideoRecorder> video;
     if (!a->video.empty()) {
       video = std::make_unique<episode::VideoRecorder>(a->video, controller->specs().control_rate_hz);
       run.on_step = [&video](const episode::StepView& step) { video->Add(step.observation.views, step.overlay); };
     }
-    const metrics::ResultRecord r = episode::RunEpisode(spec, a->seed, controller.get(), run);
+    const metrics::ResultRecord r = episode::RunEpisode(spec, a->seed, controller, run);
     std::printf("%s seed %llu, %s: %s after %.1f s simulated (%.1f s wall), %d/%d goal relations%s%s\n",
                 spec.name.c_str(), static_cast<unsigned long long>(a->seed), r.controller.c_str(), r.outcome.c_str(),
                 r.sim_time_s, r.wall_time_s, r.subgoals_reached, r.subgoals_total, r.failure_reason.empty() ? "" : ": ",

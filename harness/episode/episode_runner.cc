@@ -7,12 +7,14 @@
 #include <memory>
 #include <sstream>
 
+#include "common/config/data_path.h"
 #include "harness/episode/action_applier.h"
 #include "harness/episode/event_queue.h"
 #include "harness/episode/provenance.h"
 #include "harness/episode/sim_ground_truth.h"
 #include "harness/episode/trace_writer.h"
 #include "harness/rig/sim_rig.h"
+#include "harness/world/scene_config.h"
 #include "robots/cameras/camera_rig_yaml.h"
 #include "scenarios/task.h"
 
@@ -263,8 +265,17 @@ metrics::ResultRecord Episode::Run() {
   std::vector<robots::CameraSpec> cameras = spec_.cameras;
   robots::SetOutputSize(&cameras, CameraWidth(), CameraHeight());
   config["cameras"] = robots::CameraRigJson(cameras);
+  // The scene and physics files as they were read (the scenario names the scene, the scene
+  // its physics), so a record survives edited files and changed defaults.
+  const std::string scene_path = config::ResolveDataPath(spec_.scene);
+  const std::string physics_path = world::ScenePhysicsPath(scene_path);
+  config["scene"] = {{"file", spec_.scene}, {"yaml", FileText(scene_path)}};
+  config["physics"] = {{"file", physics_path}, {"yaml", FileText(physics_path)}};
   config["controller"] = {{"name", specs_.name},
                           {"config_file", options_.controller_config_path},
+                          {"overrides", options_.controller_overrides},
+                          {"settings", options_.controller_settings},
+                          {"settings_hash", Hash(options_.controller_settings.dump())},
                           {"camera", {CameraWidth(), CameraHeight()}},
                           {"control_rate_hz", specs_.control_rate_hz}};
   record_.resolved_config = config;

@@ -48,7 +48,11 @@ struct RunOptions {
   int camera_width = 0;
   int camera_height = 0;
   int episode_index = 0;
-  std::string controller_config_path;  // recorded in the resolved config
+  // Recorded in the resolved config: the controller's config file, its --set overrides and
+  // its effective settings (controllers/registry.h, every default filled in).
+  std::string controller_config_path;
+  std::vector<std::string> controller_overrides;
+  nlohmann::ordered_json controller_settings = nlohmann::ordered_json::object();
   // Who acts: the Panda, or the human hand (harness/rig/embodiment.h).
   rig::Embodiment embodiment = rig::Embodiment::kRobot;
 };

@@ -25,13 +25,15 @@ struct Job {
 // Runs one episode in this (child) process and saves its result. Returns the exit code.
 int RunJob(const Job& job, const SweepOptions& options) {
   try {
-    std::unique_ptr<controllers::Controller> controller =
-        controllers::MakeController(options.controller, options.controller_config);
+    controllers::ConfiguredController made = controllers::MakeConfiguredController(
+        options.controller, {options.controller_config, options.controller_overrides});
     episode::RunOptions run;
     run.episode_index = job.episode;
     run.controller_config_path = options.controller_config;
+    run.controller_overrides = options.controller_overrides;
+    run.controller_settings = made.settings;
     if (options.write_traces) run.trace_path = job.result_path.substr(0, job.result_path.size() - 5) + ".trace.jsonl";
-    const metrics::ResultRecord record = episode::RunEpisode(job.spec, job.seed, controller.get(), run);
+    const metrics::ResultRecord record = episode::RunEpisode(job.spec, job.seed, made.controller.get(), run);
     metrics::SaveResultAtomically(record, job.result_path);
     return 0;
   } catch (const std::exception& e) {
@@ -75,7 +77,7 @@ std::string ResultPath(const std::string& out_dir, const std::string& controller
 
 SweepSummary RunSweep(const SweepOptions& options) {
   // Everything is checked before the first episode runs.
-  controllers::MakeController(options.controller, options.controller_config);
+  controllers::MakeConfiguredController(options.controller, {options.controller_config, options.controller_overrides});
   std::vector<Job> todo;
   SweepSummary summary;
   for (const std::string& s : options.scenarios) {

@@ -13,9 +13,10 @@ namespace tts::eval {
 struct SweepOptions {
   std::vector<std::string> scenarios;  // setting names (scenarios/settings/<name>.yaml) or paths
   std::string controller;
-  std::string controller_config;  // YAML, or empty for the defaults
-  int episodes = 20;              // per scenario
-  int jobs = 1;                   // worker processes at once
+  std::string controller_config;                  // YAML, or empty for the defaults
+  std::vector<std::string> controller_overrides;  // key.path=value, over the config (tts eval --set)
+  int episodes = 20;                              // per scenario
+  int jobs = 1;                                   // worker processes at once
   std::string out_dir;
   bool write_traces = true;
 };

@@ -54,15 +54,20 @@ Eigen::Vector4d ReadColour(const ConfigNode& node) {
   return rgba;
 }
 
+std::string PhysicsPathOf(const ConfigNode& scene_root) {
+  return config::ResolveDataPath(scene_root.Get("physics", std::string("harness/world/physics.yaml")));
+}
+
 }  // namespace
+
+std::string ScenePhysicsPath(const std::string& scene_path) { return PhysicsPathOf(ConfigNode::LoadFile(scene_path)); }
 
 SceneConfig LoadSceneConfig(const std::string& path) {
   const ConfigNode root = ConfigNode::LoadFile(path);
   root.RequireOnlyKeys({"physics", "robot", "table", "cameras", "objects"});
   SceneConfig scene;
   WorldConfig& w = scene.world;
-  w.physics =
-      LoadPhysicsConfig(config::ResolveDataPath(root.Get("physics", std::string("harness/world/physics.yaml"))));
+  w.physics = LoadPhysicsConfig(PhysicsPathOf(root));
 
   const ConfigNode robot = root["robot"];
   robot.RequireOnlyKeys({"urdf", "base", "joints", "gripper_width"});

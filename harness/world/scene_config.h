@@ -27,5 +27,8 @@ struct SceneConfig {
 
 // Throws config::ConfigError naming the file, the key and what was expected.
 SceneConfig LoadSceneConfig(const std::string& path);
+// The physics file a scene file names (`physics:`, default harness/world/physics.yaml), resolved
+// against the data root.
+std::string ScenePhysicsPath(const std::string& scene_path);
 
 }  // namespace tts::world

@@ -1,2 +1,3 @@
+add_subdirectory(config)
 add_subdirectory(relations)
 add_subdirectory(vision)

@@ -82,6 +82,17 @@ TEST(TtsCli, BadInputIsOneLineAndExitCode2) {
   }
 }
 
+TEST(TtsCli, UnknownControllerSettingIsRefusedNamingTheKey) {
+  for (const std::string& args : {std::string("run --scenario ss_seen --controller expert --set hover_mm=0.1"),
+                                  std::string("eval --scenario ss_seen --controller expert --set planner.hover_mm=1 "
+                                              "--out /tmp/x")}) {
+    const CliRun r = Tts(args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
+    EXPECT_NE(r.out.find("unknown key '"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("hover_mm'"), std::string::npos) << r.out;
+  }
+}
+
 TEST(TtsCli, EverySubcommandHasHelp) {
   for (const char* sub : {"render", "robot", "robot fk", "robot ik", "demo", "eval", "report", "run", "collect"}) {
     const CliRun r = Tts(std::string(sub) + " --help");
