@@ -2,5 +2,5 @@
 # nothing else in the repository (and never on the simulator).
 tts_library(tts_metrics
   SRCS result_record.cc wilson.cc table1.cc report_writer.cc markdown_writer.cc
-       csv_writer.cc json_writer.cc
+       csv_writer.cc json_writer.cc two_proportions.cc
   DEPS nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@ PACKAGES=(
   libosmesa6-dev libpng-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libopencv-dev libompl-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  slurm-wlm munge  # the one-node Slurm cluster of the sweep tests (tests/support/slurm_cluster.sh)
 )
 
 missing=()

@@ -13,6 +13,12 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A command that finished and wants a particular exit code (e.g. tts sweep compare's 3 for a
+// regression): thrown after its output is written, returned by main.
+struct ExitStatus {
+  int code;
+};
+
 // "1,2.5,-3" -> numbers; throws UsageError naming `flag` unless there are exactly
 // `expected` (any count if expected < 0) well-formed numbers.
 std::vector<double> ParseNumberList(const std::string& text, int expected, const std::string& flag);

@@ -28,6 +28,7 @@ struct EvalArgs {
   int jobs = 1;
   std::string out;
   bool no_traces = false;
+  std::string shard;
 };
 
 struct ReportArgs {
@@ -77,7 +78,15 @@ void AddEval(CLI::App& app) {
   cmd->add_option("--jobs", a->jobs, "worker processes")->check(CLI::Range(1, 256))->capture_default_str();
   cmd->add_option("--out", a->out, "results directory")->required();
   cmd->add_flag("--no-traces", a->no_traces, "do not write per-episode traces");
+  cmd->add_option("--shard", a->shard, "run only shard i of N (i/N, 0-based): job k of the sweep is in shard k mod N");
   cmd->callback([a] {
+    int shard_index = 0, shard_count = 1;
+    if (!a->shard.empty()) {
+      char tail = 0;
+      if (std::sscanf(a->shard.c_str(), "%d/%d%c", &shard_index, &shard_count, &tail) != 2 || shard_count < 1 ||
+          shard_index < 0 || shard_index >= shard_count)
+        throw UsageError("--shard '" + a->shard + "': expected i/N with 0 <= i < N, e.g. 0/4");
+    }
     Controller(a->controller, a->config, a->overrides);  // fail fast on a bad name, config or override
     for (const std::string& s : a->scenarios) RequireFile(eval::ScenarioPath(s), "--scenario");
     eval::SweepOptions o;
@@ -89,6 +98,8 @@ void AddEval(CLI::App& app) {
     o.jobs = a->jobs;
     o.out_dir = a->out;
     o.write_traces = !a->no_traces;
+    o.shard_index = shard_index;
+    o.shard_count = shard_count;
     const eval::SweepSummary s = eval::RunSweep(o);
     std::printf("%d episodes: %d already done, %d run now (%d succeeded, %d crashed workers); results in %s\n", s.total,
                 s.already_done, s.ran, s.succeeded, s.crashed, a->out.c_str());

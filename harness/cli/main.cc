@@ -13,6 +13,7 @@
 #include "harness/cli/eval_command.h"
 #include "harness/cli/render_command.h"
 #include "harness/cli/robot_command.h"
+#include "harness/cli/sweep_command.h"
 #include "robots/urdf_parser.h"
 
 int main(int argc, char** argv) {
@@ -24,8 +25,11 @@ int main(int argc, char** argv) {
   tts::cli::AddEvalCommands(app);
   tts::cli::AddCollectCommand(app);
   tts::cli::AddDatasetCommand(app);
+  tts::cli::AddSweepCommand(app);
   try {
     app.parse(argc, argv);
+  } catch (const tts::cli::ExitStatus& e) {
+    return e.code;
   } catch (const CLI::CallForHelp&) {
     return app.exit(CLI::CallForHelp());
   } catch (const CLI::CallForAllHelp&) {

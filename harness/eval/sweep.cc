@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 #include "common/config/data_path.h"
 #include "controllers/registry.h"
@@ -75,14 +76,23 @@ std::string ResultPath(const std::string& out_dir, const std::string& controller
   return out_dir + "/" + controller + "/" + scenario + "/" + name;
 }
 
+bool InShard(int job, int shard_index, int shard_count) {
+  if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count)
+    throw std::invalid_argument("shard " + std::to_string(shard_index) + "/" + std::to_string(shard_count) +
+                                ": expected 0 <= i < N");
+  return job % shard_count == shard_index;
+}
+
 SweepSummary RunSweep(const SweepOptions& options) {
   // Everything is checked before the first episode runs.
   controllers::MakeConfiguredController(options.controller, {options.controller_config, options.controller_overrides});
   std::vector<Job> todo;
   SweepSummary summary;
+  int k = options.shard_offset - 1;
   for (const std::string& s : options.scenarios) {
     const scenarios::ScenarioSpec spec = scenarios::LoadScenario(ScenarioPath(s));
-    for (int i = 0; i < options.episodes; ++i) {
+    for (int i = options.first_episode; i < options.first_episode + options.episodes; ++i) {
+      if (!InShard(++k, options.shard_index, options.shard_count)) continue;
       Job job{spec, i, spec.EpisodeSeed(i), ""};
       job.result_path = ResultPath(options.out_dir, options.controller, spec.name, i, job.seed);
       ++summary.total;

@@ -19,10 +19,21 @@ struct SweepOptions {
   int jobs = 1;                                   // worker processes at once
   std::string out_dir;
   bool write_traces = true;
+  // Of the (scenario, episode) jobs in order (scenarios as given, episodes in order), job k
+  // belongs to shard k mod shard_count: deterministic, disjoint and complete over the shards.
+  // (A sweep file of several controllers numbers its jobs on across them: job k of this
+  // controller is job k + shard_offset of the sweep, which keeps the shards even.)
+  int shard_index = 0;
+  int shard_count = 1;
+  int shard_offset = 0;
+  int first_episode = 0;  // episodes first_episode .. first_episode + episodes - 1
 };
 
+// The shard of job k (above). Throws std::invalid_argument unless 0 <= index < count.
+bool InShard(int job, int shard_index, int shard_count);
+
 struct SweepSummary {
-  int total = 0;
+  int total = 0;         // of this shard
   int already_done = 0;  // skipped because their result existed
   int ran = 0;
   int succeeded = 0;  // of those run now
