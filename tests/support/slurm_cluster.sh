@@ -4,6 +4,7 @@
 #   slurm_cluster.sh start DIR   starts the daemons, waits until the node is idle, prints SLURM_CONF
 #   slurm_cluster.sh stop DIR    stops the daemons it started (by their pid files)
 set -euo pipefail
+export PATH="$PATH:/usr/sbin:/sbin"
 cmd="$1"
 dir="$(realpath -m "$2")"
 conf="$dir/slurm.conf"

@@ -58,7 +58,11 @@ nlohmann::json Cells(const std::string& out) {
 class SlurmSweep : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (Shell("command -v sbatch slurmctld slurmd munged").find("munged") == std::string::npos)
+    // The daemons are in /usr/sbin, which a test's PATH may lack.
+    setenv("PATH",
+           ("/usr/sbin:/sbin:" + std::string(std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin")).c_str(), 1);
+    if (Shell("for b in sbatch slurmctld slurmd munged; do command -v $b >/dev/null || echo missing; done")
+            .find("missing") != std::string::npos)
       GTEST_SKIP() << "slurm-wlm and munge are not installed (scripts/install_deps.sh installs them)";
     dir_ = ::testing::TempDir() + "/slurm_sweep";
     fs::remove_all(dir_);
