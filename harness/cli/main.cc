@@ -16,6 +16,7 @@
 #endif
 #include "harness/cli/render_command.h"
 #include "harness/cli/robot_command.h"
+#include "harness/cli/sweep_command.h"
 #include "harness/cli/train_command.h"
 #include "robots/urdf_parser.h"
 
@@ -35,8 +36,11 @@ int main(int argc, char** argv) {
   tts::cli::AddTrainCommand(app);
   tts::cli::AddRelationCommand(app);
   tts::cli::AddGraphCommand(app);
+  tts::cli::AddSweepCommand(app);
   try {
     app.parse(argc, argv);
+  } catch (const tts::cli::ExitStatus& e) {
+    return e.code;
   } catch (const CLI::CallForHelp&) {
     return app.exit(CLI::CallForHelp());
   } catch (const CLI::CallForAllHelp&) {

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 #include "common/config/data_path.h"
 #include "controllers/registry.h"
@@ -25,13 +26,15 @@ struct Job {
 // Runs one episode in this (child) process and saves its result. Returns the exit code.
 int RunJob(const Job& job, const SweepOptions& options) {
   try {
-    std::unique_ptr<controllers::Controller> controller =
-        controllers::MakeController(options.controller, options.controller_config);
+    controllers::ConfiguredController made = controllers::MakeConfiguredController(
+        options.controller, {options.controller_config, options.controller_overrides});
     episode::RunOptions run;
     run.episode_index = job.episode;
     run.controller_config_path = options.controller_config;
+    run.controller_overrides = options.controller_overrides;
+    run.controller_settings = made.settings;
     if (options.write_traces) run.trace_path = job.result_path.substr(0, job.result_path.size() - 5) + ".trace.jsonl";
-    const metrics::ResultRecord record = episode::RunEpisode(job.spec, job.seed, controller.get(), run);
+    const metrics::ResultRecord record = episode::RunEpisode(job.spec, job.seed, made.controller.get(), run);
     metrics::SaveResultAtomically(record, job.result_path);
     return 0;
   } catch (const std::exception& e) {
@@ -73,14 +76,23 @@ std::string ResultPath(const std::string& out_dir, const std::string& controller
   return out_dir + "/" + controller + "/" + scenario + "/" + name;
 }
 
+bool InShard(int job, int shard_index, int shard_count) {
+  if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count)
+    throw std::invalid_argument("shard " + std::to_string(shard_index) + "/" + std::to_string(shard_count) +
+                                ": expected 0 <= i < N");
+  return job % shard_count == shard_index;
+}
+
 SweepSummary RunSweep(const SweepOptions& options) {
   // Everything is checked before the first episode runs.
-  controllers::MakeController(options.controller, options.controller_config);
+  controllers::MakeConfiguredController(options.controller, {options.controller_config, options.controller_overrides});
   std::vector<Job> todo;
   SweepSummary summary;
+  int k = options.shard_offset - 1;
   for (const std::string& s : options.scenarios) {
     const scenarios::ScenarioSpec spec = scenarios::LoadScenario(ScenarioPath(s));
-    for (int i = 0; i < options.episodes; ++i) {
+    for (int i = options.first_episode; i < options.first_episode + options.episodes; ++i) {
+      if (!InShard(++k, options.shard_index, options.shard_count)) continue;
       Job job{spec, i, spec.EpisodeSeed(i), ""};
       job.result_path = ResultPath(options.out_dir, options.controller, spec.name, i, job.seed);
       ++summary.total;
