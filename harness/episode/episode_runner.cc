@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/config/data_path.h"
+#include "common/config/text_hash.h"
 #include "harness/episode/action_applier.h"
 #include "harness/episode/event_queue.h"
 #include "harness/episode/provenance.h"
@@ -32,17 +33,6 @@ ordered_json TripletsJson(const std::vector<Triplet>& triplets) {
 }
 
 // FNV-1a of the resolved config's text: short, stable, no extra dependency.
-std::string Hash(const std::string& text) {
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  std::ostringstream s;
-  s << std::hex << h;
-  return s.str();
-}
-
 std::string FileText(const std::string& path) {
   std::ifstream f(path);
   std::stringstream text;
@@ -305,11 +295,11 @@ metrics::ResultRecord Episode::Run() {
                           {"config_file", options_.controller_config_path},
                           {"overrides", options_.controller_overrides},
                           {"settings", options_.controller_settings},
-                          {"settings_hash", Hash(options_.controller_settings.dump())},
+                          {"settings_hash", config::TextHash(options_.controller_settings.dump())},
                           {"camera", {CameraWidth(), CameraHeight()}},
                           {"control_rate_hz", specs_.control_rate_hz}};
   record_.resolved_config = config;
-  record_.config_hash = Hash(config.dump());
+  record_.config_hash = config::TextHash(config.dump());
   try {
     Setup();
     while (!done_) {

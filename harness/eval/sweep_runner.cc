@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/config/text_hash.h"
 #include "controllers/registry.h"
 #include "harness/episode/provenance.h"
 #include "harness/eval/sweep.h"
@@ -143,7 +144,7 @@ ordered_json PlanSweep(const SweepSpec& spec) {
       cells.push_back({{"label", c.label}, {"setting", s}, {"episodes", spec.episodes}});
   return {{"sweep", spec.name},
           {"file", spec.source},
-          {"hash", TextHash(spec.text)},
+          {"hash", config::TextHash(spec.text)},
           {"controllers", controllers},
           {"settings", spec.settings},
           {"cells", cells},
@@ -191,7 +192,7 @@ int RunShard(const SweepSpec& spec, int shard, const std::string& out_dir, int j
                        ? ReadJson(record)
                        : ordered_json{{"shard", shard}, {"of", spec.shards}, {"runs", ordered_json::array()}};
   const metrics::Provenance p = episode::CurrentProvenance();
-  j["sweep_hash"] = TextHash(spec.text);
+  j["sweep_hash"] = config::TextHash(spec.text);
   j["runs"].push_back({{"host", p.host},
                        {"started_utc", started},
                        {"wall_time_s", wall},
@@ -321,7 +322,7 @@ ordered_json MergeSweep(const SweepSpec& spec, const std::string& out_dir) {
   ordered_json merged;
   merged["sweep"] = {{"name", spec.name},
                      {"file", spec.source},
-                     {"hash", TextHash(spec.text)},
+                     {"hash", config::TextHash(spec.text)},
                      {"text", spec.text},
                      {"episodes_per_cell", spec.episodes},
                      {"first_episode", spec.first_episode},

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/config/data_path.h"
+#include "common/config/text_hash.h"
 #include "common/config/yaml_config.h"
 #include "harness/eval/sweep.h"
 
@@ -16,17 +17,6 @@ namespace tts::eval {
 
 using config::ConfigError;
 using config::ConfigNode;
-
-std::string TextHash(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  std::ostringstream s;
-  s << std::hex << h;
-  return s.str();
-}
 
 namespace {
 

@@ -43,7 +43,4 @@ struct SweepSpec {
 // Throws config::ConfigError naming the file and the key.
 SweepSpec LoadSweepSpec(const std::string& path);
 
-// FNV-1a hex digest of a text (the sweep file's hash in the provenance).
-std::string TextHash(const std::string& text);
-
 }  // namespace tts::eval
