@@ -14,7 +14,7 @@ tts_library(tts_perception
   DEPS tts_controller_api)
 
 tts_library(tts_relation_base
-  SRCS relation/ltp_input.cc relation/ltp_config.cc relation/change_flag.cc
+  SRCS relation/ltp_input.cc relation/ltp_config.cc relation/change_flag.cc relation/relation_monitor.cc
   DEPS tts_perception tts_relations tts_learning_base)
 
 tts_library(tts_ltp
