@@ -24,8 +24,13 @@ function(tts_test name)
   _tts_common(${name})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} tts_config GTest::gtest GTest::gtest_main)
   include(GoogleTest)
+  # Each build tree has its own temporary folder (gtest's TempDir()), so test runs of two
+  # checkouts on one machine never share a fixed path under /tmp.
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test_tmp)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "TTS_DATA_DIR=${TTS_SOURCE_DATA_DIR}" ${ARG_PROPERTIES})
+                       PROPERTIES ENVIRONMENT "TTS_DATA_DIR=${TTS_SOURCE_DATA_DIR}"
+                                  ENVIRONMENT_MODIFICATION "TEST_TMPDIR=set:${CMAKE_BINARY_DIR}/test_tmp"
+                                  ${ARG_PROPERTIES})
 endfunction()
 
 function(tts_benchmark name)

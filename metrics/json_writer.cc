@@ -55,7 +55,7 @@ void JsonWriter::Write(const Table1& table, std::ostream& out) {
     rows.push_back(std::move(r));
   }
   j["rows"] = std::move(rows);
-  out << j.dump(2) << '\n';
+  out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
 }
 
 }  // namespace tts::metrics

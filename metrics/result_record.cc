@@ -228,7 +228,7 @@ std::string ToJson(const ResultRecord& r) {
   p["start_time_utc"] = r.provenance.start_time_utc;
   p["tts_version"] = r.provenance.tts_version;
   j["provenance"] = std::move(p);
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 ResultRecord ResultFromJson(const std::string& text, const std::string& source) {

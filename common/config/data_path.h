@@ -7,7 +7,13 @@
 namespace tts::config {
 
 std::string DataRoot();
-// `path` as given if absolute, else relative to DataRoot().
+// A path inside a project file (a scenario's `scene:`, a scene's `urdf:`, a sweep's
+// `config:`): as given if absolute, else relative to DataRoot().
 std::string ResolveDataPath(const std::string& path);
+
+// A path a user gave on the command line: as given if absolute; else relative to the current
+// directory if it exists there (returned absolute, so it is the file that is both checked and
+// read); else relative to DataRoot() — so the shipped files' paths work from any directory.
+std::string ResolveInputPath(const std::string& path);
 
 }  // namespace tts::config

@@ -7,6 +7,8 @@
 #include <string>
 
 #include "harness/cli/cli_support.h"
+#include "harness/cli/cli_validators.h"
+#include "harness/cli/output_path.h"
 #include "harness/collect/collection.h"
 #include "harness/eval/sweep.h"
 
@@ -31,18 +33,20 @@ void AddCollectCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "collect",
       "Collect demonstrations (expert robot demos or human-hand videos) into an HDF5 dataset; rerun to resume");
-  cmd->add_option("--scenario", a->scenario, "setting name (scenarios/settings/NAME.yaml) or file")->required();
+  cmd->add_option("--scenario", a->scenario, "setting name (scenarios/settings/NAME.yaml) or file")
+      ->required()
+      ->check(NotAFlag());
   cmd->add_option("--embodiment", a->embodiment,
                   "robot (expert demos, seen settings only) or human (action-free videos)")
       ->check(CLI::IsMember({"robot", "human"}))
       ->capture_default_str();
   cmd->add_option("--episodes", a->episodes, "demos to store (default: 30 robot, 50 human)")
-      ->check(CLI::Range(0, 100000));
+      ->check(CLI::Range(1, 100000));
   cmd->add_option("--annotated", a->annotated, "the first this many demos are marked annotated")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   cmd->add_option("--jobs", a->jobs, "worker processes at once")->check(CLI::Range(1, 256))->capture_default_str();
-  cmd->add_option("--out", a->out, "dataset file (.h5)")->required();
+  cmd->add_option("--out", a->out, "dataset file (.h5)")->required()->check(NotAFlag());
   cmd->add_option("--size", a->size, "stored image size in px (both views, square)")
       ->check(CLI::Range(16, 1280))
       ->capture_default_str();
@@ -52,6 +56,7 @@ void AddCollectCommand(CLI::App& app) {
   cmd->callback([a] {
     const std::string path = eval::ScenarioPath(a->scenario);
     RequireFile(path, "--scenario");
+    RequireOutputFile(a->out, "--out", {{path, "--scenario"}});
     collect::CollectOptions o;
     o.scenario = path;
     o.embodiment = dataset::EmbodimentFromString(a->embodiment);

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "harness/cli/cli_support.h"
+#include "harness/cli/output_path.h"
 #include "harness/inspect/dataset_info.h"
 #include "harness/inspect/dataset_input.h"
 #include "harness/inspect/demo_video.h"
@@ -96,6 +97,7 @@ void AddVideo(CLI::App& parent) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmd->callback([a] {
+    RequireOutputFile(a->out, "--out", {{a->file, "the dataset argument"}});
     RequireOutputDir(a->out, "--out");
     inspect::VideoOptions o;
     o.scale = a->scale;
@@ -117,6 +119,7 @@ void AddGraph(CLI::App& parent) {
   cmd->add_option("--out", a->out, "output graph (.dot)")->required();
   cmd->add_flag("--with-gripper", a->with_gripper, "keep the gripper's own transitions (over, grasped, not_grasped)");
   cmd->callback([a] {
+    RequireOutputFile(a->out, "--out", {{a->file, "the dataset argument"}});
     RequireOutputDir(a->out, "--out");
     inspect::TransitionGraph graph;
     inspect::GraphFilter filter;

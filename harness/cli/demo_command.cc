@@ -6,6 +6,7 @@
 
 #include "common/config/data_path.h"
 #include "harness/cli/cli_support.h"
+#include "harness/cli/output_path.h"
 #include "harness/cli/render_command.h"
 #include "harness/demo/pick_demo.h"
 #include "harness/rig/sim_rig.h"
@@ -29,7 +30,7 @@ void AddDemoCommand(CLI::App& app) {
   cmd->add_option("--object", args->object, "the object to pick")->capture_default_str();
   cmd->add_option("--out", args->out, "output directory for the images")->capture_default_str();
   cmd->callback([args] {
-    const std::string scene_path = config::ResolveDataPath(args->scene);
+    const std::string scene_path = config::ResolveInputPath(args->scene);
     RequireFile(scene_path, "--scene");
     rig::SimRig rig(world::LoadSceneConfig(scene_path));
     int object = -1;
@@ -38,6 +39,7 @@ void AddDemoCommand(CLI::App& app) {
     } catch (const std::out_of_range& e) {
       throw UsageError(std::string("--object: ") + e.what());
     }
+    RequireOutputDirectory(args->out, "--out", {{scene_path, "--scene"}});
     MakeDirectories(args->out);
     std::vector<std::string> files = WriteViews(rig.cameras().Capture(), args->out, "before_");
     std::cout << "scene " << args->scene << ": " << rig.world().num_objects() << " objects, picking '" << args->object

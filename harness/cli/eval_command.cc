@@ -5,11 +5,15 @@
 #include <iostream>
 #include <memory>
 
+#include "common/config/data_path.h"
 #include "controllers/registry.h"
 #include "harness/cli/cli_support.h"
+#include "harness/cli/cli_validators.h"
+#include "harness/cli/output_path.h"
 #include "harness/episode/episode_runner.h"
 #include "harness/episode/video_recorder.h"
 #include "harness/eval/sweep.h"
+#include "metrics/config_mix.h"
 #include "metrics/csv_writer.h"
 #include "metrics/markdown_writer.h"
 #include "metrics/result_record.h"
@@ -33,6 +37,7 @@ struct EvalArgs {
 
 struct ReportArgs {
   std::string dir;
+  bool allow_mixed_configs = false;
 };
 
 struct RunArgs {
@@ -44,6 +49,9 @@ struct RunArgs {
   std::string video;
   std::string trace;
 };
+
+// The --config path by the command-line rule (common/config/data_path.h), "" for none.
+std::string ConfigPath(const std::string& config) { return config.empty() ? config : config::ResolveInputPath(config); }
 
 controllers::ConfiguredController Controller(const std::string& name, const std::string& config,
                                              const std::vector<std::string>& overrides) {
@@ -68,18 +76,20 @@ void AddEval(CLI::App& app) {
       "eval", "Run a controller on scenarios in worker processes; one result file per episode; rerun to resume");
   cmd->add_option("--scenario", a->scenarios, "setting names (scenarios/settings/NAME.yaml) or files")
       ->required()
-      ->expected(1, -1);
-  cmd->add_option("--controller", a->controller, "controller name")->required();
+      ->expected(1, -1)
+      ->check(NotAFlag());
+  cmd->add_option("--controller", a->controller, "controller name")->required()->check(NotAFlag());
   cmd->add_option("--config", a->config, "controller YAML");
   AddSetOption(cmd, &a->overrides);
   cmd->add_option("--episodes", a->episodes, "episodes per scenario")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmd->add_option("--jobs", a->jobs, "worker processes")->check(CLI::Range(1, 256))->capture_default_str();
-  cmd->add_option("--out", a->out, "results directory")->required();
+  cmd->add_option("--out", a->out, "results directory")->required()->check(NotAFlag());
   cmd->add_flag("--no-traces", a->no_traces, "do not write per-episode traces");
   cmd->add_option("--shard", a->shard, "run only shard i of N (i/N, 0-based): job k of the sweep is in shard k mod N");
   cmd->callback([a] {
+    a->config = ConfigPath(a->config);
     int shard_index = 0, shard_count = 1;
     if (!a->shard.empty()) {
       char tail = 0;
@@ -88,7 +98,12 @@ void AddEval(CLI::App& app) {
         throw UsageError("--shard '" + a->shard + "': expected i/N with 0 <= i < N, e.g. 0/4");
     }
     Controller(a->controller, a->config, a->overrides);  // fail fast on a bad name, config or override
-    for (const std::string& s : a->scenarios) RequireFile(eval::ScenarioPath(s), "--scenario");
+    std::vector<NamedInput> inputs = {{a->config, "--config"}};
+    for (const std::string& s : a->scenarios) {
+      RequireFile(eval::ScenarioPath(s), "--scenario");
+      inputs.push_back({eval::ScenarioPath(s), "--scenario"});
+    }
+    RequireOutputDirectory(a->out, "--out", inputs);
     eval::SweepOptions o;
     o.scenarios = a->scenarios;
     o.controller = a->controller;
@@ -100,9 +115,25 @@ void AddEval(CLI::App& app) {
     o.write_traces = !a->no_traces;
     o.shard_index = shard_index;
     o.shard_count = shard_count;
-    const eval::SweepSummary s = eval::RunSweep(o);
-    std::printf("%d episodes: %d already done, %d run now (%d succeeded, %d crashed workers); results in %s\n", s.total,
-                s.already_done, s.ran, s.succeeded, s.crashed, a->out.c_str());
+    eval::SweepSummary s;
+    try {
+      s = eval::RunSweep(o);
+    } catch (const eval::MixedResultsError& e) {
+      throw UsageError(e.what());
+    }
+    std::printf(
+        "%d episodes: %d already done, %d run now (%d succeeded, %d errors, %d crashed workers); results in %s\n",
+        s.total, s.already_done, s.ran, s.succeeded, s.errors(), s.crashed, a->out.c_str());
+    if (s.redone_unreadable + s.retried_errors > 0)
+      std::printf("run again: %d unreadable result files, %d stored errors\n", s.redone_unreadable, s.retried_errors);
+    // A nightly job must not call this green: any episode that ended in an error (its result
+    // is written, marked "error") makes the exit status 1.
+    if (s.errors() > 0) {
+      std::fflush(stdout);
+      for (const auto& [why, count] : s.error_reasons)
+        std::fprintf(stderr, "tts eval: %d x error: %s\n", count, why.c_str());
+      throw ExitStatus{1};
+    }
   });
 }
 
@@ -111,11 +142,21 @@ void AddReport(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "report", "Print the Table I layout of the results under DIR; writes DIR/table1.md and DIR/table1.csv");
   cmd->add_option("dir", a->dir, "results directory (of tts eval)")->required()->check(CLI::ExistingDirectory);
+  cmd->add_flag("--allow-mixed-configs", a->allow_mixed_configs,
+                "pool a cell's episodes even when their config hashes differ (warned)");
   cmd->callback([a] {
     std::vector<std::string> warnings;
     metrics::LoadStats stats;
     const std::vector<metrics::ResultRecord> records = metrics::LoadResultsDir(a->dir, &warnings, &stats);
     for (const std::string& w : warnings) std::cerr << "tts report: warning: " << w << "\n";
+    const std::vector<std::string> mixed = metrics::MixedConfigCells(records);
+    if (!mixed.empty() && !a->allow_mixed_configs) {
+      for (const std::string& m : mixed) std::cerr << "tts report: " << m << "\n";
+      throw UsageError(a->dir + ": " + std::to_string(mixed.size()) +
+                       " table cell(s) pool episodes of different configs (listed above); rerun them into one "
+                       "folder per config, or pass --allow-mixed-configs");
+    }
+    for (const std::string& m : mixed) std::cerr << "tts report: warning: mixed configs: " << m << "\n";
     metrics::Table1Inputs inputs;
     inputs.result_files_read = stats.files_found;
     inputs.notes = {"Simulated (tts-harness), not the paper's real-robot numbers.",
@@ -135,16 +176,21 @@ void AddRun(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand(
       "run", "Run one episode; optionally write a video of both views with the subgoal and time drawn on");
-  cmd->add_option("--scenario", a->scenario, "setting name or file")->required();
-  cmd->add_option("--controller", a->controller, "controller name")->required();
+  cmd->add_option("--scenario", a->scenario, "setting name or file")->required()->check(NotAFlag());
+  cmd->add_option("--controller", a->controller, "controller name")->required()->check(NotAFlag());
   cmd->add_option("--config", a->config, "controller YAML");
   AddSetOption(cmd, &a->overrides);
-  cmd->add_option("--seed", a->seed, "episode seed")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "episode seed")->check(SeedNumber())->capture_default_str();
   cmd->add_option("--video", a->video, "output video (.mp4)");
   cmd->add_option("--trace", a->trace, "output trace (.jsonl)");
   cmd->callback([a] {
+    a->config = ConfigPath(a->config);
     const std::string path = eval::ScenarioPath(a->scenario);
     RequireFile(path, "--scenario");
+    const std::vector<NamedInput> inputs = {{path, "--scenario"}, {a->config, "--config"}};
+    if (!a->trace.empty()) RequireOutputFile(a->trace, "--trace", inputs);
+    if (!a->video.empty()) RequireOutputFile(a->video, "--video", inputs);
+    if (!a->trace.empty() && a->trace == a->video) throw UsageError("--trace and --video name the same file");
     const scenarios::ScenarioSpec spec = scenarios::LoadScenario(path);
     controllers::ConfiguredController made = Controller(a->controller, a->config, a->overrides);
     controllers::Controller* controller = made.controller.get();

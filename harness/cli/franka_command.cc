@@ -11,6 +11,7 @@
 
 #include "common/config/data_path.h"
 #include "harness/cli/cli_support.h"
+#include "harness/cli/cli_validators.h"
 #include "harness/franka/emulated_rig_arm.h"
 #include "harness/world/scene_config.h"
 #include "robots/franka/fci_emulator_server.h"
@@ -58,9 +59,11 @@ void AddFrankaEmulatorCommand(CLI::App& app) {
   cmd->add_option("--host", a->host, "IPv4 address to listen on")->capture_default_str();
   cmd->add_option("--safety", a->safety,
                   "limits YAML the robot's reflexes use (default: robots/safety/panda_safety.yaml)");
-  cmd->add_option("--seconds", a->seconds, "stop after this long (0: until interrupted)")->capture_default_str();
+  cmd->add_option("--seconds", a->seconds, "stop after this long (0: until interrupted)")
+      ->check(FiniteRange(0.0, 1e7))
+      ->capture_default_str();
   cmd->callback([a] {
-    const std::string scene_path = config::ResolveDataPath(a->scene);
+    const std::string scene_path = config::ResolveInputPath(a->scene);
     RequireFile(scene_path, "--scene");
     franka_emulator::EmulatedRigArm arm(world::LoadSceneConfig(scene_path));
     const robots::SafetyLimits limits =
@@ -95,7 +98,7 @@ void AddRobotMoveCommand(CLI::App& robot) {
   cmd->add_option("--backend", a->backend, "franka (the simulated arm is driven by tts run)")->required();
   cmd->add_option("--robot-ip", a->robot_ip, "robot (or emulator) address")->required();
   cmd->add_option("--to", a->to, "x,y,z,qw,qx,qy,qz in the base frame (m; unit quaternion)")->required();
-  cmd->add_option("--speed", a->speed, "TCP speed, m/s")->capture_default_str()->check(CLI::Range(0.01, 0.5));
+  cmd->add_option("--speed", a->speed, "TCP speed, m/s")->capture_default_str()->check(FiniteRange(0.01, 0.5));
   cmd->add_option("--safety", a->safety, "safety limits YAML (default: robots/safety/panda_safety.yaml)");
   cmd->add_flag("!--no-realtime", a->realtime, "let libfranka run without a real-time kernel (the emulator)");
   cmd->callback([a] {

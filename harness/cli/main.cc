@@ -20,6 +20,21 @@
 #include "harness/cli/train_command.h"
 #include "robots/urdf_parser.h"
 
+namespace {
+
+// CLI11 answers an unknown command with "A subcommand is required"; this says what was wrong.
+// "" if `name` is one of the commands.
+std::string UnknownCommand(CLI::App& app, const std::string& name) {
+  std::string names;
+  for (CLI::App* c : app.get_subcommands([](CLI::App*) { return true; })) {
+    if (c->check_name(name)) return "";
+    names += (names.empty() ? "" : ", ") + c->get_name();
+  }
+  return "unknown command '" + name + "'; the commands are " + names + " (see tts --help)";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"tts-harness: simulation and evaluation harness for the Triplet-to-Track System"};
   app.require_subcommand(1);
@@ -37,6 +52,13 @@ int main(int argc, char** argv) {
   tts::cli::AddRelationCommand(app);
   tts::cli::AddGraphCommand(app);
   tts::cli::AddSweepCommand(app);
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string unknown = UnknownCommand(app, argv[1]);
+    if (!unknown.empty()) {
+      std::cerr << "tts: " << unknown << "\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const tts::cli::ExitStatus& e) {

@@ -4,7 +4,10 @@
 #include <iostream>
 #include <memory>
 
+#include "common/config/data_path.h"
 #include "harness/cli/cli_support.h"
+#include "harness/cli/cli_validators.h"
+#include "harness/cli/output_path.h"
 #include "harness/eval/sweep.h"
 #include "harness/rig/framing.h"
 #include "harness/rig/sim_rig.h"
@@ -86,12 +89,13 @@ void AddRenderCommand(CLI::App& app) {
       cmd->add_option("--scenario", args->scenario, "a setting name (e.g. dsb_seen) or a scenario file: its episode");
   scene->excludes(scenario);
   cmd->add_option("--seed", args->seed, "the episode's seed (with --scenario; default: its first episode's)")
+      ->check(SeedNumber())
       ->needs(scenario)
       ->each([args](const std::string&) { args->seed_given = true; });
   cmd->add_option("--out", args->out, "output directory (required unless --measure)");
   cmd->add_option("--width", args->width, "image width in px (default: the scene's)")->check(CLI::Range(8, 4096));
   cmd->add_option("--height", args->height, "image height in px (default: the scene's)")->check(CLI::Range(8, 4096));
-  cmd->add_option("--settle", args->settle_s, "simulate this long (s) before rendering")->check(CLI::Range(0.0, 60.0));
+  cmd->add_option("--settle", args->settle_s, "simulate this long (s) before rendering")->check(FiniteRange(0.0, 60.0));
   cmd->add_option("--measure", args->measure,
                   "with --scenario: instead of writing images, print how many px across every kind of object is "
                   "in each view over the scenario's first N episodes (docs/cameras.md)")
@@ -114,8 +118,10 @@ void AddRenderCommand(CLI::App& app) {
       task = std::make_unique<scenarios::Task>(spec, seed);
       what = spec.name + " seed " + std::to_string(seed);
     } else {
+      args->scene = config::ResolveInputPath(args->scene);
       RequireFile(args->scene, "--scene");
     }
+    RequireOutputDirectory(args->out, "--out", {{args->scene, "--scene"}});
     rig::SimRig rig(task ? task->scene() : world::LoadSceneConfig(args->scene), args->width, args->height);
     if (task) task->Build(&rig.world());
     while (rig.world().time_s() < args->settle_s) rig.world().Step();

@@ -21,7 +21,7 @@ struct RobotArgs {
 };
 
 robots::KinematicChain LoadChain(const RobotArgs& a) {
-  const std::string path = config::ResolveDataPath(a.urdf);
+  const std::string path = config::ResolveInputPath(a.urdf);
   RequireFile(path, "--urdf");
   const robots::RobotDescription robot = robots::LoadUrdfFile(path);
   try {
@@ -40,7 +40,7 @@ std::string PoseJson(const Eigen::Isometry3d& pose, const Eigen::VectorXd& q) {
 }
 
 void AddChainOptions(CLI::App* cmd, RobotArgs* a) {
-  cmd->add_option("--urdf", a->urdf, "robot URDF (relative to the data root)")->capture_default_str();
+  cmd->add_option("--urdf", a->urdf, "robot URDF (a path, or relative to the data root)")->capture_default_str();
   cmd->add_option("--base", a->base, "base link of the chain")->capture_default_str();
   cmd->add_option("--tip", a->tip, "tip link of the chain")->capture_default_str();
 }

@@ -9,6 +9,8 @@
 #include <thread>
 
 #include "harness/cli/cli_support.h"
+#include "harness/cli/cli_validators.h"
+#include "harness/cli/output_path.h"
 #include "harness/eval/slurm_submit.h"
 #include "harness/eval/sweep_compare.h"
 #include "harness/eval/sweep_runner.h"
@@ -82,6 +84,7 @@ void AddRun(CLI::App* sweep) {
   cmd->add_flag("--wait", a->wait, "with --slurm: wait until the merge job has finished");
   cmd->callback([a] {
     const eval::SweepSpec spec = Load(a->file);
+    RequireOutputDirectory(a->out, "--out", {{a->file, "the sweep file"}});
     MakeDirectories(a->out);
     if (a->slurm) {
       const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
@@ -127,6 +130,7 @@ void AddShard(CLI::App* sweep) {
     if (a->shard >= spec.shards)
       throw UsageError("--index " + std::to_string(a->shard) + ": the sweep has shards 0.." +
                        std::to_string(spec.shards - 1));
+    RequireOutputDirectory(a->out, "--out", {{a->file, "the sweep file"}});
     MakeDirectories(a->out);
     const int crashed = eval::RunShard(spec, a->shard, a->out, a->jobs);
     std::printf("shard %d of %d done (%d crashed workers) in %s\n", a->shard, spec.shards, crashed,
@@ -160,10 +164,10 @@ void AddCompare(CLI::App* sweep) {
       ->required()
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--alpha", a->alpha, "family-wise significance level across cells")
-      ->check(CLI::Range(1e-6, 0.5))
+      ->check(FiniteRange(1e-6, 0.5))
       ->capture_default_str();
   cmd->add_option("--speed-tolerance", a->speed_tolerance, "flag a cell this much slower (0.25 = 25%)")
-      ->check(CLI::Range(0.0, 100.0))
+      ->check(FiniteRange(0.0, 100.0))
       ->capture_default_str();
   cmd->add_option("--report", a->report, "write REPORT.md, REPORT.csv and REPORT.json (default TONIGHT/compare)");
   cmd->callback([a] {

@@ -14,6 +14,7 @@
 #include "controllers/tts/relation/ltp_config.h"
 #include "controllers/tts/relation/ltp_model.h"
 #include "harness/cli/cli_support.h"
+#include "harness/cli/output_path.h"
 #include "harness/episode/provenance.h"
 #include "harness/inspect/graph_dot.h"
 #include "harness/learn/ltp_evaluation.h"
@@ -115,6 +116,7 @@ void AddGraphCommand(CLI::App& app) {
   cmd->callback([a] {
     RequireFile(a->checkpoint, "--checkpoint");
     for (const auto& f : a->data) RequireFile(f, "--data");
+    RequireOutputDirectory(a->out, "--out", {{a->checkpoint, "--checkpoint"}});
     relation::SetNumThreads(1);
     auto ltp = relation::LtpPredictor::Load(a->checkpoint);
     MakeDirectories(a->out);
@@ -157,6 +159,7 @@ void AddTrainCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->callback([a] {
     RequireFile(a->config, "--config");
+    RequireOutputDirectory(a->out, "--out", {{a->config, "--config"}});
     if (a->model == "ltp") RunTrainLtp(*a);
   });
 }
@@ -177,6 +180,7 @@ void AddRelationCommand(CLI::App& app) {
   cmd->callback([a] {
     RequireFile(a->checkpoint, "--checkpoint");
     for (const auto& f : a->data) RequireFile(f, "--data");
+    RequireOutputDirectory(a->out, "--out", {{a->checkpoint, "--checkpoint"}});
     if (a->options.check_every < 1) throw UsageError("--check-every: must be >= 1");
     if (a->options.flag_window < 1) throw UsageError("--window: must be >= 1");
     relation::SetNumThreads(a->threads);

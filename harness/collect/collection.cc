@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/config/text_file.h"
 #include "controllers/expert/expert_controller.h"
 #include "harness/collect/episode_recorder.h"
 #include "harness/collect/relation_segments.h"
@@ -29,6 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
+// A worker's failure note (any bytes; it is only printed).
 std::string FileText(const std::string& path) {
   std::ifstream f(path);
   std::stringstream s;
@@ -118,7 +120,7 @@ CollectSummary RunCollection(const CollectOptions& options) {
   env["collection"] = request;
   env["episodes_requested"] = o.episodes;
   env["scenario_file"] = scenario_path;
-  env["scenario_yaml"] = FileText(scenario_path);
+  env["scenario_yaml"] = config::ReadTextFile(scenario_path);
   const std::string env_text = env.dump();
 
   CollectSummary summary;
@@ -145,6 +147,11 @@ CollectSummary RunCollection(const CollectOptions& options) {
                                     (had["collection"].contains(key) ? had["collection"][key].dump() : "(none)") +
                                     ", this request has " + value.dump() + "; use another --out");
     }
+    // The same path may hold another version of the task: an edited scenario file is another
+    // collection (its text is stored whole in /data@env_args).
+    if (had.contains("scenario_yaml") && had["scenario_yaml"] != env["scenario_yaml"])
+      throw std::invalid_argument(o.out + ": was collected from another version of " + scenario_path +
+                                  " (the file changed since); use another --out");
     summary.stored_before = static_cast<int>(existing.demos().size());
     attempts = static_cast<int>(existing.DataAttr("attempts").value_or(0));
     failed = static_cast<int>(existing.DataAttr("failed_attempts").value_or(0));

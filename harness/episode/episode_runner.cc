@@ -3,20 +3,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
-#include "common/config/data_path.h"
 #include "common/config/text_hash.h"
 #include "harness/episode/action_applier.h"
 #include "harness/episode/event_queue.h"
 #include "harness/episode/provenance.h"
+#include "harness/episode/resolved_config.h"
 #include "harness/episode/sim_ground_truth.h"
 #include "harness/episode/trace_writer.h"
 #include "harness/rig/sim_rig.h"
 #include "harness/world/scene_config.h"
-#include "robots/cameras/camera_rig_yaml.h"
 #include "robots/safety/safe_backend.h"
 #include "scenarios/task.h"
 
@@ -30,14 +27,6 @@ ordered_json TripletsJson(const std::vector<Triplet>& triplets) {
   ordered_json out = ordered_json::array();
   for (const Triplet& t : triplets) out.push_back({t.subject, t.relation, t.object});
   return out;
-}
-
-// FNV-1a of the resolved config's text: short, stable, no extra dependency.
-std::string FileText(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream text;
-  text << f.rdbuf();
-  return text.str();
 }
 
 // One episode's mutable state, driven by the event queue.
@@ -65,15 +54,8 @@ class Episode {
   // Writes the safety layer's clips, refusals and stops since the last call to the trace.
   void TraceSafetyEvents();
   double t() const { return rig_->world().time_s(); }
-  // The run's camera size if given, else the controller's, else the scenario's rig's.
-  int CameraWidth() const {
-    if (options_.camera_width > 0) return options_.camera_width;
-    return specs_.camera_width > 0 ? specs_.camera_width : spec_.cameras.front().width;
-  }
-  int CameraHeight() const {
-    if (options_.camera_height > 0) return options_.camera_height;
-    return specs_.camera_height > 0 ? specs_.camera_height : spec_.cameras.front().height;
-  }
+  int CameraWidth() const { return EpisodeCameraSize(spec_, specs_, options_).width; }
+  int CameraHeight() const { return EpisodeCameraSize(spec_, specs_, options_).height; }
   int64_t Steps(double seconds) const {
     return std::max<int64_t>(1, std::llround(seconds / rig_->world().config().physics.time_step_s));
   }
@@ -279,27 +261,8 @@ metrics::ResultRecord Episode::Run() {
   record_.seed = seed_;
   record_.episode_index = options_.episode_index;
   record_.provenance = CurrentProvenance();
-  ordered_json config;
-  config["scenario"] = {{"name", spec_.name}, {"file", spec_.source}, {"yaml", FileText(spec_.source)}};
-  config["embodiment"] = rig::ToString(options_.embodiment);
-  std::vector<robots::CameraSpec> cameras = spec_.cameras;
-  robots::SetOutputSize(&cameras, CameraWidth(), CameraHeight());
-  config["cameras"] = robots::CameraRigJson(cameras);
-  // The scene and physics files as they were read (the scenario names the scene, the scene
-  // its physics), so a record survives edited files and changed defaults.
-  const std::string scene_path = config::ResolveDataPath(spec_.scene);
-  const std::string physics_path = world::ScenePhysicsPath(scene_path);
-  config["scene"] = {{"file", spec_.scene}, {"yaml", FileText(scene_path)}};
-  config["physics"] = {{"file", physics_path}, {"yaml", FileText(physics_path)}};
-  config["controller"] = {{"name", specs_.name},
-                          {"config_file", options_.controller_config_path},
-                          {"overrides", options_.controller_overrides},
-                          {"settings", options_.controller_settings},
-                          {"settings_hash", config::TextHash(options_.controller_settings.dump())},
-                          {"camera", {CameraWidth(), CameraHeight()}},
-                          {"control_rate_hz", specs_.control_rate_hz}};
-  record_.resolved_config = config;
-  record_.config_hash = config::TextHash(config.dump());
+  record_.resolved_config = ResolvedConfig(spec_, specs_, options_);
+  record_.config_hash = config::TextHash(record_.resolved_config.dump());
   try {
     Setup();
     while (!done_) {

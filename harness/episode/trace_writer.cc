@@ -17,7 +17,9 @@ void TraceWriter::Write(double t_s, const std::string& type, nlohmann::ordered_j
   line["t"] = std::round(t_s * 1e6) / 1e6;  // µs: enough, and stable text across runs
   line["type"] = type;
   for (auto& [key, value] : fields.items()) line[key] = value;
-  out_ << line.dump() << '\n';
+  // Invalid UTF-8 (bytes from a file or a controller) becomes U+FFFD rather than a throw that
+  // would cut the trace short.
+  out_ << line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
   out_.flush();
 }
 

@@ -8,6 +8,7 @@
 #include "controllers/registry.h"
 #include "harness/episode/episode_runner.h"
 #include "harness/episode/provenance.h"
+#include "harness/episode/resolved_config.h"
 #include "harness/process/progress.h"
 #include "harness/process/worker_pool.h"
 #include "metrics/result_record.h"
@@ -23,29 +24,9 @@ struct Job {
   std::string result_path;
 };
 
-// Runs one episode in this (child) process and saves its result. Returns the exit code.
-int RunJob(const Job& job, const SweepOptions& options) {
-  try {
-    controllers::ConfiguredController made = controllers::MakeConfiguredController(
-        options.controller, {options.controller_config, options.controller_overrides});
-    episode::RunOptions run;
-    run.episode_index = job.episode;
-    run.controller_config_path = options.controller_config;
-    run.controller_overrides = options.controller_overrides;
-    run.controller_settings = made.settings;
-    if (options.write_traces) run.trace_path = job.result_path.substr(0, job.result_path.size() - 5) + ".trace.jsonl";
-    const metrics::ResultRecord record = episode::RunEpisode(job.spec, job.seed, made.controller.get(), run);
-    metrics::SaveResultAtomically(record, job.result_path);
-    return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tts eval: %s seed %llu: %s\n", job.spec.name.c_str(),
-                 static_cast<unsigned long long>(job.seed), e.what());
-    return 3;
-  }
-}
-
-// A worker died without a result: record it as an error so the table shows it.
-void RecordCrash(const Job& job, const SweepOptions& options, const std::string& why) {
+// An episode that ended before it had a result (it could not be built, or its worker died):
+// an error result saying why, so the table and the summary show it.
+void RecordError(const Job& job, const SweepOptions& options, const std::string& why) {
   metrics::ResultRecord r;
   r.scenario = job.spec.name;
   r.family = scenarios::ToString(job.spec.family);
@@ -55,17 +36,65 @@ void RecordCrash(const Job& job, const SweepOptions& options, const std::string&
   r.episode_index = job.episode;
   r.config_hash = "0";
   r.outcome = metrics::kOutcomeError;
-  r.failure_reason = "error: worker " + why;
-  r.error = "worker " + why;
+  r.failure_reason = "error: " + why;
+  r.error = why;
   r.provenance = episode::CurrentProvenance();
   metrics::SaveResultAtomically(r, job.result_path);
+}
+
+// How the episode of `job` runs (and what its record's config hash is made from).
+episode::RunOptions JobRunOptions(const Job& job, const SweepOptions& options, const nlohmann::ordered_json& settings) {
+  episode::RunOptions run;
+  run.episode_index = job.episode;
+  run.controller_config_path = options.controller_config;
+  run.controller_overrides = options.controller_overrides;
+  run.controller_settings = settings;
+  if (options.write_traces) run.trace_path = job.result_path.substr(0, job.result_path.size() - 5) + ".trace.jsonl";
+  return run;
+}
+
+// Runs one episode in this (child) process and saves its result. Returns the exit code.
+int RunJob(const Job& job, const SweepOptions& options) {
+  try {
+    controllers::ConfiguredController made = controllers::MakeConfiguredController(
+        options.controller, {options.controller_config, options.controller_overrides});
+    const metrics::ResultRecord record =
+        episode::RunEpisode(job.spec, job.seed, made.controller.get(), JobRunOptions(job, options, made.settings));
+    metrics::SaveResultAtomically(record, job.result_path);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tts eval: %s seed %llu: %s\n", job.spec.name.c_str(),
+                 static_cast<unsigned long long>(job.seed), e.what());
+    try {
+      RecordError(job, options, e.what());
+    } catch (const std::exception&) {
+      // Nothing more to do: the parent records the missing result as a crash.
+    }
+    return 3;
+  }
+}
+
+enum class StoredResult { kDone, kOtherConfig, kUnreadable, kError };
+
+// What an episode's existing result file means for a rerun: done (same config), made with
+// another config (refused), unreadable (a truncated or corrupt file: run again) or an error
+// (a crashed worker or a failed setup: tried again).
+StoredResult CheckStoredResult(const std::string& path, const std::string& config_hash) {
+  metrics::ResultRecord r;
+  try {
+    r = metrics::LoadResult(path);
+  } catch (const std::exception&) {
+    return StoredResult::kUnreadable;
+  }
+  if (r.outcome == metrics::kOutcomeError) return StoredResult::kError;
+  return r.config_hash == config_hash ? StoredResult::kDone : StoredResult::kOtherConfig;
 }
 
 }  // namespace
 
 std::string ScenarioPath(const std::string& name_or_path) {
   if (name_or_path.find('/') != std::string::npos || name_or_path.find(".yaml") != std::string::npos)
-    return name_or_path;
+    return config::ResolveInputPath(name_or_path);
   return config::ResolveDataPath("scenarios/settings/" + name_or_path + ".yaml");
 }
 
@@ -74,6 +103,12 @@ std::string ResultPath(const std::string& out_dir, const std::string& controller
   char name[64];
   std::snprintf(name, sizeof name, "ep%03d_seed%llu.json", episode, static_cast<unsigned long long>(seed));
   return out_dir + "/" + controller + "/" + scenario + "/" + name;
+}
+
+int SweepSummary::errors() const {
+  int n = 0;
+  for (const auto& [why, count] : error_reasons) n += count;
+  return n;
 }
 
 bool InShard(int job, int shard_index, int shard_count) {
@@ -85,9 +120,12 @@ bool InShard(int job, int shard_index, int shard_count) {
 
 SweepSummary RunSweep(const SweepOptions& options) {
   // Everything is checked before the first episode runs.
-  controllers::MakeConfiguredController(options.controller, {options.controller_config, options.controller_overrides});
+  const controllers::ConfiguredController made = controllers::MakeConfiguredController(
+      options.controller, {options.controller_config, options.controller_overrides});
+  const controllers::ControllerSpecs specs = made.controller->specs();
   std::vector<Job> todo;
   SweepSummary summary;
+  std::vector<std::string> other_config;  // stored results of another resolved config
   int k = options.shard_offset - 1;
   for (const std::string& s : options.scenarios) {
     const scenarios::ScenarioSpec spec = scenarios::LoadScenario(ScenarioPath(s));
@@ -97,11 +135,32 @@ SweepSummary RunSweep(const SweepOptions& options) {
       job.result_path = ResultPath(options.out_dir, options.controller, spec.name, i, job.seed);
       ++summary.total;
       if (std::filesystem::exists(job.result_path)) {
-        ++summary.already_done;
-        continue;
+        const std::string hash = episode::ResolvedConfigHash(spec, specs, JobRunOptions(job, options, made.settings));
+        switch (CheckStoredResult(job.result_path, hash)) {
+          case StoredResult::kDone:
+            ++summary.already_done;
+            continue;
+          case StoredResult::kOtherConfig:
+            other_config.push_back(job.result_path);
+            continue;
+          case StoredResult::kUnreadable:
+            std::fprintf(stderr, "tts eval: %s is not a readable result; running the episode again\n",
+                         job.result_path.c_str());
+            ++summary.redone_unreadable;
+            break;
+          case StoredResult::kError:
+            ++summary.retried_errors;
+            break;
+        }
       }
       todo.push_back(job);
     }
+  }
+  if (!other_config.empty()) {
+    throw MixedResultsError(options.out_dir + " holds " + std::to_string(other_config.size()) +
+                            " result(s) of another config (e.g. " + other_config.front() +
+                            "): the scenario, scene, physics, cameras or controller settings differ from this "
+                            "run's; write to a new --out, or delete those results to run them again");
   }
   for (const Job& job : todo) std::filesystem::create_directories(std::filesystem::path(job.result_path).parent_path());
 
@@ -118,13 +177,16 @@ SweepSummary RunSweep(const SweepOptions& options) {
     const Job& job = todo[static_cast<size_t>(exit.job)];
     ++summary.ran;
     if (!std::filesystem::exists(job.result_path)) {
-      RecordCrash(job, options, exit.exited_zero ? "exited without a result" : exit.why);
+      const std::string why = exit.exited_zero ? "exited without a result" : exit.why;
+      RecordError(job, options, "worker " + why);
       ++summary.crashed;
+      ++summary.error_reasons["worker " + why];
       progress.Done(label(job), "crashed");
       continue;
     }
     const metrics::ResultRecord r = metrics::LoadResult(job.result_path);
     summary.succeeded += r.success;
+    if (r.outcome == metrics::kOutcomeError) ++summary.error_reasons[r.error];
     progress.Done(label(job), r.success ? "success" : r.outcome);
   }
   return summary;

@@ -3,8 +3,12 @@
 // one result file per episode written atomically as it finishes. Rerunning the same sweep
 // resumes: episodes whose result file exists are skipped, so nothing is lost or run twice
 // after a worker or the whole sweep was killed. A worker that crashes leaves an error result
-// and the sweep goes on.
+// and the sweep goes on. On a rerun, a stored result counts as done only if it is readable,
+// not an error, and of the same resolved config; unreadable and error results are run again,
+// and results of another config make the rerun refuse (MixedResultsError).
 
+#include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -34,10 +38,22 @@ bool InShard(int job, int shard_index, int shard_count);
 
 struct SweepSummary {
   int total = 0;         // of this shard
-  int already_done = 0;  // skipped because their result existed
+  int already_done = 0;  // skipped: their result exists, of the same config
   int ran = 0;
-  int succeeded = 0;  // of those run now
-  int crashed = 0;    // workers that died without a result (recorded as errors)
+  int succeeded = 0;          // of those run now
+  int crashed = 0;            // workers that died without a result (recorded as errors)
+  int redone_unreadable = 0;  // result files that could not be read, run again
+  int retried_errors = 0;     // stored error results, run again
+  // Episodes of this run that ended in an error (crashed workers included), by reason.
+  std::map<std::string, int> error_reasons;
+  int errors() const;
+};
+
+// A rerun into a folder whose stored results were made with another resolved config
+// (harness/episode/resolved_config.h): refused before anything runs.
+class MixedResultsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // A setting name (scenarios/settings/<name>.yaml under the data root) or a path, as a path.

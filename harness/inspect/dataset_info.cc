@@ -243,7 +243,7 @@ std::string InfoJson(const DatasetInfo& info) {
                      {"tracked_while_occluded", v.error.tracked_while_occluded}};
   j["tracks"] = {{"segments", info.segments_with_tracks}, {"views", views}};
   j["frames_verified"] = info.frames_verified;
-  return j.dump(2);
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 }  // namespace tts::inspect

@@ -8,3 +8,7 @@ if(TARGET tts_franka_backend)
   target_compile_definitions(franka_cli_test PRIVATE TTS_BINARY="$<TARGET_FILE:tts>")
   add_dependencies(franka_cli_test tts)
 endif()
+
+tts_test(cli_input_test SRCS cli_input_test.cc DEPS tts_config)
+target_compile_definitions(cli_input_test PRIVATE TTS_BINARY="$<TARGET_FILE:tts>")
+add_dependencies(cli_input_test tts)

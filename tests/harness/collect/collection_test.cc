@@ -238,6 +238,26 @@ TEST(Collection, RequestsThatCannotBeCollectedAreRefusedBeforeAnythingRuns) {
   EXPECT_EQ(line, "not HDF5");
 }
 
+TEST(Collection, AnEditedScenarioFileIsAnotherCollection) {
+  const std::string dir = TempDir("edited");
+  const std::string scenario = dir + "/ss.yaml";
+  fs::copy_file(config::ResolveDataPath("scenarios/settings/ss_seen.yaml"), scenario);
+  CollectOptions o;
+  o.out = dir + "/ss.h5";
+  o.scenario = scenario;
+  o.episodes = 1;
+  ASSERT_EQ(RunCollection(o).stored, 1);
+  std::ofstream(scenario, std::ios::app) << "# edited\n";
+  o.episodes = 2;
+  try {
+    RunCollection(o);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("another version of " + scenario), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(dataset::DatasetReader(o.out).demos().size(), 1u);
+}
+
 TEST(Collection, CliGivesOneLineAndExitCode2ForAFileItCannotAppendTo) {
   const std::string dir = TempDir("cli");
   const std::string out = dir + "/broken.h5";
