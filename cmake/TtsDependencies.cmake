@@ -27,7 +27,16 @@ if(TTS_BUILD_BENCHMARKS)
 endif()
 
 # OpenCV: videos (videoio, with Debian's FFmpeg backend) and drawing (imgproc).
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+
+# libcurl (Debian's libcurl4-openssl-dev): the OpenAI-compatible chat client of
+# controllers/tts/endpoint/ (endpoint verifier; the planner's endpoint generator).
+find_package(CURL REQUIRED)
+if(TTS_BUILD_TESTS)
+  # cpp-httplib (Debian's libcpp-httplib-dev, a compiled library): the tests' stub chat server.
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  add_library(tts::httplib ALIAS PkgConfig::HTTPLIB)
+endif()
 
 # HDF5 through its C API (datasets in harness/dataset/; ids stay inside that library's .cc files).
 find_package(HDF5 REQUIRED COMPONENTS C)

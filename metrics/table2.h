@@ -23,6 +23,8 @@ struct Table2Row {
   int verifier_calls = 0;
   double compute_ms_per_check = 0;  // measured, one core
   double checks_per_rollout = 0;
+  // Sim time the verifier's calls are modelled to take per rollout (calls x modelled_call_s).
+  double modelled_s_per_rollout = 0;
   // Wrong pair checks by "true -> predicted" relation name.
   std::map<std::string, int> confusions;
 };
@@ -32,5 +34,11 @@ struct Table2Row {
 void WriteTable2Markdown(const std::vector<Table2Row>& rows, const std::vector<std::string>& header, std::ostream& out,
                          const std::vector<std::string>& relation_names = {});
 void WriteTable2Csv(const std::vector<Table2Row>& rows, std::ostream& out);
+
+// The rows and header lines as JSON (what `tts relation eval` stores and `tts report` reads back
+// to write table2.md / table2.csv). FromJson throws std::runtime_error naming `source` and the key.
+std::string Table2ToJson(const std::vector<Table2Row>& rows, const std::vector<std::string>& header);
+std::vector<Table2Row> Table2FromJson(const std::string& json, const std::string& source,
+                                      std::vector<std::string>* header);
 
 }  // namespace tts::metrics

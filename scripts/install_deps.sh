@@ -13,6 +13,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libpoco-dev
   libtorch-dev libopenblas0-pthread gnuplot-nox graphviz
+  libcurl4-openssl-dev libcpp-httplib-dev  # the chat endpoint client; the stub server of its tests
   slurm-wlm munge  # the one-node Slurm cluster of the sweep tests (tests/support/slurm_cluster.sh)
 )
 

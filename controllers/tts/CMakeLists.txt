@@ -15,8 +15,24 @@ tts_library(tts_perception
 
 tts_library(tts_relation_base
   SRCS relation/ltp_input.cc relation/ltp_config.cc relation/change_flag.cc relation/relation_monitor.cc
+       relation/verifier_input.cc relation/verifier_config.cc relation/verifier_monitors.cc
   DEPS tts_perception tts_relations tts_learning_base)
 
 tts_library(tts_ltp
   SRCS relation/ltp_torch.cc
   DEPS tts_relation_base tts_learning_torch)
+
+tts_library(tts_verifier
+  SRCS relation/verifier_torch.cc
+  DEPS tts_relation_base tts_learning_torch)
+
+# The OpenAI-compatible chat client (libcurl), shared by the endpoint verifier and the planner.
+tts_library(tts_endpoint
+  SRCS endpoint/base64.cc endpoint/chat_client.cc
+  DEPS nlohmann_json::nlohmann_json
+  PRIVATE_DEPS CURL::libcurl)
+
+tts_library(tts_endpoint_verifier
+  SRCS relation/endpoint_verifier.cc
+  DEPS tts_relation_base tts_endpoint tts_config
+  PRIVATE_DEPS opencv_core opencv_imgcodecs)

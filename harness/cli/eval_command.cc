@@ -4,7 +4,10 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
+#include <stdexcept>
 
+#include "common/relations/vocabulary.h"
 #include "controllers/registry.h"
 #include "harness/cli/cli_support.h"
 #include "harness/episode/episode_runner.h"
@@ -14,6 +17,7 @@
 #include "metrics/markdown_writer.h"
 #include "metrics/result_record.h"
 #include "metrics/table1.h"
+#include "metrics/table2.h"
 #include "scenarios/scenario_spec.h"
 
 namespace tts::cli {
@@ -106,6 +110,24 @@ void AddEval(CLI::App& app) {
   });
 }
 
+// Table II next to Table I: when DIR holds table2.json (written by `tts relation eval --out DIR`
+// with the verifier's modes), DIR/table2.md and DIR/table2.csv are written from it.
+void WriteTable2IfPresent(const std::string& dir) {
+  const std::string path = dir + "/table2.json";
+  std::ifstream in(path);
+  if (!in) return;
+  std::stringstream text;
+  text << in.rdbuf();
+  std::vector<std::string> header;
+  const auto rows = metrics::Table2FromJson(text.str(), path, &header);
+  std::ofstream md(dir + "/table2.md"), csv(dir + "/table2.csv");
+  metrics::WriteTable2Markdown(rows, header, md, relations::Vocabulary());
+  metrics::WriteTable2Csv(rows, csv);
+  if (!md || !csv) throw std::runtime_error(dir + ": cannot write table2.md / table2.csv");
+  std::cout << "\n";
+  metrics::WriteTable2Markdown(rows, {}, std::cout, relations::Vocabulary());
+}
+
 void AddReport(CLI::App& app) {
   auto a = std::make_shared<ReportArgs>();
   CLI::App* cmd = app.add_subcommand(
@@ -128,6 +150,7 @@ void AddReport(CLI::App& app) {
     csv.Write(table, csv_file);
     if (!md_file || !csv_file) throw std::runtime_error(a->dir + ": cannot write table1.md / table1.csv");
     markdown.Write(table, std::cout);
+    WriteTable2IfPresent(a->dir);
   });
 }
 

@@ -13,12 +13,16 @@
 #include "common/relations/vocabulary.h"
 #include "controllers/tts/relation/ltp_config.h"
 #include "controllers/tts/relation/ltp_model.h"
+#include "controllers/tts/relation/relation_monitor.h"
+#include "controllers/tts/relation/verifier_model.h"
 #include "harness/cli/cli_support.h"
 #include "harness/episode/provenance.h"
 #include "harness/inspect/graph_dot.h"
 #include "harness/learn/ltp_evaluation.h"
 #include "harness/learn/ltp_examples.h"
+#include "harness/learn/monitor_evaluation.h"
 #include "harness/learn/temporal_graph.h"
+#include "harness/learn/verifier_examples.h"
 #include "metrics/table2.h"
 
 namespace tts::cli {
@@ -64,8 +68,35 @@ void RunTrainLtp(const TrainArgs& a) {
               r.val_accuracy, a.out.c_str());
 }
 
+void RunTrainVerifier(const TrainArgs& a) {
+  const relation::VerifierConfig cfg = relation::LoadVerifierConfig(a.config);
+  if (cfg.data.files.empty()) throw UsageError(a.config + ": key 'data.files' lists no dataset");
+  std::vector<std::string> files;
+  for (const auto& f : cfg.data.files) {
+    files.push_back(ResolveData(f, a.data_dir));
+    RequireFile(files.back(), a.config + ": data.files");
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const learn::VerifierTrainingData data = learn::LoadVerifierTrainingData(files, cfg.data, cfg.features);
+  const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const auto& l : data.summary) std::cerr << "train: " << l << "\n";
+  std::cerr << "train: " << data.train.size() << " training pairs from " << data.train_demos << " demos, "
+            << data.val.size() << " validation pairs from " << data.val_demos << " demos (read in " << load_s
+            << " s)\n";
+  MakeDirectories(a.out);
+  const std::string commit = episode::CurrentProvenance().commit;
+  const auto r = relation::TrainVerifier(cfg, data.train, data.val, commit, a.out, a.stop_after);
+  std::printf("%s: verifier trained to step %lld (%s), %.1f samples/s, validation accuracy %.4f -> %s/verifier.pt\n",
+              a.out.c_str(), static_cast<long long>(r.steps), r.resumed ? "resumed" : "from scratch", r.samples_per_s,
+              r.val_accuracy, a.out.c_str());
+}
+
 struct EvalArgs {
   std::string checkpoint;
+  std::string verifier;
+  std::vector<std::string> modes;
+  int cascade_window = 1;
+  double verifier_call_s = -1;
   std::vector<std::string> data;
   std::string out;
   learn::LtpEvalOptions options;
@@ -148,7 +179,7 @@ void AddGraphCommand(CLI::App& app) {
 void AddTrainCommand(CLI::App& app) {
   auto a = std::make_shared<TrainArgs>();
   CLI::App* cmd = app.add_subcommand("train", "Train a learned model of the TTS stack (resumable: rerun after a kill)");
-  cmd->add_option("model", a->model, "model: ltp")->required()->check(CLI::IsMember({"ltp"}));
+  cmd->add_option("model", a->model, "model: ltp, verifier")->required()->check(CLI::IsMember({"ltp", "verifier"}));
   cmd->add_option("--config", a->config, "model config (YAML), e.g. controllers/configs/ltp.yaml")->required();
   cmd->add_option("--out", a->out, "output directory (checkpoint, curves); rerun with the same to resume")->required();
   cmd->add_option("--data-dir", a->data_dir,
@@ -158,6 +189,7 @@ void AddTrainCommand(CLI::App& app) {
   cmd->callback([a] {
     RequireFile(a->config, "--config");
     if (a->model == "ltp") RunTrainLtp(*a);
+    if (a->model == "verifier") RunTrainVerifier(*a);
   });
 }
 
@@ -165,12 +197,24 @@ void AddRelationCommand(CLI::App& app) {
   CLI::App* rel = app.add_subcommand("relation", "The relation predictor: evaluate it (Table II)");
   rel->require_subcommand(1);
   auto a = std::make_shared<EvalArgs>();
-  CLI::App* cmd = rel->add_subcommand("eval", "Table II's only_ltp row on the held-out (non-annotated) demos");
+  CLI::App* cmd = rel->add_subcommand(
+      "eval",
+      "Table II on the held-out (non-annotated) demos: only_ltp alone writes table2_only_ltp.md/.csv (the raw "
+      "argmax, as before); with --mode only_verifier / cascade every mode runs through the relation monitor and "
+      "writes table2.md/.csv/.json");
   cmd->add_option("--checkpoint", a->checkpoint, "LTP checkpoint (ltp.pt)")->required();
+  cmd->add_option("--verifier", a->verifier, "verifier checkpoint (verifier.pt), for only_verifier and cascade");
+  cmd->add_option("--mode", a->modes, "modes: only_ltp, only_verifier, cascade (repeatable; default only_ltp)")
+      ->check(CLI::IsMember({"only_ltp", "only_verifier", "cascade"}));
   cmd->add_option("--data", a->data, "datasets (.h5)")->required();
-  cmd->add_option("--out", a->out, "directory for table2_only_ltp.md/.csv/.json")->required();
+  cmd->add_option("--out", a->out, "output directory")->required();
   cmd->add_option("--check-every", a->options.check_every, "frames between checks")->capture_default_str();
-  cmd->add_option("--window", a->options.flag_window, "checks the windowed argmax needs")->capture_default_str();
+  cmd->add_option("--window", a->options.flag_window, "checks the windowed argmax needs (only_ltp)")
+      ->capture_default_str();
+  cmd->add_option("--cascade-window", a->cascade_window, "checks the cascade's windowed argmax needs")
+      ->capture_default_str();
+  cmd->add_option("--verifier-call-s", a->verifier_call_s,
+                  "modelled sim time of one verifier call (default: the verifier config's modelled_call_s)");
   cmd->add_option("--max-demos", a->options.max_demos_per_file, "held-out demos per file (0: all)")
       ->capture_default_str();
   cmd->add_option("--threads", a->threads, "LibTorch threads")->capture_default_str();
@@ -179,13 +223,38 @@ void AddRelationCommand(CLI::App& app) {
     for (const auto& f : a->data) RequireFile(f, "--data");
     if (a->options.check_every < 1) throw UsageError("--check-every: must be >= 1");
     if (a->options.flag_window < 1) throw UsageError("--window: must be >= 1");
+    if (a->cascade_window < 1) throw UsageError("--cascade-window: must be >= 1");
+    if (a->modes.empty()) a->modes = {"only_ltp"};
+    const bool monitors = !(a->modes.size() == 1 && a->modes[0] == "only_ltp");
     relation::SetNumThreads(a->threads);
-    auto ltp = relation::LtpPredictor::Load(a->checkpoint);
-    const auto rows = learn::EvaluateLtp(*ltp, a->data, a->options);
+    std::shared_ptr<relation::LtpPredictor> ltp = relation::LtpPredictor::Load(a->checkpoint);
+    std::shared_ptr<relation::LearnedVerifier> verifier;
+    if (monitors) {
+      if (a->verifier.empty()) throw UsageError("--verifier: needed for modes only_verifier and cascade");
+      RequireFile(a->verifier, "--verifier");
+      verifier = relation::LearnedVerifier::Load(a->verifier);
+      if (a->verifier_call_s >= 0) verifier->set_modelled_call_s(a->verifier_call_s);
+    }
+    std::vector<metrics::Table2Row> rows;
+    std::vector<std::unique_ptr<relation::RelationMonitor>> owned;
+    if (monitors) {
+      std::vector<relation::RelationMonitor*> list;
+      for (const auto& m : a->modes) {
+        if (m == "only_ltp") owned.push_back(relation::MakeLtpMonitor(ltp, a->options.flag_window));
+        if (m == "only_verifier") owned.push_back(relation::MakeVerifierMonitor(verifier));
+        if (m == "cascade") owned.push_back(relation::MakeCascadeMonitor(ltp, verifier, a->cascade_window));
+        list.push_back(owned.back().get());
+      }
+      rows = learn::EvaluateMonitors(list, a->data, a->options);
+    } else {
+      rows = learn::EvaluateLtp(*ltp, a->data, a->options);
+    }
     MakeDirectories(a->out);
     const auto prov = episode::CurrentProvenance();
+    std::string modes;
+    for (const auto& m : a->modes) modes += (modes.empty() ? "" : ", ") + m;
     std::vector<std::string> header = {
-        "# Table II — relation predictor, only_ltp, on held-out demos",
+        "# Table II — relation predictor (" + modes + "), on held-out demos",
         "",
         std::string(a->options.max_demos_per_file > 0
                         ? "Held-out: the first " + std::to_string(a->options.max_demos_per_file) +
@@ -193,25 +262,38 @@ void AddRelationCommand(CLI::App& app) {
                         : "Held-out: every demo without @annotated (never trained on). ") +
             "Perception: the stand-in "
             "(renderer instance masks with their nouns, no degradation). Check every " +
-            std::to_string(a->options.check_every) + " frames, windowed argmax over " +
-            std::to_string(a->options.flag_window) +
-            " checks; a change counts as detected by a flag of the same "
+            std::to_string(a->options.check_every) + " frames; only_ltp: windowed argmax over " +
+            std::to_string(a->options.flag_window) + " checks" +
+            (monitors ? "; cascade: windowed argmax over " + std::to_string(a->cascade_window) +
+                            " checks, each flag confirmed or rejected by the verifier; only_verifier: the verifier "
+                            "on every perceived pair at every check"
+                      : std::string()) +
+            ". A change counts as detected by an accepted change of the same "
             "pair and relation from 0.5 s before to 1 s after it.",
         "",
-        "Checkpoint: `" + a->checkpoint + "` (data hash " + ltp->meta().data_hash + ", trained at " +
-            ltp->meta().commit + "). Evaluated at " + prov.commit + " on " + prov.host + " (" + prov.cpu + "), " +
-            prov.start_time_utc + ". Compute per check: perception + features + LTP, " + std::to_string(a->threads) +
-            " thread(s).",
+        "LTP: `" + a->checkpoint + "` (data hash " + ltp->meta().data_hash + ", trained at " + ltp->meta().commit +
+            ")." +
+            (verifier ? " Verifier: the learned stand-in `" + a->verifier + "` (data hash " +
+                            verifier->meta().data_hash + ", trained at " + verifier->meta().commit +
+                            "); a call is modelled as " + std::to_string(verifier->modelled_call_s()) +
+                            " s of sim time (controllers/tts/relation/verifier_config.h says why)."
+                      : std::string()) +
+            " Evaluated at " + prov.commit + " on " + prov.host + " (" + prov.cpu + "), " + prov.start_time_utc +
+            ". Compute per check (measured, " + std::to_string(a->threads) + " thread(s)): " +
+            (monitors ? "features + models, perception excluded" : "perception + features + LTP") + ".",
         "",
         "Data: " + [&] {
           std::string s;
           for (const auto& f : a->data) s += (s.empty() ? "" : ", ") + fs::path(f).filename().string();
           return s;
         }()};
-    std::ofstream md(fs::path(a->out) / "table2_only_ltp.md");
+    const std::string stem = monitors ? "table2" : "table2_only_ltp";
+    std::ofstream md(fs::path(a->out) / (stem + ".md"));
     metrics::WriteTable2Markdown(rows, header, md, relations::Vocabulary());
-    std::ofstream csv(fs::path(a->out) / "table2_only_ltp.csv");
+    std::ofstream csv(fs::path(a->out) / (stem + ".csv"));
     metrics::WriteTable2Csv(rows, csv);
+    std::ofstream json(fs::path(a->out) / (stem + ".json"));
+    json << metrics::Table2ToJson(rows, header) << "\n";
     metrics::WriteTable2Markdown(rows, {}, std::cout, relations::Vocabulary());
   });
 }

@@ -13,6 +13,7 @@
 #include "controllers/tts/perception/instance_view.h"
 #include "controllers/tts/relation/change_flag.h"
 #include "controllers/tts/relation/ltp_model.h"
+#include "controllers/tts/relation/verifier.h"
 #include "robots/camera_frame.h"
 
 namespace tts::relation {
@@ -47,6 +48,17 @@ class RelationMonitor {
 
 // only_ltp: the LTP's feasible argmax of every pair through a ChangeFlagger of `flag_window`.
 std::unique_ptr<RelationMonitor> MakeLtpMonitor(std::shared_ptr<LtpPredictor> ltp, int flag_window);
+
+// only_verifier: every perceived pair with a feasible relation goes to the verifier at every
+// check (one call each); its answer is the pair's relation, a change accepted as soon as the
+// answer differs (the paper's "Only VLM"). A pair without an answer keeps its relation.
+std::unique_ptr<RelationMonitor> MakeVerifierMonitor(std::shared_ptr<RelationVerifier> verifier);
+
+// cascade: the LTP's windowed-argmax flags (window `flag_window`); each flag is one verifier
+// call on its pair, which confirms it (the answer is the flag's new relation: the change is
+// accepted) or rejects it (any other answer, or none: the pair keeps its old relation).
+std::unique_ptr<RelationMonitor> MakeCascadeMonitor(std::shared_ptr<LtpPredictor> ltp,
+                                                    std::shared_ptr<RelationVerifier> verifier, int flag_window);
 
 // "flag (a, apart -> on, b)" — how a change reads in events.
 std::string DescribeChange(const Flag& flag);
