@@ -96,6 +96,7 @@ struct EvalArgs {
   std::string verifier;
   std::vector<std::string> modes;
   int cascade_window = 1;
+  bool verifier_corrects = false;
   double verifier_call_s = -1;
   std::vector<std::string> data;
   std::string out;
@@ -213,6 +214,9 @@ void AddRelationCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--cascade-window", a->cascade_window, "checks the cascade's windowed argmax needs")
       ->capture_default_str();
+  cmd->add_flag("--verifier-corrects", a->verifier_corrects,
+                "cascade: a verifier answer that is neither the flag's old nor new relation becomes the change "
+                "(default: the flag is rejected)");
   cmd->add_option("--verifier-call-s", a->verifier_call_s,
                   "modelled sim time of one verifier call (default: the verifier config's modelled_call_s)");
   cmd->add_option("--max-demos", a->options.max_demos_per_file, "held-out demos per file (0: all)")
@@ -242,7 +246,12 @@ void AddRelationCommand(CLI::App& app) {
       for (const auto& m : a->modes) {
         if (m == "only_ltp") owned.push_back(relation::MakeLtpMonitor(ltp, a->options.flag_window));
         if (m == "only_verifier") owned.push_back(relation::MakeVerifierMonitor(verifier));
-        if (m == "cascade") owned.push_back(relation::MakeCascadeMonitor(ltp, verifier, a->cascade_window));
+        if (m == "cascade") {
+          relation::CascadeOptions co;
+          co.flag_window = a->cascade_window;
+          co.verifier_corrects = a->verifier_corrects;
+          owned.push_back(relation::MakeCascadeMonitor(ltp, verifier, co));
+        }
         list.push_back(owned.back().get());
       }
       rows = learn::EvaluateMonitors(list, a->data, a->options);
@@ -265,7 +274,9 @@ void AddRelationCommand(CLI::App& app) {
             std::to_string(a->options.check_every) + " frames; only_ltp: windowed argmax over " +
             std::to_string(a->options.flag_window) + " checks" +
             (monitors ? "; cascade: windowed argmax over " + std::to_string(a->cascade_window) +
-                            " checks, each flag confirmed or rejected by the verifier; only_verifier: the verifier "
+                            " checks, each flag confirmed or rejected by the verifier" +
+                            std::string(a->verifier_corrects ? " (or corrected to its answer)" : "") +
+                            "; only_verifier: the verifier "
                             "on every perceived pair at every check"
                       : std::string()) +
             ". A change counts as detected by an accepted change of the same "

@@ -60,6 +60,16 @@ std::unique_ptr<RelationMonitor> MakeVerifierMonitor(std::shared_ptr<RelationVer
 std::unique_ptr<RelationMonitor> MakeCascadeMonitor(std::shared_ptr<LtpPredictor> ltp,
                                                     std::shared_ptr<RelationVerifier> verifier, int flag_window);
 
+struct CascadeOptions {
+  int flag_window = 1;
+  // When the verifier answers a third relation (neither the flag's old nor its new one), take
+  // its answer as the change instead of rejecting the flag. Off: the paper's confirm-or-reject.
+  bool verifier_corrects = false;
+};
+std::unique_ptr<RelationMonitor> MakeCascadeMonitor(std::shared_ptr<LtpPredictor> ltp,
+                                                    std::shared_ptr<RelationVerifier> verifier,
+                                                    const CascadeOptions& options);
+
 // "flag (a, apart -> on, b)" — how a change reads in events.
 std::string DescribeChange(const Flag& flag);
 

@@ -79,8 +79,8 @@ class VerifierMonitor final : public RelationMonitor {
 
 class CascadeMonitor final : public RelationMonitor {
  public:
-  CascadeMonitor(std::shared_ptr<LtpPredictor> ltp, std::shared_ptr<RelationVerifier> v, int flag_window)
-      : ltp_(std::move(ltp)), verifier_(std::move(v)), flagger_(flag_window) {
+  CascadeMonitor(std::shared_ptr<LtpPredictor> ltp, std::shared_ptr<RelationVerifier> v, const CascadeOptions& o)
+      : ltp_(std::move(ltp)), verifier_(std::move(v)), options_(o), flagger_(o.flag_window) {
     if (!ltp_) throw std::invalid_argument("relation monitor: no LTP model given");
     if (!verifier_) throw std::invalid_argument("relation monitor: no verifier given");
   }
@@ -119,6 +119,12 @@ class CascadeMonitor final : public RelationMonitor {
       if (answers[k].code == f.to) {
         check.events.push_back("verifier confirms " + DescribeChange(f));
         check.changes.push_back(f);
+      } else if (options_.verifier_corrects && answers[k].code >= 0 && answers[k].code != f.from) {
+        Flag corrected = f;
+        corrected.to = answers[k].code;
+        flagger_.Set(f.subject, f.object, corrected.to);
+        check.events.push_back("verifier corrects " + DescribeChange(f) + " to " + NameOf(corrected.to));
+        check.changes.push_back(corrected);
       } else {
         // Rejected: the pair keeps its old relation (and its window starts afresh).
         flagger_.Set(f.subject, f.object, f.from);
@@ -140,6 +146,7 @@ class CascadeMonitor final : public RelationMonitor {
  private:
   std::shared_ptr<LtpPredictor> ltp_;
   std::shared_ptr<RelationVerifier> verifier_;
+  CascadeOptions options_;
   ChangeFlagger flagger_;
 };
 
@@ -151,7 +158,15 @@ std::unique_ptr<RelationMonitor> MakeVerifierMonitor(std::shared_ptr<RelationVer
 
 std::unique_ptr<RelationMonitor> MakeCascadeMonitor(std::shared_ptr<LtpPredictor> ltp,
                                                     std::shared_ptr<RelationVerifier> verifier, int flag_window) {
-  return std::make_unique<CascadeMonitor>(std::move(ltp), std::move(verifier), flag_window);
+  CascadeOptions o;
+  o.flag_window = flag_window;
+  return MakeCascadeMonitor(std::move(ltp), std::move(verifier), o);
+}
+
+std::unique_ptr<RelationMonitor> MakeCascadeMonitor(std::shared_ptr<LtpPredictor> ltp,
+                                                    std::shared_ptr<RelationVerifier> verifier,
+                                                    const CascadeOptions& options) {
+  return std::make_unique<CascadeMonitor>(std::move(ltp), std::move(verifier), options);
 }
 
 }  // namespace tts::relation

@@ -109,6 +109,32 @@ TEST(CascadeMonitor, VerifierConfirmsOrRejectsEachFlagAndARejectedFlagKeepsTheOl
   monitor->Reset();
 }
 
+TEST(CascadeMonitor, WithVerifierCorrectsAThirdAnswerBecomesTheChange) {
+  auto ltp = std::make_shared<ScriptedLtp>(std::deque<std::string>{"apart", "over", "over", "apart"});
+  auto verifier = std::make_shared<ScriptedVerifier>(std::deque<std::string>{"on", "apart"});
+  CascadeOptions o;
+  o.verifier_corrects = true;
+  auto monitor = MakeCascadeMonitor(ltp, verifier, o);
+  const auto views = testing::TwoBlockViews();
+  const auto instances = testing::PerceiveTwoBlocks(views);
+  monitor->Check(views, instances, 0.08);  // apart, first sight
+  // LTP flags apart -> over, the verifier sees on: the change is apart -> on.
+  RelationCheck c = monitor->Check(views, instances, 0.08);
+  ASSERT_EQ(c.changes.size(), 1u);
+  EXPECT_EQ(c.changes[0].from, rel::Code("apart"));
+  EXPECT_EQ(c.changes[0].to, rel::Code("on"));
+  EXPECT_EQ(c.CodeOf("red_block", "blue_block"), rel::Code("on"));
+  EXPECT_EQ(c.events.back(), "verifier corrects flag (red_block, apart -> over, blue_block) to on");
+  // LTP flags on -> over, the verifier answers apart: corrected again, on -> apart.
+  c = monitor->Check(views, instances, 0.08);
+  ASSERT_EQ(c.changes.size(), 1u);
+  EXPECT_EQ(c.changes[0].to, rel::Code("apart"));
+  // LTP now agrees (apart): no flag, no call.
+  c = monitor->Check(views, instances, 0.08);
+  EXPECT_EQ(c.verifier_calls, 0);
+  EXPECT_EQ(c.CodeOf("red_block", "blue_block"), rel::Code("apart"));
+}
+
 TEST(VerifierMonitor, EveryPairIsOneCallAtEveryCheckAndTheAnswerIsTheRelation) {
   auto verifier = std::make_shared<ScriptedVerifier>(std::deque<std::string>{"apart", "on", "", "on", "apart"});
   auto monitor = MakeVerifierMonitor(verifier);
