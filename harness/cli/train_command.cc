@@ -230,11 +230,11 @@ void AddRelationCommand(CLI::App& app) {
     if (a->cascade_window < 1) throw UsageError("--cascade-window: must be >= 1");
     if (a->modes.empty()) a->modes = {"only_ltp"};
     const bool monitors = !(a->modes.size() == 1 && a->modes[0] == "only_ltp");
+    if (monitors && a->verifier.empty()) throw UsageError("--verifier: needed for modes only_verifier and cascade");
     relation::SetNumThreads(a->threads);
     std::shared_ptr<relation::LtpPredictor> ltp = relation::LtpPredictor::Load(a->checkpoint);
     std::shared_ptr<relation::LearnedVerifier> verifier;
     if (monitors) {
-      if (a->verifier.empty()) throw UsageError("--verifier: needed for modes only_verifier and cascade");
       RequireFile(a->verifier, "--verifier");
       verifier = relation::LearnedVerifier::Load(a->verifier);
       if (a->verifier_call_s >= 0) verifier->set_modelled_call_s(a->verifier_call_s);

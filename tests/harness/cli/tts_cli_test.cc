@@ -1,6 +1,7 @@
 // The tts program as a user runs it: output, files and exit codes.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -80,6 +81,54 @@ TEST(TtsCli, BadInputIsOneLineAndExitCode2) {
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
   }
+}
+
+TEST(TtsCli, RelationEvalNeedsTheVerifierForItsModes) {
+  const std::string ltp = config::ResolveDataPath("controllers/checkpoints/ltp.pt");
+  for (const char* mode : {"cascade", "only_verifier"}) {
+    const CliRun r = Tts("relation eval --checkpoint " + ltp + " --data " + ltp + " --mode " + mode + " --out /tmp/x");
+    EXPECT_EQ(r.exit_code, 2) << r.out;
+    EXPECT_NE(r.out.find("--verifier: needed for modes only_verifier and cascade"), std::string::npos) << r.out;
+  }
+  const CliRun bad = Tts("relation eval --checkpoint " + ltp + " --data " + ltp + " --mode both --out /tmp/x");
+  EXPECT_EQ(bad.exit_code, 2) << bad.out;
+  const CliRun train = Tts("train verifier --config /nonexistent.yaml --out /tmp/x");
+  EXPECT_EQ(train.exit_code, 2) << train.out;
+  EXPECT_NE(train.out.find("/nonexistent.yaml"), std::string::npos) << train.out;
+}
+
+TEST(TtsCli, ReportWritesTable2NextToTable1WhenRelationResultsAreThere) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("tts_cli_table2_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::FILE* f = std::fopen((dir / "table2.json").c_str(), "w");
+    std::fputs(
+        "{\"header\": [\"# Table II test\"], \"rows\": [{\"mode\": \"cascade\", \"family\": \"all\", "
+        "\"rollouts\": 2, \"pair_checks\": 100, \"pair_correct\": 99, \"unperceived_checks\": 0, "
+        "\"true_changes\": 10, \"detected\": 9, \"flags\": 9, \"matched_flags\": 9, \"delays_s\": [0.2], "
+        "\"missed\": [], \"verifier_calls\": 8, \"compute_ms_per_check\": 1.5, \"checks_per_rollout\": 50, "
+        "\"modelled_s_per_rollout\": 0.8, \"confusions\": {}}]}",
+        f);
+    std::fclose(f);
+  }
+  const CliRun r = Tts("report " + dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "table1.md"));
+  ASSERT_TRUE(fs::exists(dir / "table2.md")) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "table2.csv"));
+  EXPECT_NE(r.out.find("| cascade | all | 2 | 99.0% (99/100)"), std::string::npos) << r.out;
+  // A broken table2.json is a clear error naming the file.
+  {
+    std::FILE* f = std::fopen((dir / "table2.json").c_str(), "w");
+    std::fputs("{\"rows\": 3}", f);
+    std::fclose(f);
+  }
+  const CliRun bad = Tts("report " + dir.string());
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.out.find("table2.json"), std::string::npos) << bad.out;
+  fs::remove_all(dir);
 }
 
 TEST(TtsCli, UnknownControllerSettingIsRefusedNamingTheKey) {
