@@ -37,10 +37,11 @@ void WriteTable2Markdown(const std::vector<Table2Row>& rows, const std::vector<s
                          const std::vector<std::string>& relation_names) {
   for (const auto& h : header) out << h << "\n";
   if (!header.empty()) out << "\n";
-  out << "| mode | family | rollouts | relation accuracy | change recall | change precision | delay mean / median "
+  out << "| mode | family | rollouts | relation accuracy | change recall | change recall, new relation held >= 1 check "
+         "| change precision | delay mean / median "
          "(s) | verifier calls / rollout | compute / check (ms) | compute / rollout (s) | rollout time modelled (s) "
          "|\n";
-  out << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     char delay[64], calls[32], ms[32], roll[32], modelled[32];
     std::snprintf(modelled, sizeof modelled, "%.1f", r.modelled_s_per_rollout);
@@ -50,8 +51,9 @@ void WriteTable2Markdown(const std::vector<Table2Row>& rows, const std::vector<s
     std::snprintf(roll, sizeof roll, "%.3f", r.compute_ms_per_check * r.checks_per_rollout / 1000.0);
     out << "| " << r.mode << " | " << r.family << " | " << r.rollouts << " | " << Rate(r.pair_correct, r.pair_checks)
         << " | " << Rate(r.changes.detected, r.changes.true_changes) << " | "
-        << Rate(r.changes.matched_flags, r.changes.flags) << " | " << delay << " | " << calls << " | " << ms << " | "
-        << roll << " | " << modelled << " |\n";
+        << (r.persistent_true_changes < 0 ? std::string("—") : Rate(r.persistent_detected, r.persistent_true_changes))
+        << " | " << Rate(r.changes.matched_flags, r.changes.flags) << " | " << delay << " | " << calls << " | " << ms
+        << " | " << roll << " | " << modelled << " |\n";
   }
   out << "\nCells: rate (k/n) [95% Wilson interval]. Relation accuracy is over (check, pair) entries whose "
          "two instances were perceived.\n";
@@ -96,7 +98,8 @@ void WriteTable2Csv(const std::vector<Table2Row>& rows, std::ostream& out) {
         << r.changes.detected << "," << rate(r.changes.detected, r.changes.true_changes) << "," << r.changes.flags
         << "," << r.changes.matched_flags << "," << rate(r.changes.matched_flags, r.changes.flags) << ","
         << Mean(r.changes.delays_s) << "," << Median(r.changes.delays_s) << "," << r.verifier_calls << ","
-        << r.compute_ms_per_check << "," << r.checks_per_rollout << "," << r.modelled_s_per_rollout << "\n";
+        << r.compute_ms_per_check << "," << r.checks_per_rollout << "," << r.modelled_s_per_rollout << ","
+        << r.persistent_true_changes << "," << r.persistent_detected << "\n";
   }
 }
 
@@ -124,6 +127,8 @@ std::string Table2ToJson(const std::vector<Table2Row>& rows, const std::vector<s
                          {"compute_ms_per_check", r.compute_ms_per_check},
                          {"checks_per_rollout", r.checks_per_rollout},
                          {"modelled_s_per_rollout", r.modelled_s_per_rollout},
+                         {"persistent_true_changes", r.persistent_true_changes},
+                         {"persistent_detected", r.persistent_detected},
                          {"confusions", r.confusions}});
   }
   return j.dump(1);
@@ -164,6 +169,8 @@ std::vector<Table2Row> Table2FromJson(const std::string& text, const std::string
       t.compute_ms_per_check = r.at("compute_ms_per_check").get<double>();
       t.checks_per_rollout = r.at("checks_per_rollout").get<double>();
       t.modelled_s_per_rollout = r.at("modelled_s_per_rollout").get<double>();
+      t.persistent_true_changes = r.value("persistent_true_changes", -1);
+      t.persistent_detected = r.value("persistent_detected", 0);
       key = "rows[].confusions";
       t.confusions = r.at("confusions").get<std::map<std::string, int>>();
       rows.push_back(std::move(t));

@@ -20,6 +20,10 @@ struct Table2Row {
   int pair_correct = 0;
   int unperceived_checks = 0;  // pair checks skipped: an instance of the pair not perceived
   ChangeMatch changes;
+  // Recall over the true changes whose new relation then holds for at least one check interval
+  // (shorter states, e.g. a pan swinging through `level` for 3 frames, no check can see);
+  // -1: not measured (only_ltp's raw-argmax evaluation).
+  int persistent_true_changes = -1, persistent_detected = 0;
   int verifier_calls = 0;
   double compute_ms_per_check = 0;  // measured, one core
   double checks_per_rollout = 0;

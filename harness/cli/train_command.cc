@@ -221,12 +221,15 @@ void AddRelationCommand(CLI::App& app) {
                   "modelled sim time of one verifier call (default: the verifier config's modelled_call_s)");
   cmd->add_option("--max-demos", a->options.max_demos_per_file, "held-out demos per file (0: all)")
       ->capture_default_str();
+  cmd->add_option("--late-s", a->options.late_s, "a change counts as detected up to this long after it")
+      ->capture_default_str();
   cmd->add_option("--threads", a->threads, "LibTorch threads")->capture_default_str();
   cmd->callback([a] {
     RequireFile(a->checkpoint, "--checkpoint");
     for (const auto& f : a->data) RequireFile(f, "--data");
     if (a->options.check_every < 1) throw UsageError("--check-every: must be >= 1");
     if (a->options.flag_window < 1) throw UsageError("--window: must be >= 1");
+    if (!(a->options.late_s >= 0)) throw UsageError("--late-s: must be >= 0");
     if (a->cascade_window < 1) throw UsageError("--cascade-window: must be >= 1");
     if (a->modes.empty()) a->modes = {"only_ltp"};
     const bool monitors = !(a->modes.size() == 1 && a->modes[0] == "only_ltp");
@@ -280,7 +283,13 @@ void AddRelationCommand(CLI::App& app) {
                             "on every perceived pair at every check"
                       : std::string()) +
             ". A change counts as detected by an accepted change of the same "
-            "pair and relation from 0.5 s before to 1 s after it.",
+            "pair and relation from 0.5 s before to " +
+            [&] {
+              char b[32];
+              std::snprintf(b, sizeof b, "%g", a->options.late_s);
+              return std::string(b);
+            }() +
+            " s after it.",
         "",
         "LTP: `" + a->checkpoint + "` (data hash " + ltp->meta().data_hash + ", trained at " + ltp->meta().commit +
             ")." +
@@ -293,11 +302,12 @@ void AddRelationCommand(CLI::App& app) {
             ". Compute per check (measured, " + std::to_string(a->threads) + " thread(s)): " +
             (monitors ? "features + models, perception excluded" : "perception + features + LTP") + ".",
         "",
-        "Data: " + [&] {
-          std::string s;
-          for (const auto& f : a->data) s += (s.empty() ? "" : ", ") + fs::path(f).filename().string();
-          return s;
-        }()};
+        "Data: " +
+            [&] {
+              std::string s;
+              for (const auto& f : a->data) s += (s.empty() ? "" : ", ") + fs::path(f).filename().string();
+              return s;
+            }()};
     const std::string stem = monitors ? "table2" : "table2_only_ltp";
     std::ofstream md(fs::path(a->out) / (stem + ".md"));
     metrics::WriteTable2Markdown(rows, header, md, relations::Vocabulary());

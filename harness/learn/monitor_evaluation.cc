@@ -1,5 +1,6 @@
 #include "harness/learn/monitor_evaluation.h"
 
+#include <algorithm>
 #include <iostream>
 #include <map>
 #include <set>
@@ -22,6 +23,22 @@ struct Totals {
 };
 
 }  // namespace
+
+std::vector<size_t> PersistentTransitions(const std::vector<dataset::Transition>& transitions, int num_samples,
+                                          int min_frames) {
+  std::vector<size_t> out;
+  for (size_t k = 0; k < transitions.size(); ++k) {
+    const auto& tr = transitions[k];
+    int until = num_samples;
+    for (const auto& next : transitions) {
+      if (next.subject == tr.subject && next.object == tr.object && next.frame_end > tr.frame_end) {
+        until = std::min(until, next.frame_end);
+      }
+    }
+    if (until - tr.frame_end >= min_frames) out.push_back(k);
+  }
+  return out;
+}
 
 std::vector<metrics::Table2Row> EvaluateMonitors(const std::vector<relation::RelationMonitor*>& monitors,
                                                  const std::vector<std::string>& files, const LtpEvalOptions& o) {
@@ -78,9 +95,12 @@ std::vector<metrics::Table2Row> EvaluateMonitors(const std::vector<relation::Rel
           }
         }
       }
-      std::vector<metrics::RelationEvent> truth;
+      std::vector<metrics::RelationEvent> truth, persistent;
       for (const auto& tr : demo.transitions) {
         truth.push_back({tr.subject, tr.object, relations::Code(tr.relation_to), tr.frame_end / o.frame_rate_hz});
+      }
+      for (size_t k : PersistentTransitions(demo.transitions, demo.num_samples, o.check_every)) {
+        persistent.push_back(truth[k]);
       }
       for (size_t m = 0; m < M; ++m) {
         metrics::Table2Row& row = rows[m][family];
@@ -88,6 +108,9 @@ std::vector<metrics::Table2Row> EvaluateMonitors(const std::vector<relation::Rel
         row.family = family;
         ++row.rollouts;
         metrics::Accumulate(&row.changes, metrics::MatchChanges(truth, flags[m], o.early_s, o.late_s));
+        const auto p = metrics::MatchChanges(persistent, flags[m], o.early_s, o.late_s);
+        row.persistent_true_changes = std::max(row.persistent_true_changes, 0) + p.true_changes;
+        row.persistent_detected += p.detected;
       }
     }
     std::cerr << "eval: " << file << ": " << used << " held-out demos\n";
@@ -108,6 +131,8 @@ std::vector<metrics::Table2Row> EvaluateMonitors(const std::vector<relation::Rel
       all.pair_correct += row.pair_correct;
       all.unperceived_checks += row.unperceived_checks;
       all.verifier_calls += row.verifier_calls;
+      all.persistent_true_changes = std::max(all.persistent_true_changes, 0) + row.persistent_true_changes;
+      all.persistent_detected += row.persistent_detected;
       metrics::Accumulate(&all.changes, row.changes);
       for (const auto& [k, v] : row.confusions) all.confusions[k] += v;
       all_tot.checks += tot.checks;

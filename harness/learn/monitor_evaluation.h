@@ -16,6 +16,11 @@
 
 namespace tts::learn {
 
+// Indices of the transitions whose new relation then holds for at least `min_frames` frames: to
+// the same pair's next change (its frame_end), or to `num_samples` (the demo's end).
+std::vector<size_t> PersistentTransitions(const std::vector<dataset::Transition>& transitions, int num_samples,
+                                          int min_frames);
+
 // One row per (mode, family) found and an "all" row per mode, modes in the order given.
 std::vector<metrics::Table2Row> EvaluateMonitors(const std::vector<relation::RelationMonitor*>& monitors,
                                                  const std::vector<std::string>& files, const LtpEvalOptions& options);

@@ -13,11 +13,12 @@
 namespace tts::relation {
 
 // The paper's Table II: the VLM-only rollout took 202.6 s. Spread over that rollout's verifier
-// calls (one per perceived pair per check), with the mean only_verifier rollout of the held-out
-// demos here (docs/relation_predictor.md: kOnlyVerifierCallsPerRollout calls), one call models
-// 202.6 s / kOnlyVerifierCallsPerRollout.
+// calls (one per perceived ordered pair with a feasible relation, at every check), with the mean
+// only_verifier rollout of the held-out demos here (first 10 non-annotated demos of each default
+// file, 60 rollouts: 1,142.2 calls; docs/relation_predictor.md), one call models
+// 202.6 s / 1,142 = 0.1774 s, so only_verifier's modelled rollout time reproduces the paper's.
 inline constexpr double kPaperOnlyVlmRolloutS = 202.6;
-inline constexpr double kOnlyVerifierCallsPerRollout = 1000.0;
+inline constexpr double kOnlyVerifierCallsPerRollout = 1142.0;
 inline constexpr double kDefaultVerifierCallS = kPaperOnlyVlmRolloutS / kOnlyVerifierCallsPerRollout;
 
 struct VerifierNetworkConfig {
