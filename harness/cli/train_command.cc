@@ -97,6 +97,7 @@ struct EvalArgs {
   std::vector<std::string> modes;
   int cascade_window = 1;
   bool verifier_corrects = false;
+  double doubt_probability = 0;
   double verifier_call_s = -1;
   std::vector<std::string> data;
   std::string out;
@@ -217,6 +218,10 @@ void AddRelationCommand(CLI::App& app) {
   cmd->add_flag("--verifier-corrects", a->verifier_corrects,
                 "cascade: a verifier answer that is neither the flag's old nor new relation becomes the change "
                 "(default: the flag is rejected)");
+  cmd->add_option("--doubt", a->doubt_probability,
+                  "cascade: also ask the verifier when the LTP's probability of a pair's current relation falls "
+                  "below this (0: off)")
+      ->capture_default_str();
   cmd->add_option("--verifier-call-s", a->verifier_call_s,
                   "modelled sim time of one verifier call (default: the verifier config's modelled_call_s)");
   cmd->add_option("--max-demos", a->options.max_demos_per_file, "held-out demos per file (0: all)")
@@ -253,6 +258,7 @@ void AddRelationCommand(CLI::App& app) {
           relation::CascadeOptions co;
           co.flag_window = a->cascade_window;
           co.verifier_corrects = a->verifier_corrects;
+          co.doubt_probability = a->doubt_probability;
           owned.push_back(relation::MakeCascadeMonitor(ltp, verifier, co));
         }
         list.push_back(owned.back().get());
@@ -279,6 +285,11 @@ void AddRelationCommand(CLI::App& app) {
             (monitors ? "; cascade: windowed argmax over " + std::to_string(a->cascade_window) +
                             " checks, each flag confirmed or rejected by the verifier" +
                             std::string(a->verifier_corrects ? " (or corrected to its answer)" : "") +
+                            (a->doubt_probability > 0
+                                 ? "; the verifier is also asked when the LTP's probability of the current relation "
+                                   "falls below " +
+                                       std::to_string(a->doubt_probability)
+                                 : std::string()) +
                             "; only_verifier: the verifier "
                             "on every perceived pair at every check"
                       : std::string()) +

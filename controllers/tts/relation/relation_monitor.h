@@ -65,6 +65,10 @@ struct CascadeOptions {
   // When the verifier answers a third relation (neither the flag's old nor its new one), take
   // its answer as the change instead of rejecting the flag. Off: the paper's confirm-or-reject.
   bool verifier_corrects = false;
+  // > 0: also ask the verifier about a pair whose LTP probability of its current relation (softmax
+  // over the feasible ones) fell below this, though the argmax did not flip; an answer other than
+  // the current relation becomes the change. 0: only flags call the verifier (the paper's rule).
+  double doubt_probability = 0;
 };
 std::unique_ptr<RelationMonitor> MakeCascadeMonitor(std::shared_ptr<LtpPredictor> ltp,
                                                     std::shared_ptr<RelationVerifier> verifier,

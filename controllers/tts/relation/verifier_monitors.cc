@@ -1,6 +1,8 @@
 // The verifier's modes of RelationMonitor (relation_monitor.h): only_verifier and cascade.
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include "common/relations/vocabulary.h"
@@ -20,6 +22,22 @@ LtpInput TokensFor(const std::vector<robots::CameraFrame>& views,
   LtpFeatureConfig f;
   f.crop_px = 8;
   return BuildLtpInput(views, instances, gripper_width_m, f);
+}
+
+// Softmax probability of relation `code` over the feasible entries of one pair's logits.
+double FeasibleProbability(const float* logits, const unsigned char* feasible, int R, int code) {
+  double mx = -1e30;
+  for (int r = 0; r < R; ++r) {
+    if (feasible[r]) mx = std::max(mx, static_cast<double>(logits[r]));
+  }
+  double sum = 0, p = 0;
+  for (int r = 0; r < R; ++r) {
+    if (!feasible[r]) continue;
+    const double e = std::exp(logits[r] - mx);
+    sum += e;
+    if (r == code) p = e;
+  }
+  return sum > 0 ? p / sum : 0.0;
 }
 
 bool AnyFeasible(const LtpInput& in, int i, int j) {
@@ -104,10 +122,21 @@ class CascadeMonitor final : public RelationMonitor {
         const size_t off = (static_cast<size_t>(i) * n + j) * R;
         const int arg = FeasibleArgmax(&logits[off], &input.feasible[off], R);
         if (arg < 0) continue;
+        const bool seen = flagger_.Current(input.labels[i], input.labels[j]) >= 0;  // not a first sight
         if (auto flag = flagger_.Observe(input.labels[i], input.labels[j], arg)) {
           check.events.push_back(DescribeChange(*flag));
           flags.push_back(*flag);
           asks.push_back(BuildVerifierInput(input, i, j, views, instances, verifier_->features()));
+        } else if (seen && options_.doubt_probability > 0) {
+          const int cur = flagger_.Current(input.labels[i], input.labels[j]);
+          if (cur >= 0 &&
+              FeasibleProbability(&logits[off], &input.feasible[off], R, cur) < options_.doubt_probability) {
+            // A doubt: a flag from the current relation to itself, which only a verifier answer
+            // of another relation turns into a change (verifier_corrects' rule).
+            flags.push_back({input.labels[i], input.labels[j], cur, cur});
+            asks.push_back(BuildVerifierInput(input, i, j, views, instances, verifier_->features()));
+            check.events.push_back("doubt (" + input.labels[i] + ", " + NameOf(cur) + ", " + input.labels[j] + ")");
+          }
         }
       }
     }
@@ -116,7 +145,15 @@ class CascadeMonitor final : public RelationMonitor {
     check.modelled_compute_s = check.verifier_calls * verifier_->modelled_call_s();
     for (size_t k = 0; k < flags.size(); ++k) {
       const Flag& f = flags[k];
-      if (answers[k].code == f.to) {
+      if (f.from == f.to) {  // a doubt
+        if (answers[k].code >= 0 && answers[k].code != f.from) {
+          Flag changed = f;
+          changed.to = answers[k].code;
+          flagger_.Set(f.subject, f.object, changed.to);
+          check.events.push_back("verifier resolves doubt: " + DescribeChange(changed));
+          check.changes.push_back(changed);
+        }
+      } else if (answers[k].code == f.to) {
         check.events.push_back("verifier confirms " + DescribeChange(f));
         check.changes.push_back(f);
       } else if (options_.verifier_corrects && answers[k].code >= 0 && answers[k].code != f.from) {

@@ -135,6 +135,50 @@ TEST(CascadeMonitor, WithVerifierCorrectsAThirdAnswerBecomesTheChange) {
   EXPECT_EQ(c.CodeOf("red_block", "blue_block"), rel::Code("apart"));
 }
 
+// An LTP with no opinion: every logit 0, so each feasible relation has the same probability and
+// the argmax is the first feasible one (on, for two objects).
+class UnsureLtp final : public LtpPredictor {
+ public:
+  std::vector<float> Logits(const LtpInput& input) override {
+    const int n = input.size(), R = static_cast<int>(rel::Vocabulary().size());
+    return std::vector<float>(static_cast<size_t>(n) * n * R, 0.f);
+  }
+  const LtpConfig& config() const override { return config_; }
+  const learning::CheckpointMeta& meta() const override { return meta_; }
+  int64_t num_parameters() const override { return 0; }
+
+ private:
+  LtpConfig config_;
+  learning::CheckpointMeta meta_;
+};
+
+TEST(CascadeMonitor, ADoubtfulLtpAsksTheVerifierWithoutAFlag) {
+  auto verifier = std::make_shared<ScriptedVerifier>(std::deque<std::string>{"on", "apart", ""});
+  CascadeOptions o;
+  o.doubt_probability = 0.5;  // the unsure LTP gives its current relation 1/4
+  auto monitor = MakeCascadeMonitor(std::make_shared<UnsureLtp>(), verifier, o);
+  const auto views = testing::TwoBlockViews();
+  const auto instances = testing::PerceiveTwoBlocks(views);
+  RelationCheck c = monitor->Check(views, instances, 0.08);  // first sight: on, no call
+  EXPECT_EQ(c.verifier_calls, 0);
+  c = monitor->Check(views, instances, 0.08);  // both pairs doubted; the verifier agrees: on
+  EXPECT_EQ(c.verifier_calls, 2);
+  EXPECT_TRUE(c.changes.empty());
+  c = monitor->Check(views, instances, 0.08);  // the verifier sees apart: a change without a flag
+  ASSERT_EQ(c.changes.size(), 1u);
+  EXPECT_EQ(c.changes[0].from, rel::Code("on"));
+  EXPECT_EQ(c.changes[0].to, rel::Code("apart"));
+  EXPECT_EQ(c.CodeOf("red_block", "blue_block"), rel::Code("apart"));
+  // Now the LTP's argmax (on) differs from the current relation (apart): a real flag, rejected
+  // by no answer; the pair keeps apart.
+  c = monitor->Check(views, instances, 0.08);
+  EXPECT_EQ(c.CodeOf("red_block", "blue_block"), rel::Code("apart"));
+  // Off by default: the same LTP never calls the verifier once its relations are set.
+  auto plain = MakeCascadeMonitor(std::make_shared<UnsureLtp>(), verifier, CascadeOptions{});
+  plain->Check(views, instances, 0.08);
+  EXPECT_EQ(plain->Check(views, instances, 0.08).verifier_calls, 0);
+}
+
 TEST(VerifierMonitor, EveryPairIsOneCallAtEveryCheckAndTheAnswerIsTheRelation) {
   auto verifier = std::make_shared<ScriptedVerifier>(std::deque<std::string>{"apart", "on", "", "on", "apart"});
   auto monitor = MakeVerifierMonitor(verifier);
