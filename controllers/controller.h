@@ -6,6 +6,7 @@
 // produces is marked privileged.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,12 @@ struct Observation {
   std::vector<robots::CameraFrame> views;  // third_person, eye_in_hand
   robots::RobotState robot;
   std::string instruction;
+  // The perception stand-in's grounding (ARCHITECTURE §6), filled only when the controller's
+  // specs ask for segmentation: which segmentation id of the frames' instance masks is which
+  // noun of the instruction and the scene (the instance names the LTP was trained on,
+  // harness/learn/ltp_examples.cc LabelMapOf: "red_block", "gripper", "left_pan"). It stands
+  // for Grounding-DINO + SAM2 prompted with those nouns; empty otherwise.
+  std::map<uint16_t, std::string> segmentation_labels;
 };
 
 struct Action {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "common/relations/vocabulary.h"
+#include "harness/episode/segmentation_labels.h"
 #include "harness/world/world.h"
 #include "robots/bullet/bullet_robot.h"
 #include "scenarios/relations.h"
@@ -27,12 +28,6 @@ dataset::ViewImages ViewFrom(const robots::CameraFrame& f) {
   v.depth_m = f.depth_m;
   v.segmentation = f.segmentation;
   return v;
-}
-
-// The segmentation id of the gripper: the robot link the relations take as the hand.
-uint16_t GripperSegId(const world::World& world) {
-  const std::string& hand = world.config().hand_links.hand;
-  return world.RobotLinkEntityId(world.robot().description().LinkIndex(hand));
 }
 
 }  // namespace
@@ -63,20 +58,13 @@ void EpisodeRecorder::Begin(const episode::StepView& step) {
         continue;
       InstanceGeometry geometry;
       int object = -1;
-      uint16_t id = 0;
-      if (name == relations::kGripper) {
-        id = GripperSegId(world);
-      } else {
+      const uint16_t id = episode::InstanceSegId(world, task, name);
+      if (name != relations::kGripper) {
         const scenarios::RelationEntity& e = task.relation_scene().Get(name);
         object = e.object;
-        // A part with its own segmentation id (a scale's pan) is its pixels; otherwise the
-        // part's box picks them out of its object's.
-        if (const std::optional<uint16_t> part = world.ObjectPartEntityId(object, name)) {
-          id = *part;
-        } else {
-          id = world.ObjectEntityId(object);
-          geometry.part_box = e.object_box;
-        }
+        // A part without a segmentation id of its own: the part's box picks its pixels out of
+        // its object's.
+        if (!world.ObjectPartEntityId(object, name)) geometry.part_box = e.object_box;
       }
       spec.instances.push_back({name, id});
       instance_object_.push_back(object);

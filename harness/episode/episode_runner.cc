@@ -12,6 +12,7 @@
 #include "harness/episode/action_applier.h"
 #include "harness/episode/event_queue.h"
 #include "harness/episode/provenance.h"
+#include "harness/episode/segmentation_labels.h"
 #include "harness/episode/sim_ground_truth.h"
 #include "harness/episode/trace_writer.h"
 #include "harness/rig/sim_rig.h"
@@ -65,6 +66,12 @@ class Episode {
   // Writes the safety layer's clips, refusals and stops since the last call to the trace.
   void TraceSafetyEvents();
   double t() const { return rig_->world().time_s(); }
+  // What the controller perceives objects with, for the trace.
+  std::string PerceptionName() const {
+    return specs_.needs_segmentation
+               ? "stand-in: rendered instance masks + label map (segmentation id -> instance name)"
+               : "none";
+  }
   // The run's camera size if given, else the controller's, else the scenario's rig's.
   int CameraWidth() const {
     if (options_.camera_width > 0) return options_.camera_width;
@@ -94,6 +101,7 @@ class Episode {
   int64_t step_ = 0;
   int64_t control_period_ = 16;
 
+  std::map<uint16_t, std::string> segmentation_labels_;  // the perception stand-in's, if asked for
   controllers::Action pending_action_;
   std::string current_subgoal_;
   std::vector<std::string> step_perturbations_;
@@ -122,6 +130,8 @@ void Episode::Setup() {
   applier_ = std::make_unique<ActionApplier>(backend);
   if (specs_.privileged) ground_truth_ = std::make_unique<SimGroundTruth>(&rig_->world(), &task_);
 
+  if (specs_.needs_segmentation) segmentation_labels_ = SegmentationLabels(rig_->world(), task_);
+
   controllers::EpisodeInfo info;
   info.scenario = spec_.name;
   info.instruction = task_.instruction();
@@ -137,6 +147,9 @@ void Episode::Setup() {
   start["embodiment"] = rig::ToString(options_.embodiment);
   start["privileged"] = specs_.privileged;
   start["instruction"] = task_.instruction();
+  // Which perception the controller had (only written when it asked for the stand-in, so
+  // traces of controllers without it are as before).
+  if (specs_.needs_segmentation) start["perception"] = PerceptionName();
   start["goal"] = TripletsJson(task_.goal());
   start["relations"] = TripletsJson(relations_);
   ordered_json objects = ordered_json::array();
@@ -159,6 +172,7 @@ void Episode::ControlStep() {
   obs.views = rig_->cameras().Capture();
   obs.robot = rig_->backend().ReadState();
   obs.instruction = task_.instruction();
+  if (specs_.needs_segmentation) obs.segmentation_labels = segmentation_labels_;
   controllers::StepReport report;
   pending_action_ = controller_->Step(obs, &report);
   if (report.subgoal && report.subgoal->ToString() != current_subgoal_) {
