@@ -20,3 +20,8 @@ tts_library(tts_relation_base
 tts_library(tts_ltp
   SRCS relation/ltp_torch.cc
   DEPS tts_relation_base tts_learning_torch)
+
+# The task planner (no LibTorch: it sees relations through relation::RelationMonitor).
+tts_library(tts_temporal_graph
+  SRCS planner/temporal_graph.cc
+  DEPS tts_relations nlohmann_json::nlohmann_json)

@@ -46,22 +46,6 @@ GraphAgreement CompareGraphs(const inspect::TransitionGraph& perceived, const in
   return a;
 }
 
-std::string GraphJson(const inspect::TransitionGraph& graph) {
-  nlohmann::json j;
-  j["nodes"] = nlohmann::json::array();
-  for (const auto& n : graph.nodes()) {
-    j["nodes"].push_back({{"subject", n.triplet.subject},
-                          {"relation", n.triplet.relation},
-                          {"object", n.triplet.object},
-                          {"visits", n.visits},
-                          {"starts", n.starts},
-                          {"ends", n.ends}});
-  }
-  j["edges"] = nlohmann::json::array();
-  for (const auto& e : graph.edges()) {
-    j["edges"].push_back({{"from", e.from}, {"to", e.to}, {"count", e.count}, {"demos", e.demos}});
-  }
-  return j.dump(1);
-}
+std::string GraphJson(const inspect::TransitionGraph& graph) { return planner::GraphToJson(graph); }
 
 }  // namespace tts::learn

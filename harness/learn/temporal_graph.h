@@ -33,8 +33,7 @@ struct GraphAgreement {
 // Edges are compared by their end triplets.
 GraphAgreement CompareGraphs(const inspect::TransitionGraph& perceived, const inspect::TransitionGraph& truth);
 
-// {"nodes": [{"subject","relation","object","visits","starts","ends"}...],
-//  "edges": [{"from","to","count","demos"}...]} with node indices.
+// The graph's JSON (planner::GraphToJson; planner::LoadTemporalGraph reads it back).
 std::string GraphJson(const inspect::TransitionGraph& graph);
 
 }  // namespace tts::learn
