@@ -25,7 +25,7 @@ tts_library(tts_controller_expert
 target_include_directories(tts_controller_expert SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 
 # The registry: every controller by name (what sweeps and the CLI create controllers from).
+add_subdirectory(tts)
 tts_library(tts_controllers
   SRCS registry.cc idle/idle_controller.cc
-  DEPS tts_controller_api tts_controller_expert)
-add_subdirectory(tts)
+  DEPS tts_controller_api tts_controller_expert tts_planner_oracle)

@@ -6,6 +6,7 @@
 #include "controllers/expert/expert_controller.h"
 #include "controllers/expert/expert_options.h"
 #include "controllers/idle/idle_controller.h"
+#include "controllers/tts/oracle/planner_oracle_controller.h"
 
 namespace tts::controllers {
 namespace {
@@ -25,6 +26,12 @@ const std::map<std::string, ControllerFactory>& Factories() {
        [](const config::ConfigNode& settings) {
          const expert::ExpertOptions options = expert::ReadExpertOptions(settings);
          return ConfiguredController{std::make_unique<expert::ExpertController>(options), config::DumpFields(options)};
+       }},
+      {"tts_planner_oracle",
+       [](const config::ConfigNode& settings) {
+         const oracle::PlannerOracleOptions options = oracle::ReadPlannerOracleOptions(settings);
+         return ConfiguredController{std::make_unique<oracle::PlannerOracleController>(options),
+                                     config::DumpFields(options)};
        }},
   };
   return factories;

@@ -26,8 +26,11 @@ double ExpertController::Bearing(const Eigen::Vector3d& world_point) const {
   return std::atan2(p.y(), p.x()) + std::atan2(x.y(), x.x());  // world yaw of the base-to-point line
 }
 
-ExpertController::ExpertController(ExpertOptions options)
-    : base_options_(options), options_(options), executor_(ExecutorOptions{1.0 / options.control_rate_hz}) {}
+ExpertController::ExpertController(ExpertOptions options, TaskLogicFactory make_logic)
+    : make_logic_(std::move(make_logic)),
+      base_options_(options),
+      options_(options),
+      executor_(ExecutorOptions{1.0 / options.control_rate_hz}) {}
 
 ControllerSpecs ExpertController::specs() const {
   ControllerSpecs s;
@@ -40,7 +43,7 @@ ControllerSpecs ExpertController::specs() const {
 void ExpertController::Reset(const EpisodeInfo& episode, const GroundTruth* ground_truth) {
   if (!ground_truth) throw std::invalid_argument("expert: privileged, it needs the ground truth (got none)");
   truth_ = ground_truth;
-  logic_ = MakeTaskLogic(truth_->Goal());
+  logic_ = make_logic_ ? make_logic_(truth_->Goal()) : MakeTaskLogic(truth_->Goal());
   seed_ = episode.seed;
   queries_ = 0;
   // OMPL's generator is process-wide: seeded here from the episode seed, and again before

@@ -20,6 +20,7 @@
 // exact; dropped if the wavy path would not clear). Without it the expert is unchanged.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,9 +38,14 @@
 
 namespace tts::controllers::expert {
 
+// Where the expert's decisions (what to move next, and where) come from: by default the task
+// logic of the goal's shape (MakeTaskLogic); the oracle skill executor (controllers/tts/oracle)
+// passes one that carries out a planner's triplets instead.
+using TaskLogicFactory = std::function<std::unique_ptr<TaskLogic>(const std::vector<Triplet>& goal)>;
+
 class ExpertController final : public Controller {
  public:
-  explicit ExpertController(ExpertOptions options = {});
+  explicit ExpertController(ExpertOptions options = {}, TaskLogicFactory make_logic = {});
 
   ControllerSpecs specs() const override;
   void Reset(const EpisodeInfo& episode, const GroundTruth* ground_truth) override;
@@ -77,8 +83,9 @@ class ExpertController final : public Controller {
   Eigen::Isometry3d WorldTcp(const Observation& obs) const { return world_T_base_ * obs.robot.base_T_tcp; }
   Eigen::Isometry3d CommandedWorldTcp() const { return world_T_base_ * executor_.arm_target(); }
 
-  ExpertOptions base_options_;  // as configured
-  ExpertOptions options_;       // this episode's: the configured ones, scaled by the human style
+  TaskLogicFactory make_logic_;  // empty: MakeTaskLogic
+  ExpertOptions base_options_;   // as configured
+  ExpertOptions options_;        // this episode's: the configured ones, scaled by the human style
   std::optional<HumanStyle> style_;
   bool pause_pending_ = false;             // a phase's motion ran since the last pause draw
   std::vector<std::string> style_events_;  // for the trace, reported at the next step

@@ -25,3 +25,12 @@ tts_library(tts_ltp
 tts_library(tts_temporal_graph
   SRCS planner/temporal_graph.cc
   DEPS tts_relations nlohmann_json::nlohmann_json)
+
+tts_library(tts_task_planner
+  SRCS planner/instruction_grammar.cc planner/embedded_generator.cc planner/task_planner.cc
+  DEPS tts_temporal_graph tts_relations)
+
+# The planner with the privileged oracle skill executor (the expert's motions).
+tts_library(tts_planner_oracle
+  SRCS oracle/planner_oracle_options.cc oracle/planner_oracle_controller.cc
+  DEPS tts_task_planner tts_ltp tts_perception tts_controller_expert tts_config)

@@ -8,3 +8,6 @@ tts_test(ltp_model_test SRCS relation/ltp_model_test.cc DEPS tts_ltp)
 # exists in the process before the fork.
 tts_test(train_resume_test SRCS learning/train_resume_test.cc DEPS tts_ltp)
 tts_test(planner_temporal_graph_test SRCS planner/temporal_graph_test.cc DEPS tts_temporal_graph)
+tts_test(instruction_grammar_test SRCS planner/instruction_grammar_test.cc DEPS tts_task_planner tts_scenarios)
+tts_test(task_planner_test SRCS planner/task_planner_test.cc DEPS tts_task_planner)
+tts_test(planner_oracle_options_test SRCS oracle/planner_oracle_options_test.cc DEPS tts_controllers)

@@ -1,0 +1,24 @@
+# TTS's task planner with the privileged oracle skill executor (issue 11 item 8;
+# controllers/tts/oracle/planner_oracle_controller.h). These are the defaults: a test keeps the
+# two equal. Override single keys on the command line, e.g.
+#   tts eval --controller tts_planner_oracle --set variant=no_graph --set settle_s=4
+# Paths are relative to the data root (the source tree, or $TTS_DATA_DIR). Unknown keys are refused.
+
+variant: full                  # full | no_graph (Table III: no temporal graph) | timer (no relation predictor)
+checkpoint: controllers/checkpoints/ltp.pt   # the LTP, relation monitor mode only_ltp
+graphs:                        # temporal graphs from the human videos (controllers/checkpoints/graphs/README.md)
+  dsb: controllers/checkpoints/graphs/dsb_human_perceived.json
+  ss: controllers/checkpoints/graphs/ss_human_perceived.json
+  dpp: controllers/checkpoints/graphs/dpp_human_perceived.json
+check_every_steps: 5           # a relation check every 5 control steps (3 per second at 15 Hz)
+flag_window: 2                 # checks the windowed argmax needs to accept a change
+lookahead: 3                   # graph steps through nodes the planner does not issue (over, scale states)
+settle_s: 3.0                  # balancing: the scale state must stay this long before a decision
+timer_s: 15.0                  # variant timer: seconds per subgoal
+torch_threads: 1
+perception:                    # the stand-in's degradations (none by default), drawn from the episode seed
+  mask_grow_px: 0
+  miss_probability: 0
+  swap_probability: 0
+  min_pixels: 1
+expert: {}                     # the oracle skills' motions: the expert's settings (controllers/configs/expert.yaml)

@@ -1,0 +1,27 @@
+#include "controllers/tts/oracle/planner_oracle_options.h"
+
+namespace tts::controllers::oracle {
+
+PlannerOracleOptions ReadPlannerOracleOptions(const config::ConfigNode& node) {
+  PlannerOracleOptions o;
+  config::ReadFields(node, &o);
+  // The expert's own checks on its section.
+  if (node.IsMap() && node.Has("expert")) o.expert = expert::ReadExpertOptions(node["expert"]);
+  auto require = [&](bool ok, const std::string& key, const std::string& expected) {
+    if (ok) return;
+    if (node.IsMap() && node.Has(key)) node[key].Fail(expected);
+    throw config::ConfigError(node.source() + ": key '" + key + "': expected " + expected);
+  };
+  require(o.variant == "full" || o.variant == "no_graph" || o.variant == "timer", "variant",
+          "one of full, no_graph, timer");
+  require(o.check_every_steps >= 1, "check_every_steps", "at least 1");
+  require(o.flag_window >= 1, "flag_window", "at least 1");
+  require(o.lookahead >= 1, "lookahead", "at least 1");
+  require(o.settle_s >= 0, "settle_s", "a number >= 0");
+  require(o.timer_s > 0, "timer_s", "a positive number");
+  require(o.torch_threads >= 1, "torch_threads", "at least 1");
+  require(!o.checkpoint.empty(), "checkpoint", "the LTP checkpoint's path");
+  return o;
+}
+
+}  // namespace tts::controllers::oracle
