@@ -26,6 +26,7 @@ struct FrameOverlay {
   double t_s = 0.0;
   std::string subgoal;                     // the controller's current subgoal, as reported
   std::vector<std::string> perturbations;  // those of this control step
+  std::vector<std::string> events;         // the controller's events of this control step
 };
 
 // What a control step saw and did, with the true state: for videos and for datasets (the

@@ -18,7 +18,7 @@ VideoRecorder::VideoRecorder(const std::string& path, double fps, int view_heigh
 VideoRecorder::~VideoRecorder() = default;
 
 void VideoRecorder::Add(const std::vector<robots::CameraFrame>& views, const FrameOverlay& overlay) {
-  constexpr int kBanner = 56;  // px of text above the views
+  constexpr int kBanner = 80;  // px of text above the views
   std::vector<cv::Mat> scaled;
   for (const robots::CameraFrame& v : views) {
     const cv::Mat rgb(v.rgb.height, v.rgb.width, CV_8UC3, const_cast<uint8_t*>(v.rgb.data.data()));
@@ -37,6 +37,11 @@ void VideoRecorder::Add(const std::vector<robots::CameraFrame>& views, const Fra
     recent_perturbations_ = overlay.perturbations;
     perturbation_shown_until_s_ = overlay.t_s + 2.0;  // keep it readable for 2 s
   }
+  for (const std::string& e : overlay.events) {
+    if (e.rfind("planner:", 0) != 0) continue;
+    recent_event_ = e;
+    event_shown_until_s_ = overlay.t_s + 3.0;  // keep it readable for 3 s
+  }
   char time_text[32];
   std::snprintf(time_text, sizeof time_text, "t = %6.2f s", overlay.t_s);
   const cv::Scalar white(235, 235, 235), orange(40, 150, 255);
@@ -47,6 +52,11 @@ void VideoRecorder::Add(const std::vector<robots::CameraFrame>& views, const Fra
     for (size_t i = 0; i < recent_perturbations_.size() && i < 1; ++i)
       cv::putText(frame, "PERTURBATION: " + recent_perturbations_[i], {10, 46}, cv::FONT_HERSHEY_SIMPLEX, 0.55, orange,
                   1, cv::LINE_AA);
+
+  if (overlay.t_s <= event_shown_until_s_) {
+    const std::string text = recent_event_.size() > 110 ? recent_event_.substr(0, 107) + "..." : recent_event_;
+    cv::putText(frame, text, {10, 70}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(80, 220, 255), 1, cv::LINE_AA);
+  }
 
   if (!impl_->writer.isOpened()) {
     impl_->writer.open(path_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps_, frame.size());

@@ -1,6 +1,8 @@
 #pragma once
 // Writes an episode's camera frames as a video: both views side by side, scaled up, with the
-// time, the controller's current subgoal and any perturbation drawn on (OpenCV, MPEG-4).
+// time, the controller's current subgoal, any perturbation and the planner's latest event
+// (a controller event starting "planner:", e.g. a guard violation or a replan) drawn on
+// (OpenCV, MPEG-4).
 
 #include <memory>
 #include <string>
@@ -27,6 +29,8 @@ class VideoRecorder {
   int frames_ = 0;
   std::vector<std::string> recent_perturbations_;
   double perturbation_shown_until_s_ = -1.0;
+  std::string recent_event_;
+  double event_shown_until_s_ = -1.0;
 };
 
 }  // namespace tts::episode
