@@ -10,6 +10,7 @@
 #include "harness/episode/event_queue.h"
 #include "harness/episode/provenance.h"
 #include "harness/episode/resolved_config.h"
+#include "harness/episode/segmentation_labels.h"
 #include "harness/episode/sim_ground_truth.h"
 #include "harness/episode/trace_writer.h"
 #include "harness/rig/sim_rig.h"
@@ -54,6 +55,12 @@ class Episode {
   // Writes the safety layer's clips, refusals and stops since the last call to the trace.
   void TraceSafetyEvents();
   double t() const { return rig_->world().time_s(); }
+  // What the controller perceives objects with, for the trace.
+  std::string PerceptionName() const {
+    return specs_.needs_segmentation
+               ? "stand-in: rendered instance masks + label map (segmentation id -> instance name)"
+               : "none";
+  }
   int CameraWidth() const { return EpisodeCameraSize(spec_, specs_, options_).width; }
   int CameraHeight() const { return EpisodeCameraSize(spec_, specs_, options_).height; }
   int64_t Steps(double seconds) const {
@@ -76,6 +83,7 @@ class Episode {
   int64_t step_ = 0;
   int64_t control_period_ = 16;
 
+  std::map<uint16_t, std::string> segmentation_labels_;  // the perception stand-in's, if asked for
   controllers::Action pending_action_;
   std::string current_subgoal_;
   std::vector<std::string> step_perturbations_;
@@ -104,6 +112,8 @@ void Episode::Setup() {
   applier_ = std::make_unique<ActionApplier>(backend);
   if (specs_.privileged) ground_truth_ = std::make_unique<SimGroundTruth>(&rig_->world(), &task_);
 
+  if (specs_.needs_segmentation) segmentation_labels_ = SegmentationLabels(rig_->world(), task_);
+
   controllers::EpisodeInfo info;
   info.scenario = spec_.name;
   info.instruction = task_.instruction();
@@ -119,6 +129,9 @@ void Episode::Setup() {
   start["embodiment"] = rig::ToString(options_.embodiment);
   start["privileged"] = specs_.privileged;
   start["instruction"] = task_.instruction();
+  // Which perception the controller had (only written when it asked for the stand-in, so
+  // traces of controllers without it are as before).
+  if (specs_.needs_segmentation) start["perception"] = PerceptionName();
   start["goal"] = TripletsJson(task_.goal());
   start["relations"] = TripletsJson(relations_);
   ordered_json objects = ordered_json::array();
@@ -141,6 +154,7 @@ void Episode::ControlStep() {
   obs.views = rig_->cameras().Capture();
   obs.robot = rig_->backend().ReadState();
   obs.instruction = task_.instruction();
+  if (specs_.needs_segmentation) obs.segmentation_labels = segmentation_labels_;
   controllers::StepReport report;
   pending_action_ = controller_->Step(obs, &report);
   if (report.subgoal && report.subgoal->ToString() != current_subgoal_) {
@@ -150,7 +164,8 @@ void Episode::ControlStep() {
   }
   for (const std::string& e : report.events) trace_.Write(t(), "controller_event", {{"event", e}});
   if (options_.on_step)
-    options_.on_step({obs, pending_action_, {t(), current_subgoal_, step_perturbations_}, rig_->world(), task_});
+    options_.on_step(
+        {obs, pending_action_, {t(), current_subgoal_, step_perturbations_, report.events}, rig_->world(), task_});
   step_perturbations_.clear();
   if (report.declare_failure) {
     Finish(metrics::kOutcomeDeclaredFailure, "the controller gave up: " + report.failure_reason);

@@ -12,3 +12,7 @@ tts_test(verifier_monitors_test SRCS relation/verifier_monitors_test.cc DEPS tts
 tts_test(verifier_model_test SRCS relation/verifier_model_test.cc DEPS tts_verifier tts_ltp)
 tts_test(chat_client_test SRCS endpoint/chat_client_test.cc DEPS tts_endpoint tts::httplib)
 tts_test(endpoint_verifier_test SRCS relation/endpoint_verifier_test.cc DEPS tts_endpoint_verifier tts::httplib)
+tts_test(planner_temporal_graph_test SRCS planner/temporal_graph_test.cc DEPS tts_temporal_graph)
+tts_test(instruction_grammar_test SRCS planner/instruction_grammar_test.cc DEPS tts_task_planner tts_scenarios)
+tts_test(task_planner_test SRCS planner/task_planner_test.cc DEPS tts_task_planner)
+tts_test(planner_oracle_options_test SRCS oracle/planner_oracle_options_test.cc DEPS tts_controllers)
