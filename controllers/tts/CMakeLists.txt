@@ -20,3 +20,11 @@ tts_library(tts_relation_base
 tts_library(tts_ltp
   SRCS relation/ltp_torch.cc
   DEPS tts_relation_base tts_learning_torch)
+
+tts_library(tts_track_base
+  SRCS track/track_input.cc track/track_config.cc
+  DEPS tts_config tts_relations tts_learning_base)
+
+tts_library(tts_track
+  SRCS track/track_torch.cc
+  DEPS tts_track_base tts_learning_torch)

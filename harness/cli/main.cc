@@ -17,6 +17,7 @@
 #include "harness/cli/render_command.h"
 #include "harness/cli/robot_command.h"
 #include "harness/cli/sweep_command.h"
+#include "harness/cli/tracks_command.h"
 #include "harness/cli/train_command.h"
 #include "robots/urdf_parser.h"
 
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   tts::cli::AddTrainCommand(app);
   tts::cli::AddRelationCommand(app);
   tts::cli::AddGraphCommand(app);
+  tts::cli::AddTracksCommand(app);
   tts::cli::AddSweepCommand(app);
   try {
     app.parse(argc, argv);

@@ -14,6 +14,7 @@
 #include "controllers/tts/relation/ltp_config.h"
 #include "controllers/tts/relation/ltp_model.h"
 #include "harness/cli/cli_support.h"
+#include "harness/cli/tracks_command.h"
 #include "harness/episode/provenance.h"
 #include "harness/inspect/graph_dot.h"
 #include "harness/learn/ltp_evaluation.h"
@@ -39,6 +40,7 @@ struct TrainArgs {
   std::string out;
   std::string data_dir;
   int64_t stop_after = 0;
+  int max_demos = 0;
 };
 
 void RunTrainLtp(const TrainArgs& a) {
@@ -148,16 +150,19 @@ void AddGraphCommand(CLI::App& app) {
 void AddTrainCommand(CLI::App& app) {
   auto a = std::make_shared<TrainArgs>();
   CLI::App* cmd = app.add_subcommand("train", "Train a learned model of the TTS stack (resumable: rerun after a kill)");
-  cmd->add_option("model", a->model, "model: ltp")->required()->check(CLI::IsMember({"ltp"}));
+  cmd->add_option("model", a->model, "model: ltp | track")->required()->check(CLI::IsMember({"ltp", "track"}));
   cmd->add_option("--config", a->config, "model config (YAML), e.g. controllers/configs/ltp.yaml")->required();
   cmd->add_option("--out", a->out, "output directory (checkpoint, curves); rerun with the same to resume")->required();
   cmd->add_option("--data-dir", a->data_dir,
                   "directory of the config's relative data files (default: data/ of the source tree)");
   cmd->add_option("--stop-after", a->stop_after, "stop after this many steps of this run (then rerun to resume)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-demos", a->max_demos, "track: at most this many training demos per file (0: all)")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([a] {
     RequireFile(a->config, "--config");
     if (a->model == "ltp") RunTrainLtp(*a);
+    if (a->model == "track") RunTrainTrack(a->config, a->out, a->data_dir, a->stop_after, a->max_demos);
   });
 }
 

@@ -1,4 +1,6 @@
 # Training data and evaluation of the learned models from recorded datasets.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 tts_library(tts_learn
-  SRCS ltp_examples.cc ltp_evaluation.cc temporal_graph.cc
-  DEPS tts_dataset tts_ltp tts_metrics tts_inspect nlohmann_json::nlohmann_json)
+  SRCS ltp_examples.cc ltp_evaluation.cc temporal_graph.cc track_examples.cc track_evaluation.cc track_video.cc
+  DEPS tts_dataset tts_ltp tts_track tts_scenarios tts_metrics tts_inspect nlohmann_json::nlohmann_json
+  PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)

@@ -7,3 +7,4 @@ tts_test(ltp_model_test SRCS relation/ltp_model_test.cc DEPS tts_ltp)
 # Forks a training run and kills it with SIGKILL: its own binary, so no LibTorch thread pool
 # exists in the process before the fork.
 tts_test(train_resume_test SRCS learning/train_resume_test.cc DEPS tts_ltp)
+tts_test(track_model_test SRCS track/track_model_test.cc DEPS tts_track)

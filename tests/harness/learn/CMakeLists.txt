@@ -1,1 +1,2 @@
 tts_test(temporal_graph_test SRCS temporal_graph_test.cc DEPS tts_learn)
+tts_test(track_evaluation_test SRCS track_evaluation_test.cc DEPS tts_learn)
