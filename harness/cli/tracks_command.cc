@@ -27,6 +27,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A checkpoint the user named: one that cannot be read or is no track model is bad input (exit 2).
+std::unique_ptr<track::TrackPredictor> LoadTrackModel(const std::string& path) {
+  try {
+    return track::TrackPredictor::Load(path);
+  } catch (const std::runtime_error& e) {
+    // LibTorch's own messages run over several lines (with a stack trace): keep the first.
+    const std::string what = e.what();
+    throw UsageError(what.substr(0, what.find('\n')));
+  }
+}
+
 std::string ResolveDataFile(const std::string& file, const std::string& data_dir) {
   if (fs::path(file).is_absolute()) return file;
   return data_dir.empty() ? config::ResolveDataPath("data/" + file) : (fs::path(data_dir) / file).string();
@@ -82,14 +93,14 @@ struct RowScores {
 
 void RunTracksEval(const TracksEvalArgs& a) {
   track::SetTrackThreads(1);
-  auto model = track::TrackPredictor::Load(a.checkpoint);
+  auto model = LoadTrackModel(a.checkpoint);
   if (model->meta().model != "track") {
     throw UsageError(a.checkpoint + ": --checkpoint must be a triplet-conditioned 'track' model, it is '" +
                      model->meta().model + "'");
   }
   std::unique_ptr<track::TrackPredictor> language;
   if (!a.language_checkpoint.empty()) {
-    language = track::TrackPredictor::Load(a.language_checkpoint);
+    language = LoadTrackModel(a.language_checkpoint);
     if (language->meta().model != "track_language") {
       throw UsageError(a.language_checkpoint + ": --language-checkpoint must be a 'track_language' model, it is '" +
                        language->meta().model + "'");
@@ -252,7 +263,7 @@ void AddTracksCommand(CLI::App& app) {
     RequireFile(s->checkpoint, "--checkpoint");
     RequireFile(s->data, "--data");
     track::SetTrackThreads(1);
-    auto model = track::TrackPredictor::Load(s->checkpoint);
+    auto model = LoadTrackModel(s->checkpoint);
     const auto r = learn::WriteTrackVideo(*model, s->data, s->demo, s->out, s->frames_dir);
     std::printf("%s: %d frames, %dx%d, model ADE over them %.2f px\n", s->out.c_str(), r.frames, r.width, r.height,
                 r.mean_ade_px);

@@ -75,7 +75,10 @@ TEST(TtsCli, BadInputIsOneLineAndExitCode2) {
         std::string("run --scenario ss_seen --controller nosuch"),
         std::string("eval --scenario ss_seen --controller idle --config /etc/hostname --out /tmp/x"),
         std::string("eval --scenario ss_seen --controller idle --episodes 0 --out /tmp/x"),
-        std::string("report /nonexistent_dir")}) {
+        std::string("report /nonexistent_dir"),
+        std::string("tracks eval --checkpoint /etc/hostname --data /etc/hostname --out /tmp/x"),
+        std::string("tracks show --checkpoint /etc/hostname --data /etc/hostname --demo 0 --out /tmp/x.mp4"),
+        std::string("train track --config /nonexistent.yaml --out /tmp/x")}) {
     const CliRun r = Tts(args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
@@ -94,7 +97,8 @@ TEST(TtsCli, UnknownControllerSettingIsRefusedNamingTheKey) {
 }
 
 TEST(TtsCli, EverySubcommandHasHelp) {
-  for (const char* sub : {"render", "robot", "robot fk", "robot ik", "demo", "eval", "report", "run", "collect"}) {
+  for (const char* sub : {"render", "robot", "robot fk", "robot ik", "demo", "eval", "report", "run", "collect",
+                          "train", "tracks eval", "tracks show"}) {
     const CliRun r = Tts(std::string(sub) + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub << ": " << r.out;
