@@ -13,6 +13,7 @@ network:
   horizon: 16         # steps at 15 Hz
   max_points: 32      # per view: up to 16 per instance in the default data
   conditioning: triplet
+  velocity_input: true  # the points' last-step motion in; displacement a residual on constant velocity
 aux:
   patch_mask_ratio: 0.25
   reconstruction_weight: 0.1
@@ -23,12 +24,12 @@ augment:
 data:
   # relative to --data-dir (default: data/ of the source tree, where scripts/collect.sh writes)
   files: [dsb_robot.h5, dsb_human.h5, ss_robot.h5, ss_human.h5, dpp_robot.h5, dpp_human.h5]
-  stride: 12
+  stride: 24
   test_every: 5
   validation_demos: 1
   source: gt
 training:
-  epochs: 3
+  epochs: 2
   batch_size: 32
   learning_rate: 0.0005
   weight_decay: 0.0001

@@ -119,6 +119,8 @@ std::vector<track::TrackExample> ExtractTrackExamples(const dataset::DatasetRead
         t.valid.assign(static_cast<size_t>(Q) * H, 0);
         ex.prev_uv[v].assign(2 * Q, 0.0f);
         ex.prev_valid[v].assign(Q, 0);
+        in.velocity.assign(2 * Q, 0.0f);
+        in.velocity_known.assign(Q, 0);
         const int P = vt.points;
         for (int q = 0; q < Q; ++q) {
           const size_t now = static_cast<size_t>(l) * P + q;
@@ -132,6 +134,11 @@ std::vector<track::TrackExample> ExtractTrackExamples(const dataset::DatasetRead
             ex.prev_uv[v][2 * q] = src_uv[2 * prev];
             ex.prev_uv[v][2 * q + 1] = src_uv[2 * prev + 1];
             ex.prev_valid[v][q] = src_vis[prev] != 0 && in.present[q];
+            if (ex.prev_valid[v][q]) {
+              in.velocity[2 * q] = in.uv[2 * q] - ex.prev_uv[v][2 * q];
+              in.velocity[2 * q + 1] = in.uv[2 * q + 1] - ex.prev_uv[v][2 * q + 1];
+              in.velocity_known[q] = 1;
+            }
           }
           for (int k = 0; k < H; ++k) {
             const int lf = l + 1 + k;

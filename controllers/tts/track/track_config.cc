@@ -16,7 +16,7 @@ TrackConfig TrackConfigFromYaml(const std::string& text, const std::string& sour
   if (root.Has("network")) {
     const auto n = root["network"];
     n.RequireOnlyKeys({"image_px", "patch_px", "width", "layers", "heads", "feedforward", "dropout", "horizon",
-                       "max_points", "conditioning", "vocabulary_buckets"});
+                       "max_points", "conditioning", "vocabulary_buckets", "velocity_input"});
     auto& w = c.network;
     w.image_px = n.Get("image_px", w.image_px);
     w.patch_px = n.Get("patch_px", w.patch_px);
@@ -28,6 +28,7 @@ TrackConfig TrackConfigFromYaml(const std::string& text, const std::string& sour
     w.horizon = n.Get("horizon", w.horizon);
     w.max_points = n.Get("max_points", w.max_points);
     w.vocabulary_buckets = n.Get("vocabulary_buckets", w.vocabulary_buckets);
+    w.velocity_input = n.Get("velocity_input", w.velocity_input);
     const std::string cond = n.Get("conditioning", std::string("triplet"));
     if (cond == "triplet") {
       w.conditioning = Conditioning::kTriplet;
@@ -98,7 +99,7 @@ std::string ModelName(const TrackConfig& c) {
 }
 
 std::vector<int64_t> TrackInputShape(const TrackNetworkConfig& n) {
-  return {n.image_px, n.patch_px, n.max_points, n.horizon, n.width, n.layers};
+  return {n.image_px, n.patch_px, n.max_points, n.horizon, n.width, n.layers, n.velocity_input ? 1 : 0};
 }
 
 }  // namespace tts::track

@@ -25,6 +25,9 @@ struct TrackNetworkConfig {
   int max_points = 32;  // Q per view (up to 16 per instance in the default data)
   Conditioning conditioning = Conditioning::kTriplet;
   int vocabulary_buckets = 256;  // language: hashed words
+  // The points' last-step motion as an input, and the predicted displacement taken as a
+  // residual on constant velocity (off: the image and the conditioning alone, as in ATM).
+  bool velocity_input = true;
 };
 
 struct TrackAuxConfig {

@@ -23,6 +23,11 @@ void CheckTrackInput(const TrackInput& in, int px) {
       throw std::invalid_argument(where + "uv must have 2 x " + std::to_string(q) + " and present " +
                                   std::to_string(q) + " entries (one per role)");
     }
+    if (!(w.velocity.empty() && w.velocity_known.empty()) &&
+        (w.velocity.size() != 2 * q || w.velocity_known.size() != q)) {
+      throw std::invalid_argument(where + "velocity/velocity_known must be empty or have 2 x " + std::to_string(q) +
+                                  " and " + std::to_string(q) + " entries");
+    }
     for (int8_t r : w.role) {
       if (r != 0 && r != 1) throw std::invalid_argument(where + "role must be 0 (on x) or 1 (on y)");
     }

@@ -25,6 +25,10 @@ struct TrackViewInput {
   std::vector<float> uv;  // Q * 2
   std::vector<int8_t> role;
   std::vector<uint8_t> present;
+  // Optional (empty = unknown for all): each point's motion over the last step, px (its position
+  // now minus one step before, from tracking the previous frame), and whether it is known.
+  std::vector<float> velocity;          // Q * 2
+  std::vector<uint8_t> velocity_known;  // Q
   int points() const { return static_cast<int>(role.size()); }
 };
 

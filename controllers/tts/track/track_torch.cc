@@ -24,15 +24,17 @@ int NumRelations() { return static_cast<int>(relations::Vocabulary().size()); }
 
 // The tensors of a batch: B examples x 2 views flattened to BV = 2B rows (view = row % 2).
 struct Batch {
-  torch::Tensor image;     // [BV,3,P,P] in [-0.5, 0.5]
-  torch::Tensor masks;     // [BV,2,P,P] 0/1
-  torch::Tensor uv;        // [BV,Q,2] px
-  torch::Tensor role;      // [BV,Q] int64
-  torch::Tensor pad;       // [BV,Q] bool, true = absent point
-  torch::Tensor view;      // [BV] int64
-  torch::Tensor rel_from;  // [BV] int64
-  torch::Tensor rel_to;    // [BV] int64
-  torch::Tensor words;     // [BV,buckets]
+  torch::Tensor image;      // [BV,3,P,P] in [-0.5, 0.5]
+  torch::Tensor masks;      // [BV,2,P,P] 0/1
+  torch::Tensor uv;         // [BV,Q,2] px
+  torch::Tensor velocity;   // [BV,Q,2] px per step, 0 where unknown
+  torch::Tensor vel_known;  // [BV,Q,1] 0/1
+  torch::Tensor role;       // [BV,Q] int64
+  torch::Tensor pad;        // [BV,Q] bool, true = absent point
+  torch::Tensor view;       // [BV] int64
+  torch::Tensor rel_from;   // [BV] int64
+  torch::Tensor rel_to;     // [BV] int64
+  torch::Tensor words;      // [BV,buckets]
   // Targets (training and validation only).
   torch::Tensor t_uv, t_visible, t_valid;  // [BV,Q,H,2], [BV,Q,H], [BV,Q,H] (float)
 };
@@ -45,7 +47,7 @@ struct TrackNetImpl : torch::nn::Module {
     patch_pos = register_parameter("patch_pos", torch::randn({grid * grid, d}) * 0.02);
     mask_token = register_parameter("mask_token", torch::zeros({d}));
     view_emb = register_module("view_emb", torch::nn::Embedding(kNumViews, d));
-    point_in = register_module("point_in", torch::nn::Linear(2 + 4 * kFourierBands, d));
+    point_in = register_module("point_in", torch::nn::Linear(2 + 4 * kFourierBands + (c.velocity_input ? 3 : 0), d));
     if (c.conditioning == Conditioning::kTriplet) {
       // Each patch's share of mask x and mask y, added to its image token.
       mask_patch = register_module("mask_patch",
@@ -97,6 +99,10 @@ struct TrackNetImpl : torch::nn::Module {
       feats.push_back(torch::sin(a));
       feats.push_back(torch::cos(a));
     }
+    if (cfg.velocity_input) {
+      feats.push_back(b.velocity / kDisplacementScale);
+      feats.push_back(b.vel_known);
+    }
     auto pt_tok = point_in(torch::cat(feats, 2));  // [BV,Q,d]
 
     std::vector<torch::Tensor> cond;
@@ -120,6 +126,11 @@ struct TrackNetImpl : torch::nn::Module {
     auto o = head2(torch::gelu(head1(hp))).reshape({BV, Q, H, 3});
     Out out;
     out.disp = o.narrow(3, 0, 2) * kDisplacementScale;
+    if (cfg.velocity_input) {
+      // A residual on constant velocity: step k (1..H) starts from k times the last step's motion.
+      auto steps = torch::arange(1, H + 1, torch::kFloat).view({1, 1, H, 1});
+      out.disp = out.disp + b.velocity.unsqueeze(2) * steps;
+    }
     out.vis_logit = o.select(3, 2);
     out.patch_out = h.narrow(1, 0, G);
     // r' from the predicted tracks alone (their displacements and the points' roles).
@@ -150,6 +161,10 @@ Batch MakeBatch(const std::vector<const TrackInput*>& inputs, const std::vector<
   auto image_u8 = torch::empty({BV, P, P, 3}, torch::kUInt8);
   auto masks_u8 = torch::zeros({BV, 2, P, P}, torch::kUInt8);
   b.uv = torch::zeros({BV, Q, 2});
+  b.velocity = torch::zeros({BV, Q, 2});
+  b.vel_known = torch::zeros({BV, Q, 1});
+  float* velp = b.velocity.data_ptr<float>();
+  float* vkp = b.vel_known.data_ptr<float>();
   b.role = torch::zeros({BV, Q}, torch::kInt64);
   b.pad = torch::ones({BV, Q}, torch::kBool);
   b.view = torch::empty({BV}, torch::kInt64);
@@ -196,6 +211,11 @@ Batch MakeBatch(const std::vector<const TrackInput*>& inputs, const std::vector<
         up[(r * Q + i) * 2 + 1] = w.uv[2 * i + 1];
         rp[r * Q + i] = w.role[i];
         pp[r * Q + i] = w.present[i] == 0;
+        if (!w.velocity_known.empty() && w.velocity_known[i] != 0 && w.present[i] != 0) {
+          velp[(r * Q + i) * 2] = w.velocity[2 * i];
+          velp[(r * Q + i) * 2 + 1] = w.velocity[2 * i + 1];
+          vkp[r * Q + i] = 1.0f;
+        }
       }
       vw[r] = v;
       rf[r] = in.relation_from;
@@ -275,10 +295,9 @@ LossParts Losses(TrackNet& net, const Batch& b, const TrackConfig& c, bool train
   auto pred = b.uv.unsqueeze(2) + out.disp;  // [BV,Q,H,2]
   auto seen = b.t_valid * b.t_visible;
   auto err = (pred - b.t_uv).norm(2, 3);  // px
-  auto pos =
-      torch::nn::functional::smooth_l1_loss(pred / kDisplacementScale, b.t_uv / kDisplacementScale,
-                                            torch::nn::functional::SmoothL1LossFuncOptions().reduction(torch::kNone))
-          .sum(3);
+  // L1 on the positions in units of 8 px (ADE's measure; a smooth L1 left ~3 px errors in its
+  // flat quadratic part).
+  auto pos = (pred - b.t_uv).abs().sum(3) / kDisplacementScale;
   const auto n_seen = seen.sum().clamp_min(1.0);
   auto l_pos = (pos * seen).sum() / n_seen;
   auto bce = torch::nn::functional::binary_cross_entropy_with_logits(
@@ -456,6 +475,8 @@ std::string HashTrackExamples(const std::vector<TrackExample>& train, const std:
         h.UpdateVector(w.uv);
         h.UpdateVector(w.role);
         h.UpdateVector(w.present);
+        h.UpdateVector(w.velocity);
+        h.UpdateVector(w.velocity_known);
         h.UpdateVector(e.targets[v].uv);
         h.UpdateVector(e.targets[v].visible);
         h.UpdateVector(e.targets[v].valid);
