@@ -50,3 +50,11 @@ tts_library(tts_task_planner
 tts_library(tts_planner_oracle
   SRCS oracle/planner_oracle_options.cc oracle/planner_oracle_controller.cc
   DEPS tts_task_planner tts_ltp tts_perception tts_controller_expert tts_config)
+
+tts_library(tts_track_base
+  SRCS track/track_input.cc track/track_config.cc
+  DEPS tts_config tts_relations tts_learning_base)
+
+tts_library(tts_track
+  SRCS track/track_torch.cc
+  DEPS tts_track_base tts_learning_torch)

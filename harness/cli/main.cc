@@ -17,6 +17,7 @@
 #include "harness/cli/render_command.h"
 #include "harness/cli/robot_command.h"
 #include "harness/cli/sweep_command.h"
+#include "harness/cli/tracks_command.h"
 #include "harness/cli/train_command.h"
 #include "robots/urdf_parser.h"
 
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
   tts::cli::AddTrainCommand(app);
   tts::cli::AddRelationCommand(app);
   tts::cli::AddGraphCommand(app);
+  tts::cli::AddTracksCommand(app);
   tts::cli::AddSweepCommand(app);
   if (argc > 1 && argv[1][0] != '-') {
     const std::string unknown = UnknownCommand(app, argv[1]);

@@ -16,3 +16,4 @@ tts_test(planner_temporal_graph_test SRCS planner/temporal_graph_test.cc DEPS tt
 tts_test(instruction_grammar_test SRCS planner/instruction_grammar_test.cc DEPS tts_task_planner tts_scenarios)
 tts_test(task_planner_test SRCS planner/task_planner_test.cc DEPS tts_task_planner)
 tts_test(planner_oracle_options_test SRCS oracle/planner_oracle_options_test.cc DEPS tts_controllers)
+tts_test(track_model_test SRCS track/track_model_test.cc DEPS tts_track)
