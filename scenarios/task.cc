@@ -607,9 +607,14 @@ std::vector<PerturbationEvent> Task::Perturb(world::World* world, double t_s) {
   for (size_t i = 0; i < spec_.perturbations.size(); ++i) {
     const PerturbationSpec& p = spec_.perturbations[i];
     PerturbationState& state = perturbation_state_[i];
-    // Fires on a rising edge of its trigger, at most `repeat` times.
+    // Fires on a rising edge of its trigger, at most `repeat` times. A state trigger (grasped,
+    // placed, goal holds) that is already on at the first check was not brought about by the
+    // controller — dsb's scale reads level for a moment before the frogs tip it — so the first
+    // check only records it; a time trigger fires at its time.
     const Trigger trigger = EvaluateTrigger(p, *world, t_s);
-    const bool rising = trigger.on && !state.was_triggered;
+    const bool first_check = !state.checked;
+    state.checked = true;
+    const bool rising = trigger.on && !state.was_triggered && !(first_check && p.trigger != TriggerType::kTime);
     state.was_triggered = trigger.on;
     if (!rising || state.fired >= p.repeat) continue;
     ++state.fired;

@@ -145,6 +145,7 @@ class Task {
   struct PerturbationState {
     int fired = 0;
     int complete_firings = 0;
+    bool checked = false;  // the trigger was evaluated at least once
     bool was_triggered = false;
     int count = 0;  // drawn frog count for add/remove
     std::vector<std::string> what;

@@ -5,13 +5,16 @@
 # Paths are relative to the data root (the source tree, or $TTS_DATA_DIR). Unknown keys are refused.
 
 variant: full                  # full | no_graph (Table III: no temporal graph) | timer (no relation predictor)
-checkpoint: controllers/checkpoints/ltp.pt   # the LTP, relation monitor mode only_ltp
+relation_mode: only_ltp        # only_ltp | cascade (LTP flags, the verifier confirms) | only_verifier (Table II)
+checkpoint: controllers/checkpoints/ltp.pt            # the LTP
+verifier_checkpoint: controllers/checkpoints/verifier.pt   # the learned verifier (cascade, only_verifier)
 graphs:                        # temporal graphs from the human videos (controllers/checkpoints/graphs/README.md)
   dsb: controllers/checkpoints/graphs/dsb_human_perceived.json
   ss: controllers/checkpoints/graphs/ss_human_perceived.json
   dpp: controllers/checkpoints/graphs/dpp_human_perceived.json
 check_every_steps: 5           # a relation check every 5 control steps (3 per second at 15 Hz)
-flag_window: 2                 # checks the windowed argmax needs to accept a change
+flag_window: 2                 # checks the LTP's windowed argmax needs to accept a change (only_ltp)
+cascade_flag_window: 1         # the same in cascade mode (the verifier filters false flags)
 lookahead: 3                   # graph steps through nodes the planner does not issue (over, scale states)
 settle_s: 3.0                  # balancing: the scale state must stay this long before a decision
 timer_s: 15.0                  # variant timer: seconds per subgoal

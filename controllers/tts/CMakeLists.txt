@@ -49,7 +49,7 @@ tts_library(tts_task_planner
 # The planner with the privileged oracle skill executor (the expert's motions).
 tts_library(tts_planner_oracle
   SRCS oracle/planner_oracle_options.cc oracle/planner_oracle_controller.cc
-  DEPS tts_task_planner tts_ltp tts_perception tts_controller_expert tts_config)
+  DEPS tts_task_planner tts_ltp tts_verifier tts_perception tts_controller_expert tts_config)
 
 tts_library(tts_track_base
   SRCS track/track_input.cc track/track_config.cc

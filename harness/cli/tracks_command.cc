@@ -16,6 +16,7 @@
 #include "controllers/tts/track/track_config.h"
 #include "controllers/tts/track/track_model.h"
 #include "harness/cli/cli_support.h"
+#include "harness/cli/output_path.h"
 #include "harness/episode/provenance.h"
 #include "harness/learn/track_evaluation.h"
 #include "harness/learn/track_examples.h"
@@ -245,6 +246,7 @@ void AddTracksCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->callback([a] {
     RequireFile(a->checkpoint, "--checkpoint");
+    RequireOutputDirectory(a->out, "--out", {{a->checkpoint, "--checkpoint"}});
     RunTracksEval(*a);
   });
 
@@ -262,6 +264,7 @@ void AddTracksCommand(CLI::App& app) {
   show->callback([s] {
     RequireFile(s->checkpoint, "--checkpoint");
     RequireFile(s->data, "--data");
+    RequireOutputFile(s->out, "--out", {{s->data, "--data"}, {s->checkpoint, "--checkpoint"}});
     track::SetTrackThreads(1);
     auto model = LoadTrackModel(s->checkpoint);
     const auto r = learn::WriteTrackVideo(*model, s->data, s->demo, s->out, s->frames_dir);

@@ -209,6 +209,7 @@ TEST(Perturbation, AGraspOnTheTableIsNotATrigger) {
   EpisodeWorld ew(&task);
   // The fingers closed on the target while it still rests on the table: not lifted yet.
   const int o = ew.world.ObjectIndex(task.targets()[0]);
+  EXPECT_TRUE(task.Perturb(&ew.world, 0.0).empty());  // the episode's first check: nothing grasped
   PutBetweenFingers(&ew, o);
   Eigen::Isometry3d pose = ew.world.ObjectPose(o);
   pose.translation().z() = pose.translation().z() - ObjectAabb(ew.world, o).min.z();
@@ -237,12 +238,42 @@ TEST(Perturbation, APlacedTriggerFiresWhenAGoalRelationHolds) {
       << "nothing was grasped: " << events[0].description;
 }
 
+// A state trigger that already holds at the first check was not brought about by the
+// controller: it fires only once the state has been unmet and comes about.
+TEST(Perturbation, AStateTriggerOnAtTheFirstCheckFiresOnlyWhenItComesAboutAgain) {
+  std::ifstream file(config::ResolveDataPath("scenarios/settings/ss_seen.yaml"));
+  std::stringstream text;
+  text << file.rdbuf() << "perturbations:\n"
+       << "  - {name: knock, trigger: {type: placed, k: 1}, effect: {type: take_from_gripper}}\n";
+  const ScenarioSpec spec = ParseScenario(text.str(), "ss_knock.yaml");
+  Task task(spec, 4);
+  EpisodeWorld ew(&task);
+  const int yellow = ew.world.ObjectIndex("yellow_block");
+  const Eigen::Isometry3d start = ew.world.ObjectPose(yellow);
+  Eigen::Isometry3d on_red = Eigen::Isometry3d::Identity();
+  on_red.translation() =
+      ew.world.ObjectPose(ew.world.ObjectIndex("red_block")).translation() + Eigen::Vector3d(0, 0, 0.0455);
+  ew.world.SetObjectPose(yellow, on_red);
+  ew.Simulate(0.5);
+  EXPECT_TRUE(task.Perturb(&ew.world, 0.5).empty()) << "on from the first check: not a rising edge";
+  EXPECT_TRUE(task.Perturb(&ew.world, 0.6).empty());
+  ew.world.SetObjectPose(yellow, start);
+  ew.Simulate(0.5);
+  EXPECT_TRUE(task.Perturb(&ew.world, 1.1).empty());
+  ew.world.SetObjectPose(yellow, on_red);
+  ew.Simulate(0.5);
+  const std::vector<PerturbationEvent> events = task.Perturb(&ew.world, 1.6);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].trigger, "placed k=1 (1 goal relations hold)");
+}
+
 TEST(Perturbation, TheSameSeedAndStatesGiveTheSameEvents) {
   const ScenarioSpec spec = Setting("dpp_perturbed");
   std::string first;
   for (int run = 0; run < 2; ++run) {
     Task task(spec, 77);
     EpisodeWorld ew(&task);
+    EXPECT_TRUE(task.Perturb(&ew.world, 0.0).empty());  // the episode's first check: nothing grasped
     PutBetweenFingers(&ew, ew.world.ObjectIndex(task.targets()[0]));
     const std::vector<PerturbationEvent> events = task.Perturb(&ew.world, 1.0);
     ASSERT_EQ(events.size(), 1u);

@@ -9,6 +9,7 @@
 #include "common/relations/vocabulary.h"
 #include "controllers/expert/scene_geometry.h"
 #include "controllers/ground_truth.h"
+#include "controllers/tts/relation/verifier_model.h"
 
 namespace tts::controllers::oracle {
 namespace {
@@ -57,8 +58,14 @@ std::string FamilyOf(planner::TaskForm form) {
 PlannerOracleController::PlannerOracleController(const PlannerOracleOptions& options) : options_(options) {
   relation::SetNumThreads(options_.torch_threads);
   if (options_.variant != "timer") {
-    ltp_ = relation::LtpPredictor::Load(config::ResolveDataPath(options_.checkpoint));
-    monitor_ = relation::MakeLtpMonitor(ltp_, options_.flag_window);
+    const std::string mode = options_.relation_mode;
+    std::shared_ptr<relation::RelationVerifier> verifier;
+    if (mode != "only_ltp")
+      verifier = relation::LearnedVerifier::Load(config::ResolveDataPath(options_.verifier_checkpoint));
+    if (mode != "only_verifier") ltp_ = relation::LtpPredictor::Load(config::ResolveDataPath(options_.checkpoint));
+    if (mode == "only_ltp") monitor_ = relation::MakeLtpMonitor(ltp_, options_.flag_window);
+    if (mode == "cascade") monitor_ = relation::MakeCascadeMonitor(ltp_, verifier, options_.cascade_flag_window);
+    if (mode == "only_verifier") monitor_ = relation::MakeVerifierMonitor(verifier);
   }
   if (options_.variant == "full") {
     graphs_["dsb"] = planner::LoadTemporalGraph(config::ResolveDataPath(options_.graphs.dsb));

@@ -15,7 +15,10 @@ PlannerOracleOptions ReadPlannerOracleOptions(const config::ConfigNode& node) {
   require(o.variant == "full" || o.variant == "no_graph" || o.variant == "timer", "variant",
           "one of full, no_graph, timer");
   require(o.check_every_steps >= 1, "check_every_steps", "at least 1");
+  require(o.relation_mode == "only_ltp" || o.relation_mode == "cascade" || o.relation_mode == "only_verifier",
+          "relation_mode", "one of only_ltp, cascade, only_verifier");
   require(o.flag_window >= 1, "flag_window", "at least 1");
+  require(o.cascade_flag_window >= 1, "cascade_flag_window", "at least 1");
   require(o.lookahead >= 1, "lookahead", "at least 1");
   require(o.settle_s >= 0, "settle_s", "a number >= 0");
   require(o.timer_s > 0, "timer_s", "a positive number");

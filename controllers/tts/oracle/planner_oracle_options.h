@@ -22,13 +22,18 @@ struct PlannerOracleOptions {
   // timer: no relation predictor, subgoals in goal order advance every timer_s (Table III
   // "w/o relation predictor").
   std::string variant = "full";
-  std::string checkpoint = "controllers/checkpoints/ltp.pt";  // the LTP (only_ltp monitor)
+  // The relation monitor's Table II mode: only_ltp, cascade (LTP flags, the verifier
+  // confirms) or only_verifier.
+  std::string relation_mode = "only_ltp";
+  std::string checkpoint = "controllers/checkpoints/ltp.pt";                // the LTP
+  std::string verifier_checkpoint = "controllers/checkpoints/verifier.pt";  // cascade, only_verifier
   GraphFiles graphs;
-  int check_every_steps = 5;  // a relation check every this many control steps
-  int flag_window = 2;        // checks the windowed argmax needs
-  int lookahead = 3;          // graph steps through non-issued nodes
-  double settle_s = 3.0;      // balancing: the scale state must stay this long before a decision
-  double timer_s = 15.0;      // variant timer: seconds per subgoal
+  int check_every_steps = 5;    // a relation check every this many control steps
+  int flag_window = 2;          // checks the LTP's windowed argmax needs (only_ltp)
+  int cascade_flag_window = 1;  // the same in cascade mode (the verifier filters false flags)
+  int lookahead = 3;            // graph steps through non-issued nodes
+  double settle_s = 3.0;        // balancing: the scale state must stay this long before a decision
+  double timer_s = 15.0;        // variant timer: seconds per subgoal
   int torch_threads = 1;
   perception::PerceptionOptions perception;
   expert::ExpertOptions expert;  // the oracle skills' motions (the expert's settings)
@@ -59,10 +64,13 @@ void DescribeFields(GraphFiles& o, V& v) {
 template <class V>
 void DescribeFields(PlannerOracleOptions& o, V& v) {
   v("variant", o.variant);
+  v("relation_mode", o.relation_mode);
   v("checkpoint", o.checkpoint);
+  v("verifier_checkpoint", o.verifier_checkpoint);
   v.Section("graphs", o.graphs);
   v("check_every_steps", o.check_every_steps);
   v("flag_window", o.flag_window);
+  v("cascade_flag_window", o.cascade_flag_window);
   v("lookahead", o.lookahead);
   v("settle_s", o.settle_s);
   v("timer_s", o.timer_s);
