@@ -15,6 +15,7 @@ graphs:                        # temporal graphs from the human videos (controll
 check_every_steps: 5           # a relation check every 5 control steps (3 per second at 15 Hz)
 flag_window: 2                 # checks the LTP's windowed argmax needs to accept a change (only_ltp)
 cascade_flag_window: 1         # the same in cascade mode (the verifier filters false flags)
+cascade_reject_backoff_checks: 3   # cascade: a change the verifier rejected is not asked again for 3 checks (1 s)
 lookahead: 3                   # graph steps through nodes the planner does not issue (over, scale states)
 settle_s: 3.0                  # balancing: the scale state must stay this long before a decision
 timer_s: 15.0                  # variant timer: seconds per subgoal

@@ -64,7 +64,12 @@ PlannerOracleController::PlannerOracleController(const PlannerOracleOptions& opt
       verifier = relation::LearnedVerifier::Load(config::ResolveDataPath(options_.verifier_checkpoint));
     if (mode != "only_verifier") ltp_ = relation::LtpPredictor::Load(config::ResolveDataPath(options_.checkpoint));
     if (mode == "only_ltp") monitor_ = relation::MakeLtpMonitor(ltp_, options_.flag_window);
-    if (mode == "cascade") monitor_ = relation::MakeCascadeMonitor(ltp_, verifier, options_.cascade_flag_window);
+    if (mode == "cascade") {
+      relation::CascadeOptions cascade;
+      cascade.flag_window = options_.cascade_flag_window;
+      cascade.reject_backoff_checks = options_.cascade_reject_backoff_checks;
+      monitor_ = relation::MakeCascadeMonitor(ltp_, verifier, cascade);
+    }
     if (mode == "only_verifier") monitor_ = relation::MakeVerifierMonitor(verifier);
   }
   if (options_.variant == "full") {

@@ -19,6 +19,7 @@ PlannerOracleOptions ReadPlannerOracleOptions(const config::ConfigNode& node) {
           "relation_mode", "one of only_ltp, cascade, only_verifier");
   require(o.flag_window >= 1, "flag_window", "at least 1");
   require(o.cascade_flag_window >= 1, "cascade_flag_window", "at least 1");
+  require(o.cascade_reject_backoff_checks >= 0, "cascade_reject_backoff_checks", "a whole number >= 0");
   require(o.lookahead >= 1, "lookahead", "at least 1");
   require(o.settle_s >= 0, "settle_s", "a number >= 0");
   require(o.timer_s > 0, "timer_s", "a positive number");

@@ -28,12 +28,13 @@ struct PlannerOracleOptions {
   std::string checkpoint = "controllers/checkpoints/ltp.pt";                // the LTP
   std::string verifier_checkpoint = "controllers/checkpoints/verifier.pt";  // cascade, only_verifier
   GraphFiles graphs;
-  int check_every_steps = 5;    // a relation check every this many control steps
-  int flag_window = 2;          // checks the LTP's windowed argmax needs (only_ltp)
-  int cascade_flag_window = 1;  // the same in cascade mode (the verifier filters false flags)
-  int lookahead = 3;            // graph steps through non-issued nodes
-  double settle_s = 3.0;        // balancing: the scale state must stay this long before a decision
-  double timer_s = 15.0;        // variant timer: seconds per subgoal
+  int check_every_steps = 5;              // a relation check every this many control steps
+  int flag_window = 2;                    // checks the LTP's windowed argmax needs (only_ltp)
+  int cascade_flag_window = 1;            // the same in cascade mode (the verifier filters false flags)
+  int cascade_reject_backoff_checks = 3;  // cascade: a rejected change is not asked again for 3 checks (1 s)
+  int lookahead = 3;                      // graph steps through non-issued nodes
+  double settle_s = 3.0;                  // balancing: the scale state must stay this long before a decision
+  double timer_s = 15.0;                  // variant timer: seconds per subgoal
   int torch_threads = 1;
   perception::PerceptionOptions perception;
   expert::ExpertOptions expert;  // the oracle skills' motions (the expert's settings)
@@ -71,6 +72,7 @@ void DescribeFields(PlannerOracleOptions& o, V& v) {
   v("check_every_steps", o.check_every_steps);
   v("flag_window", o.flag_window);
   v("cascade_flag_window", o.cascade_flag_window);
+  v("cascade_reject_backoff_checks", o.cascade_reject_backoff_checks);
   v("lookahead", o.lookahead);
   v("settle_s", o.settle_s);
   v("timer_s", o.timer_s);

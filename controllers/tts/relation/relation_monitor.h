@@ -69,6 +69,10 @@ struct CascadeOptions {
   // over the feasible ones) fell below this, though the argmax did not flip; an answer other than
   // the current relation becomes the change. 0: only flags call the verifier (the paper's rule).
   double doubt_probability = 0;
+  // > 0: after the verifier rejects a flag, the same change of that pair (same new relation) is
+  // not asked about again for this many checks — the LTP keeps raising a change it misreads at
+  // every check, and each call holds the robot. 0: ask every time (the paper's rule).
+  int reject_backoff_checks = 0;
 };
 std::unique_ptr<RelationMonitor> MakeCascadeMonitor(std::shared_ptr<LtpPredictor> ltp,
                                                     std::shared_ptr<RelationVerifier> verifier,

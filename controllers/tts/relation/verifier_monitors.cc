@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 #include "common/relations/vocabulary.h"
@@ -103,12 +104,17 @@ class CascadeMonitor final : public RelationMonitor {
     if (!verifier_) throw std::invalid_argument("relation monitor: no verifier given");
   }
   std::string mode() const override { return "cascade"; }
-  void Reset() override { flagger_.Reset(); }
+  void Reset() override {
+    flagger_.Reset();
+    rejected_.clear();
+    checks_ = 0;
+  }
 
   RelationCheck Check(const std::vector<robots::CameraFrame>& views,
                       const std::vector<std::vector<perception::InstanceView>>& instances,
                       double gripper_width_m) override {
     const auto start = Clock::now();
+    ++checks_;
     const int R = static_cast<int>(relations::Vocabulary().size());
     const LtpInput input = BuildLtpInput(views, instances, gripper_width_m, ltp_->config().features);
     const std::vector<float> logits = ltp_->Logits(input);
@@ -124,6 +130,10 @@ class CascadeMonitor final : public RelationMonitor {
         if (arg < 0) continue;
         const bool seen = flagger_.Current(input.labels[i], input.labels[j]) >= 0;  // not a first sight
         if (auto flag = flagger_.Observe(input.labels[i], input.labels[j], arg)) {
+          if (BackingOff(*flag)) {  // rejected lately: keep the old relation, no call
+            flagger_.Set(flag->subject, flag->object, flag->from);
+            continue;
+          }
           check.events.push_back(DescribeChange(*flag));
           flags.push_back(*flag);
           asks.push_back(BuildVerifierInput(input, i, j, views, instances, verifier_->features()));
@@ -165,6 +175,8 @@ class CascadeMonitor final : public RelationMonitor {
       } else {
         // Rejected: the pair keeps its old relation (and its window starts afresh).
         flagger_.Set(f.subject, f.object, f.from);
+        if (options_.reject_backoff_checks > 0)
+          rejected_[{f.subject, f.object}] = {f.to, checks_ + options_.reject_backoff_checks};
         check.events.push_back("verifier rejects " + DescribeChange(f) + ": answer " + NameOf(answers[k].code) +
                                (answers[k].note.empty() ? "" : " (" + answers[k].note + ")"));
       }
@@ -185,6 +197,14 @@ class CascadeMonitor final : public RelationMonitor {
   std::shared_ptr<RelationVerifier> verifier_;
   CascadeOptions options_;
   ChangeFlagger flagger_;
+  // Whether `flag` repeats a change the verifier rejected less than reject_backoff_checks ago.
+  bool BackingOff(const Flag& flag) const {
+    const auto it = rejected_.find({flag.subject, flag.object});
+    return it != rejected_.end() && it->second.first == flag.to && checks_ <= it->second.second;
+  }
+  // Per pair: the rejected new relation and the last check it is not asked about again.
+  std::map<std::pair<std::string, std::string>, std::pair<int, int>> rejected_;
+  int checks_ = 0;
 };
 
 }  // namespace

@@ -95,9 +95,12 @@ TEST(CascadeMonitor, VerifierConfirmsOrRejectsEachFlagAndARejectedFlagKeepsTheOl
     EXPECT_DOUBLE_EQ(check.modelled_compute_s, 2.0 * expect[k].calls);
     ASSERT_EQ(check.changes.size(), expect[k].changes);
     EXPECT_GE(check.measured_compute_s, 0.0);
-    if (k == 1)
+    if (k == 1) {
       EXPECT_EQ(check.events.back(), "verifier rejects flag (red_block, apart -> on, blue_block): answer apart");
-    if (k == 2) EXPECT_NE(check.events.back().find("answer none (malformed reply)"), std::string::npos);
+    }
+    if (k == 2) {
+      EXPECT_NE(check.events.back().find("answer none (malformed reply)"), std::string::npos);
+    }
     if (k == 3) {
       EXPECT_EQ(check.changes[0].from, apart);
       EXPECT_EQ(check.changes[0].to, on);
@@ -107,6 +110,31 @@ TEST(CascadeMonitor, VerifierConfirmsOrRejectsEachFlagAndARejectedFlagKeepsTheOl
   EXPECT_EQ(verifier->calls, 4);
   // Reset forgets every pair: the next check is a first sight again, with no call.
   monitor->Reset();
+}
+
+TEST(CascadeMonitor, ARejectedChangeIsNotAskedAgainDuringTheBackoff) {
+  auto ltp = std::make_shared<ScriptedLtp>(std::deque<std::string>{"apart", "on", "on", "on", "on", "in"});
+  auto verifier = std::make_shared<ScriptedVerifier>(std::deque<std::string>{"apart", "on", "in"});
+  CascadeOptions options;
+  options.reject_backoff_checks = 2;
+  auto monitor = MakeCascadeMonitor(ltp, verifier, options);
+  const auto views = testing::TwoBlockViews();
+  const auto instances = testing::PerceiveTwoBlocks(views);
+  const int apart = rel::Code("apart"), on = rel::Code("on"), in = rel::Code("in");
+  // 1: first sight. 2: flag apart -> on, rejected. 3, 4: the same flag, not asked (back-off).
+  // 5: asked again, confirmed. 6: another change (on -> in) is asked at once, confirmed.
+  const std::vector<int> codes = {apart, apart, apart, apart, on, in};
+  const std::vector<int> calls = {0, 1, 0, 0, 1, 1};
+  for (size_t k = 0; k < codes.size(); ++k) {
+    SCOPED_TRACE("check " + std::to_string(k + 1));
+    const RelationCheck check = monitor->Check(views, instances, 0.08);
+    EXPECT_EQ(check.CodeOf("red_block", "blue_block"), codes[k]);
+    EXPECT_EQ(check.verifier_calls, calls[k]);
+    if (k == 2 || k == 3) {
+      EXPECT_TRUE(check.events.empty()) << check.events.front();
+    }
+  }
+  EXPECT_EQ(verifier->calls, 3);
 }
 
 TEST(CascadeMonitor, WithVerifierCorrectsAThirdAnswerBecomesTheChange) {
