@@ -48,50 +48,55 @@ struct TrainArgs {
   int max_demos = 0;
 };
 
-void RunTrainLtp(const TrainArgs& a) {
-  const relation::LtpConfig cfg = relation::LoadLtpConfig(a.config);
-  if (cfg.data.files.empty()) throw UsageError(a.config + ": key 'data.files' lists no dataset");
+// The config's data.files, resolved against --data-dir (default: data/), each checked.
+std::vector<std::string> DataFiles(const std::vector<std::string>& listed, const TrainArgs& a) {
+  if (listed.empty()) throw UsageError(a.config + ": key 'data.files' lists no dataset");
   std::vector<std::string> files;
-  for (const auto& f : cfg.data.files) {
+  for (const auto& f : listed) {
     files.push_back(ResolveData(f, a.data_dir));
     RequireFile(files.back(), a.config + ": data.files");
   }
+  return files;
+}
+
+// Reads the training data with `load`, saying on stderr what was read and how long it took.
+template <class Load>
+auto ReadTrainingData(Load load, const char* examples) {
   const auto t0 = std::chrono::steady_clock::now();
-  const learn::LtpTrainingData data = learn::LoadTrainingData(files, cfg.data, cfg.features);
+  const auto data = load();
   const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const auto& l : data.summary) std::cerr << "train: " << l << "\n";
-  std::cerr << "train: " << data.train.size() << " training examples from " << data.train_demos << " demos, "
-            << data.val.size() << " validation examples from " << data.val_demos << " demos (read in " << load_s
-            << " s)\n";
+  std::cerr << "train: " << data.train.size() << " training " << examples << " from " << data.train_demos << " demos, "
+            << data.val.size() << " validation " << examples << " from " << data.val_demos << " demos (read in "
+            << load_s << " s)\n";
+  return data;
+}
+
+template <class Result>
+void PrintTrained(const std::string& out, const char* model, const Result& r) {
+  std::printf("%s: %s trained to step %lld (%s), %.1f samples/s, validation accuracy %.4f -> %s/%s.pt\n", out.c_str(),
+              model, static_cast<long long>(r.steps), r.resumed ? "resumed" : "from scratch", r.samples_per_s,
+              r.val_accuracy, out.c_str(), model);
+}
+
+void RunTrainLtp(const TrainArgs& a) {
+  const relation::LtpConfig cfg = relation::LoadLtpConfig(a.config);
+  const std::vector<std::string> files = DataFiles(cfg.data.files, a);
+  const auto data =
+      ReadTrainingData([&] { return learn::LoadTrainingData(files, cfg.data, cfg.features); }, "examples");
   MakeDirectories(a.out);
   const std::string commit = episode::CurrentProvenance().commit;
-  const auto r = relation::TrainLtp(cfg, data.train, data.val, commit, a.out, a.stop_after);
-  std::printf("%s: ltp trained to step %lld (%s), %.1f samples/s, validation accuracy %.4f -> %s/ltp.pt\n",
-              a.out.c_str(), static_cast<long long>(r.steps), r.resumed ? "resumed" : "from scratch", r.samples_per_s,
-              r.val_accuracy, a.out.c_str());
+  PrintTrained(a.out, "ltp", relation::TrainLtp(cfg, data.train, data.val, commit, a.out, a.stop_after));
 }
 
 void RunTrainVerifier(const TrainArgs& a) {
   const relation::VerifierConfig cfg = relation::LoadVerifierConfig(a.config);
-  if (cfg.data.files.empty()) throw UsageError(a.config + ": key 'data.files' lists no dataset");
-  std::vector<std::string> files;
-  for (const auto& f : cfg.data.files) {
-    files.push_back(ResolveData(f, a.data_dir));
-    RequireFile(files.back(), a.config + ": data.files");
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  const learn::VerifierTrainingData data = learn::LoadVerifierTrainingData(files, cfg.data, cfg.features);
-  const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (const auto& l : data.summary) std::cerr << "train: " << l << "\n";
-  std::cerr << "train: " << data.train.size() << " training pairs from " << data.train_demos << " demos, "
-            << data.val.size() << " validation pairs from " << data.val_demos << " demos (read in " << load_s
-            << " s)\n";
+  const std::vector<std::string> files = DataFiles(cfg.data.files, a);
+  const auto data =
+      ReadTrainingData([&] { return learn::LoadVerifierTrainingData(files, cfg.data, cfg.features); }, "pairs");
   MakeDirectories(a.out);
   const std::string commit = episode::CurrentProvenance().commit;
-  const auto r = relation::TrainVerifier(cfg, data.train, data.val, commit, a.out, a.stop_after);
-  std::printf("%s: verifier trained to step %lld (%s), %.1f samples/s, validation accuracy %.4f -> %s/verifier.pt\n",
-              a.out.c_str(), static_cast<long long>(r.steps), r.resumed ? "resumed" : "from scratch", r.samples_per_s,
-              r.val_accuracy, a.out.c_str());
+  PrintTrained(a.out, "verifier", relation::TrainVerifier(cfg, data.train, data.val, commit, a.out, a.stop_after));
 }
 
 struct EvalArgs {
