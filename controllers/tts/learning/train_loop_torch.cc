@@ -251,4 +251,22 @@ bool PlotCurves(const std::string& out_dir) {
   return true;
 }
 
+void WriteTrainedModel(const std::string& out_dir, const std::string& model, torch::nn::Module& module) {
+  const std::filesystem::path dir(out_dir);
+  const CheckpointMeta stored = ReadCheckpointMeta((dir / "checkpoint.pt").string());
+  SaveCheckpoint((dir / (model + ".pt")).string(), module, nullptr, stored);
+  PlotCurves(out_dir);
+}
+
+double FinalValidation(const TrainSummary& summary, const std::string& key) {
+  const auto it = summary.final_validation.find(key);
+  return it == summary.final_validation.end() ? 0.0 : it->second;
+}
+
+int64_t CountParameters(const torch::nn::Module& module) {
+  int64_t k = 0;
+  for (const auto& p : module.parameters()) k += p.numel();
+  return k;
+}
+
 }  // namespace tts::learning

@@ -63,4 +63,14 @@ void LoadCheckpoint(const std::string& path, torch::nn::Module& module, torch::o
 // stderr) if gnuplot is not installed or fails.
 bool PlotCurves(const std::string& out_dir);
 
+// After RunTraining: OUT/<model>.pt with the weights of `module` and the metadata of
+// OUT/checkpoint.pt but no optimizer state (what a controller loads), and the curves' plot.
+void WriteTrainedModel(const std::string& out_dir, const std::string& model, torch::nn::Module& module);
+
+// A validation figure of the last epoch, 0 if the run had none.
+double FinalValidation(const TrainSummary& summary, const std::string& key);
+
+// The number of trainable values of a module.
+int64_t CountParameters(const torch::nn::Module& module);
+
 }  // namespace tts::learning

@@ -2,7 +2,6 @@
 // predictor that includes torch headers.
 
 #include <algorithm>
-#include <filesystem>
 #include <stdexcept>
 
 #include <torch/torch.h>
@@ -201,11 +200,7 @@ class TorchLtpPredictor final : public LtpPredictor {
   }
   const LtpConfig& config() const override { return config_; }
   const learning::CheckpointMeta& meta() const override { return meta_; }
-  int64_t num_parameters() const override {
-    int64_t k = 0;
-    for (const auto& p : net_->parameters()) k += p.numel();
-    return k;
-  }
+  int64_t num_parameters() const override { return learning::CountParameters(*net_); }
   LtpNet& net() { return net_; }
 
  private:
@@ -277,16 +272,12 @@ LtpTrainResult TrainLtp(const LtpConfig& config, const std::vector<LtpExample>& 
   meta.input_shape = LtpInputShape(config.features);
   LtpTask task(net, config.features.crop_px, train, val, config.training.batch_size);
   const auto s = learning::RunTraining(task, config.training, meta, out_dir, stop_after_steps);
-  // The weights alone (no optimizer state): what a controller loads.
-  const auto stored = learning::ReadCheckpointMeta((std::filesystem::path(out_dir) / "checkpoint.pt").string());
-  learning::SaveCheckpoint((std::filesystem::path(out_dir) / "ltp.pt").string(), *net, nullptr, stored);
-  learning::PlotCurves(out_dir);
+  learning::WriteTrainedModel(out_dir, meta.model, *net);
   LtpTrainResult r;
   r.steps = s.steps;
   r.samples_per_s = s.samples_per_s;
   r.resumed = s.resumed;
-  const auto it = s.final_validation.find("val_accuracy");
-  r.val_accuracy = it == s.final_validation.end() ? 0.0 : it->second;
+  r.val_accuracy = learning::FinalValidation(s, "val_accuracy");
   return r;
 }
 

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <stdexcept>
 
 #include <torch/torch.h>
@@ -202,11 +201,7 @@ class TorchVerifier final : public LearnedVerifier {
   }
   const VerifierConfig& config() const override { return config_; }
   const learning::CheckpointMeta& meta() const override { return meta_; }
-  int64_t num_parameters() const override {
-    int64_t k = 0;
-    for (const auto& p : net_->parameters()) k += p.numel();
-    return k;
-  }
+  int64_t num_parameters() const override { return learning::CountParameters(*net_); }
   VerifierNet& net() { return net_; }
 
  private:
@@ -272,15 +267,12 @@ VerifierTrainResult TrainVerifier(const VerifierConfig& config, const std::vecto
   meta.input_shape = VerifierInputShape(config.features);
   VerifierTask task(net, config.features.crop_px, train, val, config.training.batch_size);
   const auto s = learning::RunTraining(task, config.training, meta, out_dir, stop_after_steps);
-  const auto stored = learning::ReadCheckpointMeta((std::filesystem::path(out_dir) / "checkpoint.pt").string());
-  learning::SaveCheckpoint((std::filesystem::path(out_dir) / "verifier.pt").string(), *net, nullptr, stored);
-  learning::PlotCurves(out_dir);
+  learning::WriteTrainedModel(out_dir, meta.model, *net);
   VerifierTrainResult r;
   r.steps = s.steps;
   r.samples_per_s = s.samples_per_s;
   r.resumed = s.resumed;
-  const auto it = s.final_validation.find("val_accuracy");
-  r.val_accuracy = it == s.final_validation.end() ? 0.0 : it->second;
+  r.val_accuracy = learning::FinalValidation(s, "val_accuracy");
   return r;
 }
 

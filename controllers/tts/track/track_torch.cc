@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <stdexcept>
 
 #include <torch/torch.h>
@@ -416,11 +415,7 @@ class TorchTrackPredictor final : public TrackPredictor {
   }
   const TrackConfig& config() const override { return config_; }
   const learning::CheckpointMeta& meta() const override { return meta_; }
-  int64_t num_parameters() const override {
-    int64_t k = 0;
-    for (const auto& p : net_->parameters()) k += p.numel();
-    return k;
-  }
+  int64_t num_parameters() const override { return learning::CountParameters(*net_); }
   TrackNet& net() { return net_; }
 
  private:
@@ -500,15 +495,12 @@ TrackTrainResult TrainTrack(const TrackConfig& config, const std::vector<TrackEx
   meta.input_shape = TrackInputShape(config.network);
   TrackTask task(net, config, train, val);
   const auto s = learning::RunTraining(task, config.training, meta, out_dir, stop_after_steps);
-  const auto stored = learning::ReadCheckpointMeta((std::filesystem::path(out_dir) / "checkpoint.pt").string());
-  learning::SaveCheckpoint((std::filesystem::path(out_dir) / (meta.model + ".pt")).string(), *net, nullptr, stored);
-  learning::PlotCurves(out_dir);
+  learning::WriteTrainedModel(out_dir, meta.model, *net);
   TrackTrainResult r;
   r.steps = s.steps;
   r.samples_per_s = s.samples_per_s;
   r.resumed = s.resumed;
-  const auto it = s.final_validation.find("val_ade_px");
-  r.val_ade_px = it == s.final_validation.end() ? 0.0 : it->second;
+  r.val_ade_px = learning::FinalValidation(s, "val_ade_px");
   return r;
 }
 
