@@ -69,9 +69,11 @@ std::vector<relation::LtpExample> ExtractExamples(const dataset::DatasetReader& 
   return out;
 }
 
-LtpTrainingData LoadTrainingData(const std::vector<std::string>& files, const relation::LtpDataConfig& data,
-                                 const relation::LtpFeatureConfig& features) {
-  LtpTrainingData d;
+std::vector<std::string> VisitAnnotatedDemos(
+    const std::vector<std::string>& files, int validation_demos,
+    const std::function<void(const dataset::DatasetReader&, const dataset::DemoInfo&, int demo_id, bool validation)>&
+        visit) {
+  std::vector<std::string> summary;
   int demo_id = 0;
   for (const auto& file : files) {
     dataset::DatasetReader reader(file);
@@ -79,23 +81,33 @@ LtpTrainingData LoadTrainingData(const std::vector<std::string>& files, const re
     for (const auto& demo : reader.demos()) {
       if (demo.spec.annotated) annotated.push_back(&demo);
     }
-    if (static_cast<int>(annotated.size()) < data.validation_demos + 1) {
+    if (static_cast<int>(annotated.size()) < validation_demos + 1) {
       throw std::runtime_error(file + ": /data: " + std::to_string(annotated.size()) +
                                " demos with @annotated; training needs at least validation_demos + 1 = " +
-                               std::to_string(data.validation_demos + 1));
+                               std::to_string(validation_demos + 1));
     }
-    const size_t n_train = annotated.size() - data.validation_demos;
+    const size_t n_train = annotated.size() - validation_demos;
     std::string line = file + ": train";
     for (size_t k = 0; k < annotated.size(); ++k) {
-      auto ex = ExtractExamples(reader, *annotated[k], data.stride, features, demo_id++);
-      auto& dst = k < n_train ? d.train : d.val;
-      (k < n_train ? d.train_demos : d.val_demos) += 1;
       if (k == n_train) line += "; validate";
       line += " " + annotated[k]->name;
-      for (auto& e : ex) dst.push_back(std::move(e));
+      visit(reader, *annotated[k], demo_id++, k >= n_train);
     }
-    d.summary.push_back(line);
+    summary.push_back(line);
   }
+  return summary;
+}
+
+LtpTrainingData LoadTrainingData(const std::vector<std::string>& files, const relation::LtpDataConfig& data,
+                                 const relation::LtpFeatureConfig& features) {
+  LtpTrainingData d;
+  d.summary = VisitAnnotatedDemos(
+      files, data.validation_demos,
+      [&](const dataset::DatasetReader& reader, const dataset::DemoInfo& demo, int demo_id, bool validation) {
+        (validation ? d.val_demos : d.train_demos) += 1;
+        auto& dst = validation ? d.val : d.train;
+        for (auto& e : ExtractExamples(reader, demo, data.stride, features, demo_id)) dst.push_back(std::move(e));
+      });
   return d;
 }
 

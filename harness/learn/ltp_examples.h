@@ -4,6 +4,7 @@
 // carries the true relations of the demo's recorded pairs whose two instances were perceived.
 // Only demos with @annotated may give training labels; SelectDemos says which are which.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,16 @@ std::vector<int> GlobalCodes(const std::string& file, const dataset::DemoInfo& d
 // Examples from frames 0, stride, 2 stride, ... of `demo`; `demo_id` tags them for the split.
 std::vector<relation::LtpExample> ExtractExamples(const dataset::DatasetReader& reader, const dataset::DemoInfo& demo,
                                                   int stride, const relation::LtpFeatureConfig& features, int demo_id);
+
+// The split every relation model trains on: the annotated demos of each file, by demo — the
+// last `validation_demos` of each file validate, the others train. Calls `visit` for each in
+// file order with a running demo id and returns one line per file ("FILE: train demo_0 ...;
+// validate demo_4"). Throws std::runtime_error naming the file if it has fewer annotated demos
+// than validation_demos + 1.
+std::vector<std::string> VisitAnnotatedDemos(
+    const std::vector<std::string>& files, int validation_demos,
+    const std::function<void(const dataset::DatasetReader&, const dataset::DemoInfo&, int demo_id, bool validation)>&
+        visit);
 
 struct LtpTrainingData {
   std::vector<relation::LtpExample> train, val;

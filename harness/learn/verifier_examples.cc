@@ -44,30 +44,14 @@ VerifierTrainingData LoadVerifierTrainingData(const std::vector<std::string>& fi
                                               const relation::LtpDataConfig& data,
                                               const relation::VerifierFeatureConfig& features) {
   VerifierTrainingData d;
-  int demo_id = 0;
-  for (const auto& file : files) {
-    dataset::DatasetReader reader(file);
-    std::vector<const dataset::DemoInfo*> annotated;
-    for (const auto& demo : reader.demos()) {
-      if (demo.spec.annotated) annotated.push_back(&demo);
-    }
-    if (static_cast<int>(annotated.size()) < data.validation_demos + 1) {
-      throw std::runtime_error(file + ": /data: " + std::to_string(annotated.size()) +
-                               " demos with @annotated; training needs at least validation_demos + 1 = " +
-                               std::to_string(data.validation_demos + 1));
-    }
-    const size_t n_train = annotated.size() - data.validation_demos;
-    std::string line = file + ": train";
-    for (size_t k = 0; k < annotated.size(); ++k) {
-      auto ex = ExtractVerifierExamples(reader, *annotated[k], data.stride, features, demo_id++);
-      auto& dst = k < n_train ? d.train : d.val;
-      (k < n_train ? d.train_demos : d.val_demos) += 1;
-      if (k == n_train) line += "; validate";
-      line += " " + annotated[k]->name;
-      for (auto& e : ex) dst.push_back(std::move(e));
-    }
-    d.summary.push_back(line);
-  }
+  d.summary = VisitAnnotatedDemos(
+      files, data.validation_demos,
+      [&](const dataset::DatasetReader& reader, const dataset::DemoInfo& demo, int demo_id, bool validation) {
+        (validation ? d.val_demos : d.train_demos) += 1;
+        auto& dst = validation ? d.val : d.train;
+        for (auto& e : ExtractVerifierExamples(reader, demo, data.stride, features, demo_id))
+          dst.push_back(std::move(e));
+      });
   return d;
 }
 
