@@ -4,6 +4,7 @@
 
 #include "common/relations/vocabulary.h"
 #include "controllers/tts/relation/relation_monitor.h"
+#include "tests/controllers/tts/relation/scripted_ltp.h"
 #include "tests/controllers/tts/relation/two_block_views.h"
 
 namespace tts::relation {
@@ -11,28 +12,7 @@ namespace {
 
 namespace rel = tts::relations;
 
-// An LTP whose argmax for (red_block, blue_block) follows a script, one entry per call; the
-// other pair's logits are 0 (argmax: its first feasible relation).
-class ScriptedLtp final : public LtpPredictor {
- public:
-  explicit ScriptedLtp(std::deque<std::string> script) : script_(std::move(script)) {}
-  std::vector<float> Logits(const LtpInput& input) override {
-    const int n = input.size(), R = static_cast<int>(rel::Vocabulary().size());
-    std::vector<float> logits(static_cast<size_t>(n) * n * R, 0.f);
-    const int i = input.index_of("red_block"), j = input.index_of("blue_block");
-    logits[(static_cast<size_t>(i) * n + j) * R + rel::Code(script_.front())] = 5.f;
-    script_.pop_front();
-    return logits;
-  }
-  const LtpConfig& config() const override { return config_; }
-  const learning::CheckpointMeta& meta() const override { return meta_; }
-  int64_t num_parameters() const override { return 0; }
-
- private:
-  std::deque<std::string> script_;
-  LtpConfig config_;
-  learning::CheckpointMeta meta_;
-};
+using testing::ScriptedLtp;
 
 // A verifier answering (red_block, blue_block) from a script ("" = no answer); other pairs get
 // their first feasible relation. Counts the pairs it is asked about.
