@@ -1,9 +1,22 @@
 #include "controllers/tts/relation/ltp_config.h"
 
-#include <fstream>
-#include <sstream>
+#include "common/config/text_file.h"
 
 namespace tts::relation {
+
+LtpDataConfig LtpDataConfigFromNode(const config::ConfigNode& d) {
+  LtpDataConfig data;
+  d.RequireOnlyKeys({"files", "stride", "validation_demos"});
+  if (d.Has("files")) {
+    const auto files = d["files"];
+    for (size_t i = 0; i < files.size(); ++i) data.files.push_back(files[i].AsString());
+  }
+  data.stride = d.Get("stride", data.stride);
+  data.validation_demos = d.Get("validation_demos", data.validation_demos);
+  if (data.stride < 1) d["stride"].Fail("an integer >= 1");
+  if (data.validation_demos < 0) d["validation_demos"].Fail("an integer >= 0");
+  return data;
+}
 
 LtpConfig LtpConfigFromYaml(const std::string& text, const std::string& source) {
   const auto root = config::ConfigNode::Parse(text, source);
@@ -35,28 +48,11 @@ LtpConfig LtpConfigFromYaml(const std::string& text, const std::string& source) 
     if (c.network.dropout < 0 || c.network.dropout >= 1) n["dropout"].Fail("a number in [0, 1)");
     if (c.network.cnn_channels < 4) n["cnn_channels"].Fail("an integer >= 4");
   }
-  if (root.Has("data")) {
-    const auto d = root["data"];
-    d.RequireOnlyKeys({"files", "stride", "validation_demos"});
-    if (d.Has("files")) {
-      const auto files = d["files"];
-      for (size_t i = 0; i < files.size(); ++i) c.data.files.push_back(files[i].AsString());
-    }
-    c.data.stride = d.Get("stride", c.data.stride);
-    c.data.validation_demos = d.Get("validation_demos", c.data.validation_demos);
-    if (c.data.stride < 1) d["stride"].Fail("an integer >= 1");
-    if (c.data.validation_demos < 0) d["validation_demos"].Fail("an integer >= 0");
-  }
+  if (root.Has("data")) c.data = LtpDataConfigFromNode(root["data"]);
   if (root.Has("training")) c.training = learning::TrainOptionsFromConfig(root["training"]);
   return c;
 }
 
-LtpConfig LoadLtpConfig(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw config::ConfigError(path + ": cannot read the config file");
-  std::stringstream s;
-  s << in.rdbuf();
-  return LtpConfigFromYaml(s.str(), path);
-}
+LtpConfig LoadLtpConfig(const std::string& path) { return LtpConfigFromYaml(config::ReadTextFile(path), path); }
 
 }  // namespace tts::relation

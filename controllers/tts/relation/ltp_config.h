@@ -36,6 +36,8 @@ struct LtpConfig {
 
 // Throws config::ConfigError naming the file and key.
 LtpConfig LtpConfigFromYaml(const std::string& text, const std::string& source);
+// The `data` section (files, stride, validation_demos), shared with the verifier's config.
+LtpDataConfig LtpDataConfigFromNode(const config::ConfigNode& node);
 LtpConfig LoadLtpConfig(const std::string& path);
 
 }  // namespace tts::relation

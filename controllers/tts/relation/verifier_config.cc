@@ -1,7 +1,6 @@
 #include "controllers/tts/relation/verifier_config.h"
 
-#include <fstream>
-#include <sstream>
+#include "common/config/text_file.h"
 
 namespace tts::relation {
 
@@ -31,18 +30,7 @@ VerifierConfig VerifierConfigFromYaml(const std::string& text, const std::string
     if (c.network.hidden < 8) n["hidden"].Fail("an integer >= 8");
     if (c.network.dropout < 0 || c.network.dropout >= 1) n["dropout"].Fail("a number in [0, 1)");
   }
-  if (root.Has("data")) {
-    const auto d = root["data"];
-    d.RequireOnlyKeys({"files", "stride", "validation_demos"});
-    if (d.Has("files")) {
-      const auto files = d["files"];
-      for (size_t i = 0; i < files.size(); ++i) c.data.files.push_back(files[i].AsString());
-    }
-    c.data.stride = d.Get("stride", c.data.stride);
-    c.data.validation_demos = d.Get("validation_demos", c.data.validation_demos);
-    if (c.data.stride < 1) d["stride"].Fail("an integer >= 1");
-    if (c.data.validation_demos < 0) d["validation_demos"].Fail("an integer >= 0");
-  }
+  if (root.Has("data")) c.data = LtpDataConfigFromNode(root["data"]);
   if (root.Has("training")) c.training = learning::TrainOptionsFromConfig(root["training"]);
   if (root.Has("modelled_call_s")) {
     c.modelled_call_s = root["modelled_call_s"].AsDouble();
@@ -52,11 +40,7 @@ VerifierConfig VerifierConfigFromYaml(const std::string& text, const std::string
 }
 
 VerifierConfig LoadVerifierConfig(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw config::ConfigError(path + ": cannot read the config file");
-  std::stringstream s;
-  s << in.rdbuf();
-  return VerifierConfigFromYaml(s.str(), path);
+  return VerifierConfigFromYaml(config::ReadTextFile(path), path);
 }
 
 }  // namespace tts::relation

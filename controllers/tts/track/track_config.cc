@@ -1,7 +1,6 @@
 #include "controllers/tts/track/track_config.h"
 
-#include <fstream>
-#include <sstream>
+#include "common/config/text_file.h"
 
 namespace tts::track {
 
@@ -86,13 +85,7 @@ TrackConfig TrackConfigFromYaml(const std::string& text, const std::string& sour
   return c;
 }
 
-TrackConfig LoadTrackConfig(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw config::ConfigError(path + ": cannot read the config file");
-  std::stringstream s;
-  s << in.rdbuf();
-  return TrackConfigFromYaml(s.str(), path);
-}
+TrackConfig LoadTrackConfig(const std::string& path) { return TrackConfigFromYaml(config::ReadTextFile(path), path); }
 
 std::string ModelName(const TrackConfig& c) {
   return c.network.conditioning == Conditioning::kTriplet ? "track" : "track_language";
