@@ -46,10 +46,15 @@ tts_library(tts_task_planner
   SRCS planner/instruction_grammar.cc planner/embedded_generator.cc planner/task_planner.cc
   DEPS tts_temporal_graph tts_relations)
 
+# The planning side every TTS controller runs: perception, relation monitor, planner.
+tts_library(tts_planning
+  SRCS loop/planning_options.cc loop/planning_stack.cc
+  DEPS tts_task_planner tts_ltp tts_verifier tts_perception tts_controller_api tts_config)
+
 # The planner with the privileged oracle skill executor (the expert's motions).
 tts_library(tts_planner_oracle
   SRCS oracle/planner_oracle_options.cc oracle/planner_oracle_controller.cc
-  DEPS tts_task_planner tts_ltp tts_verifier tts_perception tts_controller_expert tts_config)
+  DEPS tts_planning tts_controller_expert tts_config)
 
 tts_library(tts_track_base
   SRCS track/track_input.cc track/track_config.cc

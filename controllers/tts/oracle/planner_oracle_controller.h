@@ -10,19 +10,13 @@
 // executed again: the executor waits for the planner to perceive it. Marked privileged in every
 // table, like the expert.
 
-#include <map>
 #include <memory>
 #include <optional>
-#include <string>
-#include <vector>
 
 #include "controllers/controller.h"
 #include "controllers/expert/expert_controller.h"
+#include "controllers/tts/loop/planning_stack.h"
 #include "controllers/tts/oracle/planner_oracle_options.h"
-#include "controllers/tts/perception/perception_stand_in.h"
-#include "controllers/tts/planner/task_planner.h"
-#include "controllers/tts/planner/temporal_graph.h"
-#include "controllers/tts/relation/relation_monitor.h"
 
 namespace tts::controllers::oracle {
 
@@ -37,25 +31,10 @@ class PlannerOracleController final : public Controller {
   Action Step(const Observation& observation, StepReport* report) override;
 
  private:
-  void Start(const Observation& obs, StepReport* report);
-  void Check(const Observation& obs, StepReport* report);
-  void TimerStep(const Observation& obs, StepReport* report);
-
   PlannerOracleOptions options_;
-  std::map<std::string, planner::TemporalGraph> graphs_;  // by family: dsb, ss, dpp
-  std::shared_ptr<relation::LtpPredictor> ltp_;
-  std::unique_ptr<relation::RelationMonitor> monitor_;
-  std::unique_ptr<perception::PerceptionStandIn> perception_;
-  std::unique_ptr<planner::TaskPlanner> planner_;
+  loop::PlanningStack planning_;
   std::unique_ptr<expert::ExpertController> executor_;
   std::optional<Triplet> subgoal_;  // what the executor carries out (the planner's)
-  std::uint64_t seed_ = 0;
-  bool started_ = false;
-  bool failed_ = false;
-  long steps_ = 0;
-  // Variant timer.
-  std::vector<Triplet> timer_plan_;
-  double timer_start_s_ = 0;
 };
 
 }  // namespace tts::controllers::oracle

@@ -30,8 +30,8 @@ std::string ErrorOf(const std::vector<std::string>& overrides) {
 TEST(PlannerOracleOptions, OverridesAndBadValues) {
   const PlannerOracleOptions o = ReadPlannerOracleOptions(
       config::ConfigNode::LoadWithOverrides("", {"variant=no_graph", "settle_s=4", "expert.hover_m=0.15"}));
-  EXPECT_EQ(o.variant, "no_graph");
-  EXPECT_EQ(o.settle_s, 4.0);
+  EXPECT_EQ(o.planning.variant, "no_graph");
+  EXPECT_EQ(o.planning.settle_s, 4.0);
   EXPECT_EQ(o.expert.hover_m, 0.15);
   EXPECT_NE(ErrorOf({"variant=clever"}).find("key 'variant': expected one of full, no_graph, timer"), std::string::npos)
       << ErrorOf({"variant=clever"});
