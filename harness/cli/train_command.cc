@@ -11,6 +11,8 @@
 #include "common/config/data_path.h"
 #include "common/config/yaml_config.h"
 #include "common/relations/vocabulary.h"
+#include "controllers/tts/policy/policy_config.h"
+#include "controllers/tts/policy/policy_model.h"
 #include "controllers/tts/relation/ltp_config.h"
 #include "controllers/tts/relation/ltp_model.h"
 #include "controllers/tts/relation/relation_monitor.h"
@@ -23,6 +25,7 @@
 #include "harness/learn/ltp_evaluation.h"
 #include "harness/learn/ltp_examples.h"
 #include "harness/learn/monitor_evaluation.h"
+#include "harness/learn/policy_examples.h"
 #include "harness/learn/temporal_graph.h"
 #include "harness/learn/verifier_examples.h"
 #include "metrics/table2.h"
@@ -97,6 +100,27 @@ void RunTrainVerifier(const TrainArgs& a) {
   MakeDirectories(a.out);
   const std::string commit = episode::CurrentProvenance().commit;
   PrintTrained(a.out, "verifier", relation::TrainVerifier(cfg, data.train, data.val, commit, a.out, a.stop_after));
+}
+
+void RunTrainPolicy(const TrainArgs& a) {
+  const policy::PolicyConfig cfg = policy::LoadPolicyConfig(a.config);
+  const std::vector<std::string> files = DataFiles(cfg.data.files, a);
+  relation::SetNumThreads(cfg.training.threads);
+  const auto data =
+      ReadTrainingData([&] { return learn::LoadPolicyTrainingData(cfg, files, a.max_demos); }, "examples");
+  if (data.label_frames > 0)
+    std::cerr << "train: subgoal labels from the relation predictor agree with the true ones on "
+              << data.label_frames_agree << " of " << data.label_frames << " frames ("
+              << 100.0 * data.label_frames_agree / data.label_frames << "%)\n";
+  if (data.train.empty()) throw UsageError(a.config + ": no training examples (data.files: no robot demos?)");
+  MakeDirectories(a.out);
+  const std::string commit = episode::CurrentProvenance().commit;
+  const auto r = policy::TrainPolicy(cfg, data.train, data.val, policy::HashPolicyExamples(data.train, data.val),
+                                     commit, a.out, a.stop_after);
+  std::printf("%s: policy trained to step %lld (%s), %.1f samples/s, validation loss %.4f, first-step position "
+              "error %.4f m -> %s/policy.pt\n",
+              a.out.c_str(), static_cast<long long>(r.steps), r.resumed ? "resumed" : "from scratch", r.samples_per_s,
+              r.val_loss, r.val_position_error_m, a.out.c_str());
 }
 
 struct EvalArgs {
@@ -190,16 +214,16 @@ void AddGraphCommand(CLI::App& app) {
 void AddTrainCommand(CLI::App& app) {
   auto a = std::make_shared<TrainArgs>();
   CLI::App* cmd = app.add_subcommand("train", "Train a learned model of the TTS stack (resumable: rerun after a kill)");
-  cmd->add_option("model", a->model, "model: ltp, verifier, track")
+  cmd->add_option("model", a->model, "model: ltp, verifier, track, policy")
       ->required()
-      ->check(CLI::IsMember({"ltp", "verifier", "track"}));
+      ->check(CLI::IsMember({"ltp", "verifier", "track", "policy"}));
   cmd->add_option("--config", a->config, "model config (YAML), e.g. controllers/configs/ltp.yaml")->required();
   cmd->add_option("--out", a->out, "output directory (checkpoint, curves); rerun with the same to resume")->required();
   cmd->add_option("--data-dir", a->data_dir,
                   "directory of the config's relative data files (default: data/ of the source tree)");
   cmd->add_option("--stop-after", a->stop_after, "stop after this many steps of this run (then rerun to resume)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--max-demos", a->max_demos, "track: at most this many training demos per file (0: all)")
+  cmd->add_option("--max-demos", a->max_demos, "track, policy: at most this many demos per file (0: all)")
       ->check(CLI::NonNegativeNumber);
   cmd->callback([a] {
     RequireFile(a->config, "--config");
@@ -207,6 +231,7 @@ void AddTrainCommand(CLI::App& app) {
     if (a->model == "ltp") RunTrainLtp(*a);
     if (a->model == "verifier") RunTrainVerifier(*a);
     if (a->model == "track") RunTrainTrack(a->config, a->out, a->data_dir, a->stop_after, a->max_demos);
+    if (a->model == "policy") RunTrainPolicy(*a);
   });
 }
 

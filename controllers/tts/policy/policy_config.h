@@ -1,0 +1,61 @@
+#pragma once
+// The Action Policy's config: network sizes, the action chunk, whether it takes the track
+// prior, augmentation, training data (robot demos of the seen settings) and training settings,
+// read from the YAML a checkpoint stores whole (controllers/configs/policy.yaml).
+
+#include <string>
+#include <vector>
+
+#include "common/config/yaml_config.h"
+#include "controllers/tts/learning/train_options.h"
+
+namespace tts::policy {
+
+struct PolicyNetworkConfig {
+  int image_px = 128;  // both views, image_px x image_px
+  int width = 128;     // token width
+  int layers = 2;
+  int heads = 4;
+  int feedforward = 256;
+  double dropout = 0.1;
+  int chunk = 8;             // K: actions predicted per step (15 Hz)
+  bool track_prior = true;   // the Track Predictor's prior as tokens and in the head
+  int track_points = 32;     // per view (half on x, half on y)
+  int track_horizon = 16;    // the Track Predictor's H
+  // The head gives each chunk step's position as a soft choice of reference: relative to the
+  // TCP, to x's perceived centroid or to y's (weights from the head; a reference not perceived
+  // is left out). Off: relative to the TCP only.
+  bool reference_frames = true;
+};
+
+struct PolicyAugmentConfig {
+  int shift_px = 0;            // images (and masks) shifted by up to this many px
+  double proprio_noise = 0.0;  // Gaussian noise on the (scaled) proprioception and subgoal positions
+};
+
+struct PolicyDataConfig {
+  std::vector<std::string> files;  // robot datasets; relative paths against --data-dir
+  int stride = 2;                  // every stride-th frame of a demo is an example
+  int validation_demos = 2;        // per file: the last demos validate
+  // Subgoal labels of the demos without @annotated: "ltp" (the relation predictor's accepted
+  // changes, the paper's recipe) or "annotated_only" (only the annotated demos are used).
+  std::string labels = "ltp";
+  std::string ltp_checkpoint = "controllers/checkpoints/ltp.pt";
+  std::string track_checkpoint = "controllers/checkpoints/track.pt";
+};
+
+struct PolicyConfig {
+  std::string yaml;  // the text it was read from
+  PolicyNetworkConfig network;
+  PolicyAugmentConfig augment;
+  PolicyDataConfig data;
+  learning::TrainOptions training;
+};
+
+// Throws config::ConfigError naming the file and key.
+PolicyConfig PolicyConfigFromYaml(const std::string& text, const std::string& source);
+PolicyConfig LoadPolicyConfig(const std::string& path);
+// What a checkpoint's weights depend on, compared when loading.
+std::vector<int64_t> PolicyInputShape(const PolicyNetworkConfig& n);
+
+}  // namespace tts::policy

@@ -1,0 +1,331 @@
+// LibTorch implementation of the Action Policy (policy/policy_model.h). The only file of the
+// policy that includes torch headers.
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <torch/torch.h>
+
+#include "controllers/tts/learning/train_loop_torch.h"
+#include "controllers/tts/policy/policy_model.h"
+
+namespace tts::policy {
+namespace {
+
+constexpr int kEncoderChannels = 64;
+// Per chunk step with reference frames: 3 offsets of 3 (from the TCP, x, y), 3 weights' logits,
+// rotation (6), opening (1).
+constexpr int kReferenceHeadSize = 9 + 3 + 6 + 1;
+
+// A batch of B examples; the two views are rows 2e and 2e+1 of the per-view tensors.
+struct Batch {
+  torch::Tensor image;    // [2B,5,P,P]: RGB in [-0.5, 0.5], masks 0/1
+  torch::Tensor proprio;  // [B,kProprioSize]
+  torch::Tensor subgoal;  // [B,S]
+  torch::Tensor track;    // [2B,Q*H*3], undefined without the prior
+  torch::Tensor target;   // [B,K*10], training and validation only
+};
+
+void CheckInput(const PolicyInput& in, const PolicyNetworkConfig& c) {
+  const size_t P = static_cast<size_t>(c.image_px);
+  if (in.image_px != c.image_px || in.images.size() != kNumViews * P * P * kImageChannels)
+    throw std::invalid_argument("policy: images are " + std::to_string(in.image_px) + " px, the policy takes " +
+                                std::to_string(c.image_px));
+  if (in.proprio.size() != static_cast<size_t>(kProprioSize) || in.subgoal.size() != static_cast<size_t>(SubgoalSize()))
+    throw std::invalid_argument("policy: proprioception or subgoal of the wrong size");
+  const size_t track = static_cast<size_t>(kNumViews) * c.track_points * c.track_horizon * kTrackChannels;
+  if (c.track_prior && in.track.size() != track)
+    throw std::invalid_argument("policy: the track prior has " + std::to_string(in.track.size()) + " numbers, expected " +
+                                std::to_string(track));
+}
+
+Batch MakeBatch(const std::vector<const PolicyInput*>& inputs, const std::vector<const PolicyExample*>* examples,
+                const PolicyNetworkConfig& c) {
+  const int64_t B = static_cast<int64_t>(inputs.size()), P = c.image_px;
+  const int64_t plane = P * P, S = SubgoalSize();
+  const int64_t T = static_cast<int64_t>(c.track_points) * c.track_horizon * kTrackChannels;
+  Batch b;
+  auto image = torch::empty({2 * B, kImageChannels, P, P});
+  auto proprio = torch::empty({B, kProprioSize});
+  auto subgoal = torch::empty({B, S});
+  float* ip = image.data_ptr<float>();
+  for (int64_t e = 0; e < B; ++e) {
+    const PolicyInput& in = *inputs[e];
+    CheckInput(in, c);
+    for (int v = 0; v < kNumViews; ++v) {
+      const uint8_t* src = &in.images[v * plane * kImageChannels];
+      float* dst = ip + (2 * e + v) * kImageChannels * plane;
+      for (int64_t i = 0; i < plane; ++i) {
+        for (int ch = 0; ch < 3; ++ch) dst[ch * plane + i] = src[i * kImageChannels + ch] / 255.0f - 0.5f;
+        dst[3 * plane + i] = src[i * kImageChannels + 3] ? 1.0f : 0.0f;
+        dst[4 * plane + i] = src[i * kImageChannels + 4] ? 1.0f : 0.0f;
+      }
+    }
+    std::copy(in.proprio.begin(), in.proprio.end(), proprio.data_ptr<float>() + e * kProprioSize);
+    std::copy(in.subgoal.begin(), in.subgoal.end(), subgoal.data_ptr<float>() + e * S);
+  }
+  b.image = image;
+  b.proprio = proprio;
+  b.subgoal = subgoal;
+  if (c.track_prior) {
+    auto track = torch::empty({2 * B, T});
+    for (int64_t e = 0; e < B; ++e)
+      std::copy(inputs[e]->track.begin(), inputs[e]->track.end(), track.data_ptr<float>() + 2 * e * T);
+    b.track = track;
+  }
+  if (examples) {
+    const int64_t A = static_cast<int64_t>(c.chunk) * kActionSize;
+    auto target = torch::empty({B, A});
+    for (int64_t e = 0; e < B; ++e) {
+      const auto& t = (*examples)[e]->target;
+      if (static_cast<int64_t>(t.size()) != A) throw std::invalid_argument("policy: a target of the wrong size");
+      std::copy(t.begin(), t.end(), target.data_ptr<float>() + e * A);
+    }
+    b.target = target;
+  }
+  return b;
+}
+
+torch::nn::Sequential Mlp(int64_t in, int64_t hidden, int64_t out) {
+  return torch::nn::Sequential(torch::nn::Linear(in, hidden), torch::nn::GELU(), torch::nn::Linear(hidden, out));
+}
+
+struct PolicyNetImpl : torch::nn::Module {
+  explicit PolicyNetImpl(const PolicyNetworkConfig& c) : cfg(c) {
+    const int64_t d = c.width;
+    namespace nn = torch::nn;
+    // 128 px: stride 4 patches, then two stride-2 convolutions to an 8 x 8 map.
+    encoder = register_module(
+        "encoder", nn::Sequential(nn::Conv2d(nn::Conv2dOptions(kImageChannels, 16, 4).stride(4)), nn::ReLU(),
+                                  nn::Conv2d(nn::Conv2dOptions(16, 32, 3).stride(2).padding(1)), nn::ReLU(),
+                                  nn::Conv2d(nn::Conv2dOptions(32, kEncoderChannels, 3).stride(2).padding(1)),
+                                  nn::ReLU()));
+    const int64_t side = c.image_px / 16;
+    image_fc = register_module("image_fc", nn::Linear(kEncoderChannels * side * side, d));
+    view_emb = register_parameter("view_emb", torch::randn({kNumViews, d}) * 0.02);
+    proprio_in = register_module("proprio_in", Mlp(kProprioSize, d, d));
+    subgoal_in = register_module("subgoal_in", Mlp(SubgoalSize(), 2 * d, d));
+    action_token = register_parameter("action_token", torch::randn({d}) * 0.02);
+    type_emb = register_parameter("type_emb", torch::randn({5, d}) * 0.02);
+    if (c.track_prior) {
+      track_in =
+          register_module("track_in", Mlp(static_cast<int64_t>(c.track_points) * c.track_horizon * kTrackChannels, 2 * d, d));
+    }
+    auto layer = nn::TransformerEncoderLayerOptions(d, c.heads).dim_feedforward(c.feedforward).dropout(c.dropout);
+    transformer =
+        register_module("transformer", nn::TransformerEncoder(nn::TransformerEncoderOptions(layer, c.layers)));
+    const int64_t head_in = c.track_prior ? 3 * d : d;
+    const int64_t per_step = c.reference_frames ? kReferenceHeadSize : kActionSize;
+    head = register_module("head", Mlp(head_in, 2 * d, static_cast<int64_t>(c.chunk) * per_step));
+  }
+
+  torch::Tensor forward(const Batch& b) {
+    const int64_t B = b.proprio.size(0), d = cfg.width;
+    auto img = image_fc(encoder->forward(b.image).flatten(1)).view({B, kNumViews, d}) + view_emb;  // [B,2,d]
+    std::vector<torch::Tensor> tokens = {img, (proprio_in->forward(b.proprio) + type_emb[0]).unsqueeze(1),
+                                         (subgoal_in->forward(b.subgoal) + type_emb[1]).unsqueeze(1)};
+    torch::Tensor track;
+    if (cfg.track_prior) {
+      track = track_in->forward(b.track).view({B, kNumViews, d}) + view_emb + type_emb[2];  // [B,2,d]
+      tokens.push_back(track);
+    }
+    tokens.push_back((action_token + type_emb[3]).expand({B, 1, d}));
+    auto seq = torch::cat(tokens, 1);                               // [B,S,d]
+    auto h = transformer->forward(seq.transpose(0, 1)).transpose(0, 1);  // [B,S,d]
+    auto act = h.select(1, h.size(1) - 1);                          // [B,d]
+    // The action token fused with the track prior again.
+    if (cfg.track_prior) act = torch::cat({act, track.flatten(1)}, 1);
+    auto out = head->forward(act);  // [B,K*per_step]
+    if (!cfg.reference_frames) return out;  // [B,K*10]
+    // Each step's position: the weighted sum of (TCP + d0), (x + d1), (y + d2), all relative to
+    // the TCP; x and y from the subgoal numbers, left out where not perceived.
+    const int64_t K = cfg.chunk;
+    out = out.view({B, K, kReferenceHeadSize});
+    const auto x = b.subgoal.slice(1, kSubgoalRelativeOffset, kSubgoalRelativeOffset + 3);
+    const auto y = b.subgoal.slice(1, kSubgoalRelativeOffset + 3, kSubgoalRelativeOffset + 6);
+    const auto seen = b.subgoal.slice(1, kSubgoalRelativeOffset + 6, kSubgoalRelativeOffset + 8) > 0.5;  // [B,2]
+    auto refs = torch::stack({torch::zeros_like(x), x, y}, 1).unsqueeze(1);                         // [B,1,3,3]
+    auto pos = refs + out.slice(2, 0, 9).view({B, K, 3, 3});                                           // [B,K,3,3]
+    auto available = torch::cat({torch::ones({B, 1}, torch::kBool), seen}, 1).unsqueeze(1);          // [B,1,3]
+    auto logits = out.slice(2, 9, 12).masked_fill(available.logical_not(), -1e9);
+    auto w = torch::softmax(logits, 2).unsqueeze(3);                                                  // [B,K,3,1]
+    auto position = (w * pos).sum(2);                                                                 // [B,K,3]
+    return torch::cat({position, out.slice(2, 12, kReferenceHeadSize)}, 2).view({B, K * kActionSize});
+  }
+
+  PolicyNetworkConfig cfg;
+  torch::nn::Sequential encoder{nullptr}, proprio_in{nullptr}, subgoal_in{nullptr}, track_in{nullptr}, head{nullptr};
+  torch::nn::Linear image_fc{nullptr};
+  torch::nn::TransformerEncoder transformer{nullptr};
+  torch::Tensor view_emb, action_token, type_emb;
+};
+TORCH_MODULE(PolicyNet);
+
+void Augment(Batch& b, const PolicyAugmentConfig& a) {
+  if (a.shift_px > 0) {
+    const int64_t BV = b.image.size(0);
+    auto shifts = torch::randint(-a.shift_px, a.shift_px + 1, {BV, 2}, torch::kInt64);
+    const int64_t* sp = shifts.data_ptr<int64_t>();
+    std::vector<torch::Tensor> imgs;
+    for (int64_t r = 0; r < BV; ++r) {
+      const int64_t du = sp[2 * r], dv = sp[2 * r + 1];
+      auto x = b.image[r];
+      auto y = torch::zeros_like(x);
+      const int64_t P = x.size(1);
+      const int64_t rs = std::max<int64_t>(0, dv), re = P + std::min<int64_t>(0, dv);
+      const int64_t cs = std::max<int64_t>(0, du), ce = P + std::min<int64_t>(0, du);
+      y.slice(1, rs, re).slice(2, cs, ce).copy_(x.slice(1, rs - dv, re - dv).slice(2, cs - du, ce - du));
+      imgs.push_back(y);
+    }
+    b.image = torch::stack(imgs);
+  }
+  if (a.proprio_noise > 0) {
+    b.proprio = b.proprio + torch::randn_like(b.proprio) * a.proprio_noise;
+    b.subgoal = b.subgoal + torch::randn_like(b.subgoal) * a.proprio_noise;
+  }
+}
+
+class PolicyTask final : public learning::TrainTask {
+ public:
+  PolicyTask(PolicyNet net, const PolicyConfig& config, const std::vector<PolicyExample>& train,
+             const std::vector<PolicyExample>& val)
+      : net_(net), config_(config), train_(train), val_(val) {}
+  torch::nn::Module& module() override { return *net_; }
+  int64_t num_train() const override { return static_cast<int64_t>(train_.size()); }
+
+  torch::Tensor Loss(const std::vector<int64_t>& batch) override {
+    std::vector<const PolicyExample*> ex;
+    std::vector<const PolicyInput*> in;
+    for (int64_t i : batch) {
+      ex.push_back(&train_[i]);
+      in.push_back(&train_[i].input);
+    }
+    Batch b = MakeBatch(in, &ex, config_.network);
+    Augment(b, config_.augment);
+    return torch::mse_loss(net_->forward(b), b.target);
+  }
+
+  std::map<std::string, double> Validate() override {
+    if (val_.empty()) return {};
+    double loss = 0, pos = 0, grip = 0;
+    int64_t n = 0, batches = 0;
+    const size_t bs = static_cast<size_t>(config_.training.batch_size);
+    for (size_t b0 = 0; b0 < val_.size(); b0 += bs) {
+      std::vector<const PolicyExample*> ex;
+      std::vector<const PolicyInput*> in;
+      for (size_t i = b0; i < std::min(val_.size(), b0 + bs); ++i) {
+        ex.push_back(&val_[i]);
+        in.push_back(&val_[i].input);
+      }
+      const Batch b = MakeBatch(in, &ex, config_.network);
+      const auto out = net_->forward(b);
+      loss += torch::mse_loss(out, b.target).item<double>();
+      ++batches;
+      // The first chunk step's position error (m) and opening error (m).
+      const auto diff = (out - b.target).slice(1, 0, kActionSize);
+      pos += (diff.slice(1, 0, 3).norm(2, 1) / kPositionScale).sum().item<double>();
+      grip += (diff.select(1, 9).abs() / kPositionScale).sum().item<double>();
+      n += static_cast<int64_t>(ex.size());
+    }
+    return {{"val_loss", loss / std::max<int64_t>(batches, 1)},
+            {"val_position_error_m", pos / std::max<int64_t>(n, 1)},
+            {"val_opening_error_m", grip / std::max<int64_t>(n, 1)}};
+  }
+
+ private:
+  PolicyNet net_;
+  const PolicyConfig& config_;
+  const std::vector<PolicyExample>& train_;
+  const std::vector<PolicyExample>& val_;
+};
+
+class TorchActionPolicy final : public ActionPolicy {
+ public:
+  TorchActionPolicy(PolicyConfig config, learning::CheckpointMeta meta)
+      : config_(std::move(config)), meta_(std::move(meta)), net_(config_.network) {
+    net_->eval();
+  }
+  std::vector<float> Predict(const PolicyInput& input) override {
+    c10::InferenceMode inference;
+    const Batch b = MakeBatch({&input}, nullptr, config_.network);
+    const auto out = net_->forward(b).contiguous();
+    return std::vector<float>(out.data_ptr<float>(), out.data_ptr<float>() + out.numel());
+  }
+  const PolicyConfig& config() const override { return config_; }
+  const learning::CheckpointMeta& meta() const override { return meta_; }
+  int64_t num_parameters() const override { return learning::CountParameters(*net_); }
+  PolicyNet& net() { return net_; }
+
+ private:
+  PolicyConfig config_;
+  learning::CheckpointMeta meta_;
+  PolicyNet net_;
+};
+
+}  // namespace
+
+std::unique_ptr<ActionPolicy> ActionPolicy::Create(const PolicyConfig& config, uint64_t seed) {
+  torch::manual_seed(seed);
+  learning::CheckpointMeta meta;
+  meta.model = "policy";
+  meta.config_yaml = config.yaml;
+  meta.input_shape = PolicyInputShape(config.network);
+  return std::make_unique<TorchActionPolicy>(config, meta);
+}
+
+std::unique_ptr<ActionPolicy> ActionPolicy::Load(const std::string& path) {
+  const learning::CheckpointMeta meta = learning::ReadCheckpointMeta(path);
+  if (meta.model != "policy")
+    throw std::runtime_error(path + ": model is '" + meta.model + "', expected the action policy ('policy')");
+  const PolicyConfig config = PolicyConfigFromYaml(meta.config_yaml, path + " (stored config)");
+  learning::RequireCompatible(meta, "policy", PolicyInputShape(config.network), "", path);
+  auto p = std::make_unique<TorchActionPolicy>(config, meta);
+  learning::LoadCheckpoint(path, *p->net(), nullptr);
+  p->net()->eval();
+  return p;
+}
+
+std::string HashPolicyExamples(const std::vector<PolicyExample>& train, const std::vector<PolicyExample>& val) {
+  learning::Fnv1a h;
+  for (const auto* set : {&train, &val}) {
+    const int64_t count = static_cast<int64_t>(set->size());
+    h.Update(&count, sizeof count);
+    for (const auto& e : *set) {
+      h.Update(&e.demo, sizeof e.demo);
+      h.Update(&e.frame, sizeof e.frame);
+      h.UpdateVector(e.input.images);
+      h.UpdateVector(e.input.proprio);
+      h.UpdateVector(e.input.subgoal);
+      h.UpdateVector(e.input.track);
+      h.UpdateVector(e.target);
+    }
+  }
+  return h.Hex();
+}
+
+PolicyTrainResult TrainPolicy(const PolicyConfig& config, const std::vector<PolicyExample>& train,
+                              const std::vector<PolicyExample>& val, const std::string& data_hash,
+                              const std::string& commit, const std::string& out_dir, int64_t stop_after_steps) {
+  torch::set_num_threads(config.training.threads);
+  torch::manual_seed(config.training.seed);
+  PolicyNet net(config.network);
+  learning::CheckpointMeta meta;
+  meta.model = "policy";
+  meta.config_yaml = config.yaml;
+  meta.data_hash = data_hash;
+  meta.commit = commit;
+  meta.input_shape = PolicyInputShape(config.network);
+  PolicyTask task(net, config, train, val);
+  const auto s = learning::RunTraining(task, config.training, meta, out_dir, stop_after_steps);
+  learning::WriteTrainedModel(out_dir, meta.model, *net);
+  PolicyTrainResult r;
+  r.steps = s.steps;
+  r.samples_per_s = s.samples_per_s;
+  r.resumed = s.resumed;
+  r.val_loss = learning::FinalValidation(s, "val_loss");
+  r.val_position_error_m = learning::FinalValidation(s, "val_position_error_m");
+  return r;
+}
+
+}  // namespace tts::policy

@@ -1,0 +1,98 @@
+// The Action Policy's featurizer: rotations and actions round-trip, track points sit in their
+// slots inside their masks, and the input carries the subgoal's masks and where x and y are
+// relative to the TCP (from depth and the camera pose).
+
+#include <gtest/gtest.h>
+
+#include "common/relations/vocabulary.h"
+#include "controllers/tts/policy/policy_input.h"
+#include "tests/controllers/tts/relation/two_block_views.h"
+
+namespace tts::policy {
+namespace {
+
+using relation::testing::PerceiveTwoBlocks;
+using relation::testing::TwoBlockViews;
+
+TEST(PolicyInput, RotationsRoundTripThroughSixNumbers) {
+  const Eigen::Matrix3d R =
+      (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(2.9, Eigen::Vector3d(1, 1, 0).normalized()))
+          .toRotationMatrix();
+  const auto r6 = RotationTo6d(R);
+  EXPECT_LT((RotationFrom6d(r6.data()) - R).norm(), 1e-6);
+  const float zeros[6] = {0, 0, 0, 0, 0, 0};
+  EXPECT_LT((RotationFrom6d(zeros) - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+}
+
+TEST(PolicyInput, ActionsAreRelativeToTheTcpAndRoundTrip) {
+  Eigen::Isometry3d now = Eigen::Isometry3d::Identity();
+  now.translation() = Eigen::Vector3d(0.4, -0.1, 0.3);
+  PolicyAction target;
+  target.base_T_tcp_target.linear() = Eigen::AngleAxisd(3.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  target.base_T_tcp_target.translation() = Eigen::Vector3d(0.45, -0.1, 0.2);
+  target.gripper_width_m = 0.03;
+  float enc[kActionSize];
+  EncodeAction(now, target, enc);
+  EXPECT_NEAR(enc[0], 0.5, 1e-5);  // 5 cm in units of 10 cm
+  EXPECT_NEAR(enc[2], -1.0, 1e-5);
+  EXPECT_NEAR(enc[9], 0.3, 1e-5);
+  const PolicyAction back = DecodeAction(now, enc);
+  EXPECT_LT((back.base_T_tcp_target.matrix() - target.base_T_tcp_target.matrix()).norm(), 1e-5);
+  EXPECT_NEAR(back.gripper_width_m, 0.03, 1e-7);
+  enc[9] = -0.2;  // a negative opening is no opening
+  EXPECT_EQ(DecodeAction(now, enc).gripper_width_m, 0.0);
+}
+
+TEST(PolicyInput, TrackPointsSitInTheirSlotsInsideTheirMasks) {
+  const auto views = TwoBlockViews();
+  const auto instances = PerceiveTwoBlocks(views);
+  perception::Mask mx, my;
+  SubgoalMasks(views[0], instances[0], {"red_block", "blue_block", 0, 0}, &mx, &my);
+  const track::TrackViewInput in = SeedTrackView(views[0], mx, my, 8);
+  ASSERT_EQ(in.points(), 8);
+  for (int q = 0; q < 8; ++q) {
+    EXPECT_EQ(in.role[q], q < 4 ? 0 : 1);
+    ASSERT_TRUE(in.present[q]);
+    const int u = static_cast<int>(in.uv[2 * q]), v = static_cast<int>(in.uv[2 * q + 1]);
+    EXPECT_EQ(views[0].segmentation.at(u, v), q < 4 ? 1 : 2) << q;
+  }
+  // An instance that is not perceived leaves its slots absent.
+  SubgoalMasks(views[0], instances[0], {"red_block", "green_block", 0, 0}, &mx, &my);
+  const track::TrackViewInput half = SeedTrackView(views[0], mx, my, 8);
+  for (int q = 4; q < 8; ++q) EXPECT_FALSE(half.present[q]);
+}
+
+TEST(PolicyInput, CarriesTheMasksAndWhereXAndYAreFromTheTcp) {
+  const auto views = TwoBlockViews();
+  const auto instances = PerceiveTwoBlocks(views);
+  robots::RobotState robot;
+  robot.base_T_tcp.translation() = Eigen::Vector3d(0.1, 0.0, 0.0);
+  robot.gripper_width_m = 0.08;
+  const SubgoalSpec sg{"red_block", "blue_block", relations::Code(relations::kApart), relations::Code(relations::kOn)};
+  const PolicyInput in = BuildPolicyInput(views, instances, robot, sg, 16);
+  ASSERT_EQ(in.images.size(), 2u * 16 * 16 * kImageChannels);
+  EXPECT_EQ(in.images[(3 * 16 + 3) * kImageChannels + 3], 255);   // x's mask at (3, 3)
+  EXPECT_EQ(in.images[(3 * 16 + 3) * kImageChannels + 4], 0);
+  EXPECT_EQ(in.images[(11 * 16 + 11) * kImageChannels + 4], 255);  // y's mask at (11, 11)
+  EXPECT_EQ(in.images[(3 * 16 + 3) * kImageChannels + 0], 200);   // red
+  ASSERT_EQ(static_cast<int>(in.subgoal.size()), SubgoalSize());
+  ASSERT_EQ(static_cast<int>(in.proprio.size()), kProprioSize);
+  EXPECT_NEAR(in.proprio[0], 1.0, 1e-6);  // TCP x, 10 cm units
+  // Red's pixels (u, v in [2, 6), 2 m deep, f = 10, c = 8) are centred at (-0.8, -0.8, 2) in the
+  // camera, 5 m above the origin: (-0.8, -0.8, 7) in the base frame, minus the TCP's (0.1, 0, 0).
+  const int rel = 2 * kNumViews * kGeometrySize;
+  EXPECT_NEAR(in.subgoal[rel + 0], -9.0, 1e-4);
+  EXPECT_NEAR(in.subgoal[rel + 1], -8.0, 1e-4);
+  EXPECT_NEAR(in.subgoal[rel + 2], 70.0, 1e-4);
+  EXPECT_EQ(in.subgoal[rel + 6], 1.0f);  // x seen
+  EXPECT_EQ(in.subgoal[rel + 7], 1.0f);  // y seen
+  const int R = static_cast<int>(relations::Vocabulary().size());
+  EXPECT_EQ(in.subgoal[rel + 8 + relations::Code(relations::kApart)], 1.0f);
+  EXPECT_EQ(in.subgoal[rel + 8 + R + relations::Code(relations::kOn)], 1.0f);
+  EXPECT_TRUE(in.track.empty());
+  // Views of another size than the policy takes are refused.
+  EXPECT_THROW(BuildPolicyInput(views, instances, robot, sg, 32), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tts::policy

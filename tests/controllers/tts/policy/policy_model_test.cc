@@ -1,0 +1,85 @@
+// The Action Policy network: outputs of the chunk's size, training lowers the loss on a batch it
+// can fit, and a saved policy loads back to the same outputs; a config that does not fit is
+// refused naming the key.
+
+#include <filesystem>
+#include <random>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "common/config/yaml_config.h"
+#include "controllers/tts/policy/policy_model.h"
+#include "tests/controllers/tts/policy/synthetic_policy.h"
+
+namespace tts::policy {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::SyntheticPolicyExamples;
+using testing::TinyPolicyConfig;
+
+TEST(PolicyModel, PredictsAChunkAndLoadsBackTheSame) {
+  const PolicyConfig cfg = TinyPolicyConfig(3, 2);
+  const auto examples = SyntheticPolicyExamples(cfg, 6, 7);
+  const fs::path dir = fs::temp_directory_path() / ("tts_policy_model_test_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const PolicyTrainResult r = TrainPolicy(cfg, examples, {examples[0]}, HashPolicyExamples(examples, {}), "test",
+                                          dir.string());
+  EXPECT_EQ(r.steps, 3 * 3);  // 3 epochs of 6 examples in batches of 2
+  auto policy = ActionPolicy::Load((dir / "policy.pt").string());
+  const std::vector<float> out = policy->Predict(examples[1].input);
+  ASSERT_EQ(out.size(), static_cast<size_t>(cfg.network.chunk) * kActionSize);
+  auto again = ActionPolicy::Load((dir / "policy.pt").string());
+  EXPECT_EQ(again->Predict(examples[1].input), out);
+  EXPECT_GT(policy->num_parameters(), 1000);
+  // A track prior of the wrong size is refused.
+  PolicyInput bad = examples[1].input;
+  bad.track.pop_back();
+  EXPECT_THROW(policy->Predict(bad), std::invalid_argument);
+  // Not a policy checkpoint.
+  EXPECT_THROW(ActionPolicy::Load((dir / "curves.csv").string()), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+TEST(PolicyModel, TrainingFitsASmallSet) {
+  PolicyConfig cfg = TinyPolicyConfig(40, 4);
+  const auto examples = SyntheticPolicyExamples(cfg, 4, 3);
+  const fs::path dir = fs::temp_directory_path() / ("tts_policy_fit_test_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  auto fresh = ActionPolicy::Create(cfg, 1);
+  auto error = [&](ActionPolicy& p) {
+    double e = 0;
+    for (const auto& ex : examples) {
+      const auto out = p.Predict(ex.input);
+      for (size_t i = 0; i < out.size(); ++i) e += (out[i] - ex.target[i]) * (out[i] - ex.target[i]);
+    }
+    return e;
+  };
+  TrainPolicy(cfg, examples, {}, "h", "test", dir.string());
+  auto trained = ActionPolicy::Load((dir / "policy.pt").string());
+  EXPECT_LT(error(*trained), 0.5 * error(*fresh));
+  fs::remove_all(dir);
+}
+
+TEST(PolicyConfig, RefusesWhatDoesNotFit) {
+  auto error = [](const std::string& yaml) {
+    try {
+      PolicyConfigFromYaml(yaml, "p.yaml");
+    } catch (const config::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("network: {heads: 3}").find("heads"), std::string::npos);
+  EXPECT_NE(error("network: {chunk: 0}").find("chunk"), std::string::npos);
+  EXPECT_NE(error("network: {track_points: 7}").find("track_points"), std::string::npos);
+  EXPECT_NE(error("data: {labels: true_labels}").find("labels"), std::string::npos);
+  EXPECT_NE(error("network: {colour: 1}").find("colour"), std::string::npos);
+  EXPECT_NE(error("model: track").find("'policy'"), std::string::npos);
+  EXPECT_EQ(error("model: policy"), "");
+}
+
+}  // namespace
+}  // namespace tts::policy
