@@ -28,4 +28,4 @@ target_include_directories(tts_controller_expert SYSTEM PRIVATE ${OMPL_INCLUDE_D
 add_subdirectory(tts)
 tts_library(tts_controllers
   SRCS registry.cc idle/idle_controller.cc
-  DEPS tts_controller_api tts_controller_expert tts_planner_oracle)
+  DEPS tts_controller_api tts_controller_expert tts_planner_oracle tts_controller_tts)

@@ -44,7 +44,14 @@ struct Action {
   double grasp_force_n = 40.0;
 };
 
-// What a controller tells the harness about a step; all of it goes into the trace.
+// A predicted point track in one view, for videos (not written to the trace).
+struct DrawnTrack {
+  int view = 0;           // index into Observation::views
+  int role = 0;           // 0 = on the subgoal's subject x, 1 = on its object y
+  std::vector<float> uv;  // the path in that view's pixels: u0, v0, u1, v1, ... (now first)
+};
+
+// What a controller tells the harness about a step; all of it but `tracks` goes into the trace.
 struct StepReport {
   std::optional<Triplet> subgoal;   // the subgoal it is now pursuing, when it changes
   std::vector<std::string> events;  // free text: "flag (a,on,b)", "verifier call", "replan"
@@ -53,6 +60,7 @@ struct StepReport {
   double compute_time_s = 0.0;
   bool declare_failure = false;  // the controller gives up (ends the episode)
   std::string failure_reason;
+  std::vector<DrawnTrack> tracks;  // drawn on videos only
 };
 
 struct ControllerSpecs {

@@ -7,6 +7,7 @@
 #include "controllers/expert/expert_options.h"
 #include "controllers/idle/idle_controller.h"
 #include "controllers/tts/oracle/planner_oracle_controller.h"
+#include "controllers/tts/tts_controller.h"
 
 namespace tts::controllers {
 namespace {
@@ -32,6 +33,11 @@ const std::map<std::string, ControllerFactory>& Factories() {
          const oracle::PlannerOracleOptions options = oracle::ReadPlannerOracleOptions(settings);
          return ConfiguredController{std::make_unique<oracle::PlannerOracleController>(options),
                                      config::DumpFields(options)};
+       }},
+      {"tts",
+       [](const config::ConfigNode& settings) {
+         const tts_loop::TtsOptions options = tts_loop::ReadTtsOptions(settings);
+         return ConfiguredController{std::make_unique<tts_loop::TtsController>(options), config::DumpFields(options)};
        }},
   };
   return factories;

@@ -63,3 +63,17 @@ tts_library(tts_track_base
 tts_library(tts_track
   SRCS track/track_torch.cc
   DEPS tts_track_base tts_learning_torch)
+
+# The Action Policy: its input/config without LibTorch, the model with it.
+tts_library(tts_policy_base
+  SRCS policy/policy_input.cc policy/policy_config.cc
+  DEPS tts_relation_base tts_track_base tts_perception tts_vision tts_learning_base)
+
+tts_library(tts_policy
+  SRCS policy/policy_torch.cc
+  DEPS tts_policy_base tts_learning_torch)
+
+# `tts`: the planning side, the Track Predictor and the Action Policy in the loop.
+tts_library(tts_controller_tts
+  SRCS tts_options.cc tts_controller.cc
+  DEPS tts_planning tts_track tts_policy tts_config)

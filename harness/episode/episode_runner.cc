@@ -165,7 +165,8 @@ void Episode::ControlStep() {
   for (const std::string& e : report.events) trace_.Write(t(), "controller_event", {{"event", e}});
   if (options_.on_step)
     options_.on_step(
-        {obs, pending_action_, {t(), current_subgoal_, step_perturbations_, report.events}, rig_->world(), task_});
+        {obs, pending_action_, {t(), current_subgoal_, step_perturbations_, report.events, report.tracks}, rig_->world(),
+         task_});
   step_perturbations_.clear();
   if (report.declare_failure) {
     Finish(metrics::kOutcomeDeclaredFailure, "the controller gave up: " + report.failure_reason);

@@ -27,6 +27,7 @@ struct FrameOverlay {
   std::string subgoal;                     // the controller's current subgoal, as reported
   std::vector<std::string> perturbations;  // those of this control step
   std::vector<std::string> events;         // the controller's events of this control step
+  std::vector<controllers::DrawnTrack> tracks;  // the controller's predicted tracks, if any
 };
 
 // What a control step saw and did, with the true state: for videos and for datasets (the

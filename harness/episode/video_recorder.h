@@ -31,6 +31,8 @@ class VideoRecorder {
   double perturbation_shown_until_s_ = -1.0;
   std::string recent_event_;
   double event_shown_until_s_ = -1.0;
+  std::string recent_relation_event_;  // flags, verifier calls, guards
+  double relation_event_shown_until_s_ = -1.0;
 };
 
 }  // namespace tts::episode

@@ -17,3 +17,6 @@ tts_test(instruction_grammar_test SRCS planner/instruction_grammar_test.cc DEPS 
 tts_test(task_planner_test SRCS planner/task_planner_test.cc DEPS tts_task_planner)
 tts_test(planner_oracle_options_test SRCS oracle/planner_oracle_options_test.cc DEPS tts_controllers)
 tts_test(track_model_test SRCS track/track_model_test.cc DEPS tts_track)
+tts_test(policy_input_test SRCS policy/policy_input_test.cc DEPS tts_policy_base)
+tts_test(policy_model_test SRCS policy/policy_model_test.cc DEPS tts_policy)
+tts_test(tts_controller_test SRCS tts_controller_test.cc DEPS tts_controllers tts_episode tts_scenarios tts_config)

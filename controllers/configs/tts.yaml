@@ -1,0 +1,32 @@
+# TTS in the loop (issue 13; controllers/tts/tts_controller.h): the planning side (perception
+# stand-in, relation predictor, temporal graph, generator, guards), the Track Predictor and
+# the Action Policy. These are the defaults: a test keeps the two equal. Override single keys on
+# the command line, e.g.
+#   tts eval --controller tts --set relation_mode=cascade --set ensemble=false
+# Paths are relative to the data root (the source tree, or $TTS_DATA_DIR). Unknown keys are refused.
+
+variant: full                  # full | no_graph (Table III: no temporal graph) | timer (no relation predictor)
+relation_mode: only_ltp        # only_ltp | cascade (LTP flags, the verifier confirms) | only_verifier (Table II)
+checkpoint: controllers/checkpoints/ltp.pt            # the LTP
+verifier_checkpoint: controllers/checkpoints/verifier.pt   # the learned verifier (cascade, only_verifier)
+graphs:                        # temporal graphs from the human videos (controllers/checkpoints/graphs/README.md)
+  dsb: controllers/checkpoints/graphs/dsb_human_perceived.json
+  ss: controllers/checkpoints/graphs/ss_human_perceived.json
+  dpp: controllers/checkpoints/graphs/dpp_human_perceived.json
+check_every_steps: 5           # a relation check every 5 control steps (3 per second at 15 Hz)
+flag_window: 2                 # checks the LTP's windowed argmax needs to accept a change (only_ltp)
+cascade_flag_window: 1         # the same in cascade mode (the verifier filters false flags)
+cascade_reject_backoff_checks: 3   # cascade: a change the verifier rejected is not asked again for 3 checks (1 s)
+lookahead: 3                   # graph steps through nodes the planner does not issue (over, scale states)
+settle_s: 3.0                  # balancing: the scale state must stay this long before a decision
+timer_s: 15.0                  # variant timer: seconds per subgoal
+torch_threads: 1               # LibTorch threads (one per eval worker)
+perception:                    # the stand-in's degradations (none by default), drawn from the episode seed
+  mask_grow_px: 0
+  miss_probability: 0
+  swap_probability: 0
+  min_pixels: 1
+policy_checkpoint: controllers/checkpoints/policy.pt   # the Action Policy (its config names chunk and track prior)
+track_checkpoint: controllers/checkpoints/track.pt     # the Track Predictor (the track prior)
+ensemble: true                 # temporal ensembling of the overlapping action chunks
+ensemble_m: 0.1                # chunk weights exp(-m i), i = 0 the oldest prediction

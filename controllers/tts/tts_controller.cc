@@ -1,0 +1,152 @@
+#include "controllers/tts/tts_controller.h"
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "common/config/data_path.h"
+#include "common/relations/vocabulary.h"
+
+namespace tts::controllers::tts_loop {
+
+TtsController::TtsController(const TtsOptions& options) : options_(options), planning_(options.planning) {
+  tracker_ = track::TrackPredictor::Load(config::ResolveDataPath(options_.track_checkpoint));
+  policy_ = policy::ActionPolicy::Load(config::ResolveDataPath(options_.policy_checkpoint));
+  const auto& net = policy_->config().network;
+  if (net.track_prior && (tracker_->config().network.max_points != net.track_points ||
+                          tracker_->config().network.horizon != net.track_horizon))
+    throw std::runtime_error(options_.track_checkpoint + ": its " + std::to_string(tracker_->config().network.max_points) +
+                             " points over " + std::to_string(tracker_->config().network.horizon) +
+                             " steps do not fit the policy " + options_.policy_checkpoint + " (" +
+                             std::to_string(net.track_points) + " over " + std::to_string(net.track_horizon) + ")");
+}
+
+ControllerSpecs TtsController::specs() const {
+  ControllerSpecs s;
+  s.name = "tts";
+  s.privileged = false;
+  s.needs_segmentation = true;  // the perception stand-in
+  s.camera_width = s.camera_height = policy_->config().network.image_px;
+  s.control_rate_hz = 15.0;
+  s.check_every_steps = options_.planning.check_every_steps;
+  return s;
+}
+
+void TtsController::Reset(const EpisodeInfo& episode, const GroundTruth* /*ground_truth: never given*/) {
+  planning_.Reset(episode.seed);
+  chunks_.clear();
+  subgoal_.reset();
+  relation_from_ = 0;
+  last_.reset();
+  unseen_ = false;
+}
+
+std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation& obs, const Triplet& subgoal,
+                                                              StepReport* report) {
+  const auto& net = policy_->config().network;
+  const policy::SubgoalSpec spec{subgoal.subject, subgoal.object, relation_from_, relations::Code(subgoal.relation)};
+  const auto& instances = planning_.instances();
+  std::optional<track::TrackInput> track_in;
+  std::optional<track::TrackOutput> track_out;
+  if (net.track_prior) {
+    track_in.emplace();
+    for (int k = 0; k < track::kNumViews; ++k) {
+      perception::Mask mx, my;
+      policy::SubgoalMasks(obs.views[k], instances[k], spec, &mx, &my);
+      track_in->views[k] = policy::SeedTrackView(obs.views[k], mx, my, net.track_points);
+    }
+    track_in->relation_from = spec.relation_from;
+    track_in->relation_to = spec.relation_to;
+    track_out = tracker_->Predict(*track_in);
+    for (int k = 0; k < track::kNumViews; ++k) {
+      const auto& vi = track_in->views[k];
+      const auto& vo = track_out->views[k];
+      for (int q = 0; q < vi.points(); ++q) {
+        if (!vi.present[q]) continue;
+        DrawnTrack d{k, vi.role[q], {vi.uv[2 * q], vi.uv[2 * q + 1]}};
+        for (int h = 0; h < vo.horizon; ++h) {
+          d.uv.push_back(vo.uv[2 * (static_cast<size_t>(q) * vo.horizon + h)]);
+          d.uv.push_back(vo.uv[2 * (static_cast<size_t>(q) * vo.horizon + h) + 1]);
+        }
+        report->tracks.push_back(std::move(d));
+      }
+    }
+  }
+  const policy::PolicyInput in =
+      policy::BuildPolicyInput(obs.views, instances, obs.robot, spec, net.image_px, track_in ? &*track_in : nullptr,
+                               track_out ? &*track_out : nullptr);
+  const std::vector<float> out = policy_->Predict(in);
+  std::vector<policy::PolicyAction> chunk;
+  for (int k = 0; k < net.chunk; ++k)
+    chunk.push_back(policy::DecodeAction(obs.robot.base_T_tcp, &out[static_cast<size_t>(k) * policy::kActionSize]));
+  return chunk;
+}
+
+Action TtsController::Ensemble() const {
+  // chunks_ oldest first; the front element of each is this step's prediction.
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d r = Eigen::Matrix3d::Zero();
+  double width = 0, total = 0;
+  const size_t n = options_.ensemble ? chunks_.size() : 1;
+  for (size_t i = 0; i < n; ++i) {
+    const auto& a = options_.ensemble ? chunks_[i].front() : chunks_.back().front();
+    const double w = std::exp(-options_.ensemble_m * static_cast<double>(i));
+    p += w * a.base_T_tcp_target.translation();
+    r += w * a.base_T_tcp_target.linear();
+    width += w * a.gripper_width_m;
+    total += w;
+  }
+  // The mean rotation: the first two columns of the weighted sum, orthonormalized.
+  const std::array<float, 6> r6 = policy::RotationTo6d(r / total);
+  Action action;
+  action.base_T_tcp_target.linear() = policy::RotationFrom6d(r6.data());
+  action.base_T_tcp_target.translation() = p / total;
+  action.gripper_width_m = width / total;
+  return action;
+}
+
+Action TtsController::Step(const Observation& obs, StepReport* report) {
+  planning_.Step(obs, report);
+  const std::optional<Triplet>& subgoal = planning_.subgoal();
+  report->subgoal = subgoal;
+  if (subgoal != subgoal_) {
+    // A new subgoal: its r is the relation perceived now; earlier chunks were for another one.
+    chunks_.clear();
+    if (subgoal) {
+      const int code = planning_.RelationCode(subgoal->subject, subgoal->object);
+      relation_from_ = code >= 0 ? code : relations::Code(relations::kApart);
+    }
+    subgoal_ = subgoal;
+  }
+  if (!subgoal || planning_.failed()) {
+    // Nothing to pursue: hold the last target (or where the arm is).
+    if (last_) return *last_;
+    Action hold;
+    hold.base_T_tcp_target = obs.robot.base_T_tcp;
+    hold.gripper_width_m = obs.robot.gripper_width_m;
+    return hold;
+  }
+  // Whether the subgoal's instances are perceived at all (the failure taxonomy reads these).
+  bool seen_x = false, seen_y = false;
+  for (const auto& view : planning_.instances())
+    for (const auto& inst : view) {
+      seen_x = seen_x || inst.label == subgoal->subject;
+      seen_y = seen_y || inst.label == subgoal->object;
+    }
+  if ((!seen_x || !seen_y) != unseen_) {
+    unseen_ = !seen_x || !seen_y;
+    report->events.push_back("perception: " + subgoal->ToString() +
+                             (unseen_ ? std::string(": ") + (seen_x ? subgoal->object : subgoal->subject) +
+                                            " not perceived in either view"
+                                      : ": perceived again"));
+  }
+  chunks_.push_back(PredictChunk(obs, *subgoal, report));
+  const Action action = Ensemble();
+  // Age the chunks: drop this step's prediction of each, and chunks with nothing left.
+  for (auto& c : chunks_) c.erase(c.begin());
+  while (!chunks_.empty() && chunks_.front().empty()) chunks_.pop_front();
+  last_ = action;
+  return action;
+}
+
+}  // namespace tts::controllers::tts_loop
