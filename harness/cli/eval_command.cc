@@ -20,6 +20,7 @@
 #include "metrics/csv_writer.h"
 #include "metrics/markdown_writer.h"
 #include "metrics/result_record.h"
+#include "metrics/stage_taxonomy.h"
 #include "metrics/table1.h"
 #include "metrics/table2.h"
 #include "scenarios/scenario_spec.h"
@@ -159,6 +160,17 @@ void WriteTable2IfPresent(const std::string& dir) {
   metrics::WriteTable2Markdown(rows, {}, std::cout, relations::Vocabulary());
 }
 
+// The failure taxonomy (metrics/stage_taxonomy.h) of the traces under DIR, when there are any:
+// DIR/stages.md.
+void WriteStagesIfTraced(const std::string& dir) {
+  const metrics::StageTable stages = metrics::BuildStageTable(dir);
+  if (stages.traces == 0) return;
+  std::ofstream md(dir + "/stages.md");
+  metrics::WriteStageTable(stages, md);
+  if (!md) throw std::runtime_error(dir + ": cannot write stages.md");
+  std::cout << "\nfailures by stage and per-subgoal success: " << dir << "/stages.md\n";
+}
+
 void AddReport(CLI::App& app) {
   auto a = std::make_shared<ReportArgs>();
   CLI::App* cmd = app.add_subcommand(
@@ -191,6 +203,7 @@ void AddReport(CLI::App& app) {
     csv.Write(table, csv_file);
     if (!md_file || !csv_file) throw std::runtime_error(a->dir + ": cannot write table1.md / table1.csv");
     markdown.Write(table, std::cout);
+    WriteStagesIfTraced(a->dir);
     WriteTable2IfPresent(a->dir);
   });
 }
