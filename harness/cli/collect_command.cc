@@ -24,6 +24,7 @@ struct CollectArgs {
   std::string out;
   int size = 128;
   int record_every = 1;
+  double action_noise_m = 0;
 };
 
 }  // namespace
@@ -50,6 +51,10 @@ void AddCollectCommand(CLI::App& app) {
   cmd->add_option("--size", a->size, "stored image size in px (both views, square)")
       ->check(CLI::Range(16, 1280))
       ->capture_default_str();
+  cmd->add_option("--action-noise", a->action_noise_m,
+                  "robot demos: TCP target noise in m (DART; the clean targets are recorded), e.g. 0.01")
+      ->check(FiniteRange(0.0, 0.05))
+      ->capture_default_str();
   cmd->add_option("--record-every", a->record_every, "record every k-th control step (15 Hz)")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
@@ -66,6 +71,7 @@ void AddCollectCommand(CLI::App& app) {
     o.out = a->out;
     o.image_width = o.image_height = a->size;
     o.record_every = a->record_every;
+    o.action_noise_m = a->action_noise_m;
     collect::CollectSummary s;
     try {
       s = collect::RunCollection(o);

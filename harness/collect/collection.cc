@@ -15,6 +15,7 @@
 #include "common/config/text_file.h"
 #include "controllers/expert/expert_controller.h"
 #include "harness/collect/episode_recorder.h"
+#include "harness/collect/noisy_demonstrator.h"
 #include "harness/collect/relation_segments.h"
 #include "harness/dataset/dataset_reader.h"
 #include "harness/dataset/dataset_writer.h"
@@ -40,15 +41,18 @@ std::string FileText(const std::string& path) {
 
 // What makes two collections the same (everything but how many demos).
 ordered_json Request(const CollectOptions& o, const scenarios::ScenarioSpec& spec) {
-  return {{"scenario", spec.name},
-          {"embodiment", dataset::ToString(o.embodiment)},
-          {"demonstrator", o.embodiment == dataset::Embodiment::kRobot ? "expert" : "expert, human style"},
-          {"image_size", {o.image_width, o.image_height}},
-          {"record_every", o.record_every},
-          {"min_hold_frames", o.min_hold_frames},
-          {"points_per_instance", o.tracks.points_per_instance},
-          {"annotated", o.annotated},
-          {"seed_offset", kCollectionSeedOffset}};
+  ordered_json r = {{"scenario", spec.name},
+                    {"embodiment", dataset::ToString(o.embodiment)},
+                    {"demonstrator", o.embodiment == dataset::Embodiment::kRobot ? "expert" : "expert, human style"},
+                    {"image_size", {o.image_width, o.image_height}},
+                    {"record_every", o.record_every},
+                    {"min_hold_frames", o.min_hold_frames},
+                    {"points_per_instance", o.tracks.points_per_instance},
+                    {"annotated", o.annotated},
+                    {"seed_offset", kCollectionSeedOffset}};
+  // Only when there is any: a collection without noise keeps the request it always had.
+  if (o.action_noise_m > 0) r["action_noise_m"] = o.action_noise_m;
+  return r;
 }
 
 std::string PartsDir(const std::string& out) { return out + ".parts"; }
@@ -64,6 +68,9 @@ int RunAttempt(const CollectOptions& o, const scenarios::ScenarioSpec& spec, con
   controllers::expert::ExpertOptions expert_options;
   expert_options.human_style = human;
   controllers::expert::ExpertController expert(expert_options);
+  NoisyDemonstrator noisy(&expert, o.action_noise_m);
+  const bool with_noise = o.action_noise_m > 0 && !human;
+  controllers::Controller* demonstrator = with_noise ? static_cast<controllers::Controller*>(&noisy) : &expert;
   EpisodeRecorder recorder(o.embodiment, o.record_every);
   episode::RunOptions run;
   run.embodiment = o.embodiment;
@@ -71,8 +78,10 @@ int RunAttempt(const CollectOptions& o, const scenarios::ScenarioSpec& spec, con
   run.camera_width = o.image_width;
   run.camera_height = o.image_height;
   run.episode_index = a;
-  run.on_step = [&recorder](const episode::StepView& step) { recorder.OnStep(step); };
-  const metrics::ResultRecord result = episode::RunEpisode(spec, seed, &expert, run);
+  run.on_step = [&](const episode::StepView& step) {
+    recorder.OnStep(step, with_noise ? &noisy.clean_action() : nullptr);
+  };
+  const metrics::ResultRecord result = episode::RunEpisode(spec, seed, demonstrator, run);
   if (!result.success) {
     std::ofstream(FailedPath(o.out, a)) << "seed " << seed << ": " << result.outcome << ": " << result.failure_reason
                                         << "\n";

@@ -38,6 +38,9 @@ struct CollectOptions {
   int record_every = 1;     // of the 15 Hz control steps
   int min_hold_frames = 3;  // a relation change counts once the new relation held this long
   int max_attempts = 0;     // give up after this many attempts; 0: 2 * episodes + 10
+  // > 0: robot demos are run with this much TCP target noise (m), their clean targets recorded
+  // (noisy_demonstrator.h, DART).
+  double action_noise_m = 0;
   TrackOptions tracks;
 };
 

@@ -74,7 +74,7 @@ void EpisodeRecorder::Begin(const episode::StepView& step) {
   begun_ = true;
 }
 
-void EpisodeRecorder::OnStep(const episode::StepView& step) {
+void EpisodeRecorder::OnStep(const episode::StepView& step, const controllers::Action* label) {
   if (steps_++ % record_every_ != 0) return;
   if (!begun_) Begin(step);
   const world::World& world = step.world;
@@ -90,7 +90,8 @@ void EpisodeRecorder::OnStep(const episode::StepView& step) {
   if (embodiment_ == dataset::Embodiment::kRobot) {
     s.joint_pos_rad = obs.robot.q;
     s.joint_vel_radps = obs.robot.dq;
-    s.action = dataset::Action{step.action.base_T_tcp_target, step.action.gripper_width_m};
+    const controllers::Action& a = label ? *label : step.action;
+    s.action = dataset::Action{a.base_T_tcp_target, a.gripper_width_m};
   }
   s.base_T_tcp = obs.robot.base_T_tcp;
   s.gripper_width_m = obs.robot.gripper_width_m;

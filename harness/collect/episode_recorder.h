@@ -41,7 +41,9 @@ class EpisodeRecorder {
   // the joints (a human has none; the hand's pose and aperture are in tcp_pose/gripper_width).
   EpisodeRecorder(dataset::Embodiment embodiment, int record_every);
 
-  void OnStep(const episode::StepView& step);
+  // `label`, when given, is recorded as the step's action instead of the one the robot was
+  // sent (noisy_demonstrator.h).
+  void OnStep(const episode::StepView& step, const controllers::Action* label = nullptr);
   // Throws std::runtime_error if the episode's objects changed while it ran (a perturbation
   // added some): a demo's object set is fixed.
   const RecordedEpisode& episode() const { return episode_; }
