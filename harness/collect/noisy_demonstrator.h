@@ -1,6 +1,6 @@
 #pragma once
 // Noise injection for demonstrations (DART, Laskey et al. 2017): the demonstrator's TCP targets
-// are sent to the robot with a slowly varying offset, while the demo records the demonstrator's
+// are sent to the robot with an offset correlated over a second, while the demo records the demonstrator's
 // own (clean) targets as the actions. The robot so visits states beside the demonstrated path,
 // and their labels point back to it: what a cloned policy needs to recover from its own drift.
 // The offset is an Ornstein-Uhlenbeck process per axis (stationary standard deviation sigma,

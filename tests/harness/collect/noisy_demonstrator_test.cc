@@ -1,6 +1,6 @@
-// DART noise: the robot is sent the demonstrator's target plus a bounded, slowly varying
-// offset drawn from the episode seed (the same seed gives the same offsets), the clean target is
-// kept for the demo, and nothing is added while the gripper moves.
+// DART noise: the robot is sent the demonstrator's target plus a bounded offset correlated over
+// its time constant, drawn from the episode seed (the same seed gives the same offsets); the
+// clean target is kept for the demo, and nothing is added while the gripper moves.
 
 #include <gtest/gtest.h>
 
@@ -40,17 +40,18 @@ TEST(NoisyDemonstrator, BoundedSlowOffsetsFromTheSeed) {
   const auto a = Offsets(7, 600), b = Offsets(7, 600), c = Offsets(8, 600);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
-  double sum_sq = 0, max_step = 0;
+  double sum_sq = 0, lag1 = 0;
   for (size_t k = 0; k < a.size(); ++k) {
     EXPECT_LE(std::abs(a[k].x()), 0.02 + 1e-12);
     EXPECT_LE(std::abs(a[k].z()), 0.01 + 1e-12);
     sum_sq += a[k].x() * a[k].x();
-    if (k > 0) max_step = std::max(max_step, (a[k] - a[k - 1]).norm());
+    if (k > 0) lag1 += a[k].x() * a[k - 1].x();
   }
   const double rms = std::sqrt(sum_sq / a.size());
   EXPECT_GT(rms, 0.004);  // about sigma = 1 cm over 40 s
   EXPECT_LT(rms, 0.016);
-  EXPECT_LT(max_step, 0.01);  // slowly varying: well under a centimetre per step
+  // Correlated over the 1 s time constant: step to step exp(-1/15) = 0.94.
+  EXPECT_GT(lag1 / sum_sq, 0.85);
   // Nothing while the gripper moves.
   EXPECT_EQ(Offsets(7, 11, true)[10], Eigen::Vector3d::Zero());
 }
