@@ -2,7 +2,8 @@
 # Sets up, builds and collects the default demonstration data of all three task families:
 # per family 30 expert robot demos on the seen setting and 50 human-hand videos on the
 # family's human setting (every order, object and frog pile), into $OUT (default data/):
-# {dsb,ss,dpp}_{robot,human}.h5, then prints `tts dataset info` of each. Rerunning resumes.
+# {dsb,ss,dpp}_{robot,human}.h5, and the robot demos again with DART noise into dart/ (what the
+# Action Policy trains on), then prints `tts dataset info` of each. Rerunning resumes.
 # ROBOT_EPISODES / HUMAN_EPISODES change the counts, JOBS the worker processes (default: one
 # per core).
 set -euo pipefail
@@ -18,8 +19,13 @@ for family in dsb ss dpp; do
     --jobs "$jobs" --out "$out/${family}_robot.h5"
   $tts collect --scenario "${family}_human" --embodiment human --episodes "${HUMAN_EPISODES:-50}" \
     --jobs "$jobs" --out "$out/${family}_human.h5"
+  # The same 30 robot demos' scenes with DART noise (1 cm): what the Action Policy trains on
+  # (docs/policy.md); the clean ones train everything else.
+  mkdir -p "$out/dart"
+  $tts collect --scenario "${family}_seen" --embodiment robot --episodes "${ROBOT_EPISODES:-30}" \
+    --action-noise 0.01 --jobs "$jobs" --out "$out/dart/${family}_robot.h5"
 done
-for f in "$out"/{dsb,ss,dpp}_{robot,human}.h5; do
+for f in "$out"/{dsb,ss,dpp}_{robot,human}.h5 "$out"/dart/{dsb,ss,dpp}_robot.h5; do
   $tts dataset info "$f"
 done
-echo "collected in $(( $(date +%s) - start )) s; total size: $(du -ch "$out"/*.h5 | tail -1 | cut -f1)"
+echo "collected in $(( $(date +%s) - start )) s; total size: $(du -ch "$out"/*.h5 "$out"/dart/*.h5 | tail -1 | cut -f1)"

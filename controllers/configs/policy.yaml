@@ -14,20 +14,21 @@ network:
   track_prior: true
   track_points: 32    # the Track Predictor's points per view (16 on x, 16 on y)
   track_horizon: 16
-  reference_frames: true  # positions relative to the TCP, x or y (a soft choice per step)
+  reference_frames: false # true: positions relative to the TCP, x or y (a soft choice per step)
+  image_pool: mean        # a view's CNN map averaged (flatten: every position; memorises scenes)
 augment:
   shift_px: 4
   proprio_noise: 0.01
 data:
   # relative to --data-dir (default: data/ of the source tree, where scripts/collect.sh writes)
-  files: [dsb_robot.h5, ss_robot.h5, dpp_robot.h5]
+  files: [dart/dsb_robot.h5, dart/ss_robot.h5, dart/dpp_robot.h5]   # DART demos (scripts/collect.sh)
   stride: 2
   validation_demos: 2
   labels: ltp
   ltp_checkpoint: controllers/checkpoints/ltp.pt
   track_checkpoint: controllers/checkpoints/track.pt
 training:
-  epochs: 10
+  epochs: 6
   batch_size: 32
   learning_rate: 0.0005
   weight_decay: 0.0001

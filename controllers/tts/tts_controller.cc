@@ -35,7 +35,7 @@ ControllerSpecs TtsController::specs() const {
 void TtsController::Reset(const EpisodeInfo& episode, const GroundTruth* /*ground_truth: never given*/) {
   planning_.Reset(episode.seed);
   chunks_.clear();
-  subgoal_.reset();
+  pursued_.reset();
   relation_from_ = 0;
   last_.reset();
   unseen_ = false;
@@ -109,17 +109,16 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
   planning_.Step(obs, report);
   const std::optional<Triplet>& subgoal = planning_.subgoal();
   report->subgoal = subgoal;
-  if (subgoal != subgoal_) {
+  const std::optional<Triplet> pursue = subgoal ? subgoal : pursued_;
+  if (pursue != pursued_) {
     // A new subgoal: its r is the relation perceived now; earlier chunks were for another one.
     chunks_.clear();
-    if (subgoal) {
-      const int code = planning_.RelationCode(subgoal->subject, subgoal->object);
-      relation_from_ = code >= 0 ? code : relations::Code(relations::kApart);
-    }
-    subgoal_ = subgoal;
+    const int code = planning_.RelationCode(pursue->subject, pursue->object);
+    relation_from_ = code >= 0 ? code : relations::Code(relations::kApart);
+    pursued_ = pursue;
   }
-  if (!subgoal || planning_.failed()) {
-    // Nothing to pursue: hold the last target (or where the arm is).
+  if (!pursue || planning_.failed()) {
+    // Nothing to pursue yet: hold the last target (or where the arm is).
     if (last_) return *last_;
     Action hold;
     hold.base_T_tcp_target = obs.robot.base_T_tcp;
@@ -130,17 +129,17 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
   bool seen_x = false, seen_y = false;
   for (const auto& view : planning_.instances())
     for (const auto& inst : view) {
-      seen_x = seen_x || inst.label == subgoal->subject;
-      seen_y = seen_y || inst.label == subgoal->object;
+      seen_x = seen_x || inst.label == pursue->subject;
+      seen_y = seen_y || inst.label == pursue->object;
     }
   if ((!seen_x || !seen_y) != unseen_) {
     unseen_ = !seen_x || !seen_y;
-    report->events.push_back("perception: " + subgoal->ToString() +
-                             (unseen_ ? std::string(": ") + (seen_x ? subgoal->object : subgoal->subject) +
+    report->events.push_back("perception: " + pursue->ToString() +
+                             (unseen_ ? std::string(": ") + (seen_x ? pursue->object : pursue->subject) +
                                             " not perceived in either view"
                                       : ": perceived again"));
   }
-  chunks_.push_back(PredictChunk(obs, *subgoal, report));
+  chunks_.push_back(PredictChunk(obs, *pursue, report));
   const Action action = Ensemble();
   // Age the chunks: drop this step's prediction of each, and chunks with nothing left.
   for (auto& c : chunks_) c.erase(c.begin());

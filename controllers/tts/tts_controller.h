@@ -6,8 +6,9 @@
 // masks of its x and y); the Action Policy turns observation, subgoal and prior into an action
 // chunk; overlapping chunks are ensembled into the step's action. Sees only the Observation:
 // camera frames (with the stand-in's instance masks and nouns), proprioception, instruction.
-// Without a subgoal (the planner waiting for the scale to settle, or done) it holds the last
-// target.
+// When the plan has no next subgoal (done, or waiting for the scale to settle) the policy goes on
+// with the last one: in the demos the release and the retreat follow a subgoal's change. Before
+// the first subgoal it holds still.
 
 #include <deque>
 #include <memory>
@@ -47,7 +48,7 @@ class TtsController final : public Controller {
   // The chunks predicted for this step and the next ones, oldest first; chunks_[i][j] is the
   // prediction for step (now - age_i + j).
   std::deque<std::vector<policy::PolicyAction>> chunks_;
-  std::optional<Triplet> subgoal_;
+  std::optional<Triplet> pursued_;  // what the policy is conditioned on: the planner's, or its last one
   int relation_from_ = 0;
   std::optional<Action> last_;
   bool unseen_ = false;  // the subgoal's x or y perceived in neither view (reported on change)

@@ -55,7 +55,11 @@ std::vector<std::optional<policy::SubgoalSpec>> SubgoalPerFrame(const std::vecto
   size_t c = 0;
   for (int f = 0; f < num_samples; ++f) {
     while (c < changes.size() && changes[c].frame < f) ++c;
-    if (c < changes.size()) out[f] = changes[c].spec;
+    if (c < changes.size()) {
+      out[f] = changes[c].spec;
+    } else if (!changes.empty()) {
+      out[f] = changes.back().spec;
+    }
   }
   return out;
 }

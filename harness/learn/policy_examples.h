@@ -9,8 +9,9 @@
 //  - the others: the trained relation predictor run over the demo (only_ltp, a check every 5
 //    frames, as in the loop): its accepted changes. Their true labels are only read to report
 //    how often the two agree.
-// Frames after a demo's last actionable change (the final retreat) are not examples. Split by
-// demo: the last validation_demos demos of each file validate, the others train.
+// Frames after a demo's last actionable change (the final release and retreat) pursue that last
+// change still: the controller keeps it once the plan has no next subgoal. Split by demo: the
+// last validation_demos demos of each file validate, the others train.
 
 #include <optional>
 #include <string>
@@ -28,7 +29,7 @@ struct SubgoalChange {
 };
 
 // The per-frame subgoal from a list of changes (ordered by frame): frame f pursues the first
-// change with frame >= f; none after the last.
+// change with frame >= f, or the last change after it; none without changes.
 std::vector<std::optional<policy::SubgoalSpec>> SubgoalPerFrame(const std::vector<SubgoalChange>& changes,
                                                                 int num_samples);
 

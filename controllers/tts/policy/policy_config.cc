@@ -14,7 +14,7 @@ PolicyConfig PolicyConfigFromYaml(const std::string& text, const std::string& so
   if (root.Has("network")) {
     const auto n = root["network"];
     n.RequireOnlyKeys({"image_px", "width", "layers", "heads", "feedforward", "dropout", "chunk", "track_prior",
-                       "track_points", "track_horizon", "reference_frames"});
+                       "track_points", "track_horizon", "reference_frames", "image_pool"});
     auto& w = c.network;
     w.image_px = n.Get("image_px", w.image_px);
     w.width = n.Get("width", w.width);
@@ -27,6 +27,8 @@ PolicyConfig PolicyConfigFromYaml(const std::string& text, const std::string& so
     w.track_points = n.Get("track_points", w.track_points);
     w.track_horizon = n.Get("track_horizon", w.track_horizon);
     w.reference_frames = n.Get("reference_frames", w.reference_frames);
+    w.image_pool = n.Get("image_pool", w.image_pool);
+    if (w.image_pool != "flatten" && w.image_pool != "mean") n["image_pool"].Fail("'flatten' or 'mean'");
     if (w.image_px < 32 || w.image_px % 16 != 0) n["image_px"].Fail("a multiple of 16, >= 32 (the encoder's stride)");
     if (w.width < 8) n["width"].Fail("an integer >= 8");
     if (w.layers < 1) n["layers"].Fail("an integer >= 1");
@@ -68,8 +70,11 @@ PolicyConfig PolicyConfigFromYaml(const std::string& text, const std::string& so
 PolicyConfig LoadPolicyConfig(const std::string& path) { return PolicyConfigFromYaml(config::ReadTextFile(path), path); }
 
 std::vector<int64_t> PolicyInputShape(const PolicyNetworkConfig& n) {
-  return {n.image_px, kImageChannels, kProprioSize, SubgoalSize(), n.track_prior ? n.track_points : 0,
-          n.track_horizon, n.chunk, n.width, n.layers, n.reference_frames ? 1 : 0};
+  std::vector<int64_t> shape = {n.image_px, kImageChannels, kProprioSize, SubgoalSize(), n.track_prior ? n.track_points : 0,
+                                n.track_horizon, n.chunk, n.width, n.layers};
+  if (n.reference_frames) shape.push_back(1);  // a head of another size
+  if (n.image_pool == "mean") shape.push_back(2);  // an image layer of another size
+  return shape;
 }
 
 }  // namespace tts::policy

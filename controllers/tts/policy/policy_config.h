@@ -25,7 +25,11 @@ struct PolicyNetworkConfig {
   // The head gives each chunk step's position as a soft choice of reference: relative to the
   // TCP, to x's perceived centroid or to y's (weights from the head; a reference not perceived
   // is left out). Off: relative to the TCP only.
-  bool reference_frames = true;
+  bool reference_frames = false;
+  // How a view's 8x8 map of CNN features becomes its token: "flatten" (every position, 64 x 8 x
+  // 8 numbers into a linear layer) or "mean" (the channels averaged over the map: appearance
+  // without position, which the subgoal geometry and the track prior carry).
+  std::string image_pool = "flatten";
 };
 
 struct PolicyAugmentConfig {

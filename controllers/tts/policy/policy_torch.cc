@@ -102,7 +102,9 @@ struct PolicyNetImpl : torch::nn::Module {
                                   nn::Conv2d(nn::Conv2dOptions(32, kEncoderChannels, 3).stride(2).padding(1)),
                                   nn::ReLU()));
     const int64_t side = c.image_px / 16;
-    image_fc = register_module("image_fc", nn::Linear(kEncoderChannels * side * side, d));
+    image_fc = register_module("image_fc", nn::Linear(c.image_pool == "mean" ? kEncoderChannels
+                                                                                : kEncoderChannels * side * side,
+                                                      d));
     view_emb = register_parameter("view_emb", torch::randn({kNumViews, d}) * 0.02);
     proprio_in = register_module("proprio_in", Mlp(kProprioSize, d, d));
     subgoal_in = register_module("subgoal_in", Mlp(SubgoalSize(), 2 * d, d));
@@ -122,7 +124,9 @@ struct PolicyNetImpl : torch::nn::Module {
 
   torch::Tensor forward(const Batch& b) {
     const int64_t B = b.proprio.size(0), d = cfg.width;
-    auto img = image_fc(encoder->forward(b.image).flatten(1)).view({B, kNumViews, d}) + view_emb;  // [B,2,d]
+    auto features = encoder->forward(b.image);  // [2B,C,8,8]
+    features = cfg.image_pool == "mean" ? features.mean({2, 3}) : features.flatten(1);
+    auto img = image_fc(features).view({B, kNumViews, d}) + view_emb;  // [B,2,d]
     std::vector<torch::Tensor> tokens = {img, (proprio_in->forward(b.proprio) + type_emb[0]).unsqueeze(1),
                                          (subgoal_in->forward(b.subgoal) + type_emb[1]).unsqueeze(1)};
     torch::Tensor track;

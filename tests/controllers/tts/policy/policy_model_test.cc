@@ -43,24 +43,26 @@ TEST(PolicyModel, PredictsAChunkAndLoadsBackTheSame) {
   fs::remove_all(dir);
 }
 
-TEST(PolicyModel, TrainingFitsASmallSet) {
-  PolicyConfig cfg = TinyPolicyConfig(40, 4);
-  const auto examples = SyntheticPolicyExamples(cfg, 4, 3);
-  const fs::path dir = fs::temp_directory_path() / ("tts_policy_fit_test_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  auto fresh = ActionPolicy::Create(cfg, 1);
-  auto error = [&](ActionPolicy& p) {
-    double e = 0;
-    for (const auto& ex : examples) {
-      const auto out = p.Predict(ex.input);
-      for (size_t i = 0; i < out.size(); ++i) e += (out[i] - ex.target[i]) * (out[i] - ex.target[i]);
-    }
-    return e;
-  };
-  TrainPolicy(cfg, examples, {}, "h", "test", dir.string());
-  auto trained = ActionPolicy::Load((dir / "policy.pt").string());
-  EXPECT_LT(error(*trained), 0.5 * error(*fresh));
-  fs::remove_all(dir);
+TEST(PolicyModel, TrainingFitsASmallSetInBothNetworkVariants) {
+  for (const bool variant : {false, true}) {
+    const PolicyConfig cfg = TinyPolicyConfig(40, 4, variant);
+    const auto examples = SyntheticPolicyExamples(cfg, 4, 3);
+    const fs::path dir = fs::temp_directory_path() / ("tts_policy_fit_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    auto fresh = ActionPolicy::Create(cfg, 1);
+    auto error = [&](ActionPolicy& p) {
+      double e = 0;
+      for (const auto& ex : examples) {
+        const auto out = p.Predict(ex.input);
+        for (size_t i = 0; i < out.size(); ++i) e += (out[i] - ex.target[i]) * (out[i] - ex.target[i]);
+      }
+      return e;
+    };
+    TrainPolicy(cfg, examples, {}, "h", "test", dir.string());
+    auto trained = ActionPolicy::Load((dir / "policy.pt").string());
+    EXPECT_LT(error(*trained), 0.5 * error(*fresh)) << "variant " << variant;
+    fs::remove_all(dir);
+  }
 }
 
 TEST(PolicyConfig, RefusesWhatDoesNotFit) {
@@ -76,6 +78,7 @@ TEST(PolicyConfig, RefusesWhatDoesNotFit) {
   EXPECT_NE(error("network: {chunk: 0}").find("chunk"), std::string::npos);
   EXPECT_NE(error("network: {track_points: 7}").find("track_points"), std::string::npos);
   EXPECT_NE(error("data: {labels: true_labels}").find("labels"), std::string::npos);
+  EXPECT_NE(error("network: {image_pool: max}").find("image_pool"), std::string::npos);
   EXPECT_NE(error("network: {colour: 1}").find("colour"), std::string::npos);
   EXPECT_NE(error("model: track").find("'policy'"), std::string::npos);
   EXPECT_EQ(error("model: policy"), "");

@@ -11,11 +11,13 @@
 
 namespace tts::policy::testing {
 
-inline PolicyConfig TinyPolicyConfig(int epochs, int batch_size) {
+// `variant` true: reference frames and a mean-pooled image token (the other network options).
+inline PolicyConfig TinyPolicyConfig(int epochs, int batch_size, bool variant = false) {
   const std::string yaml =
       "model: policy\n"
       "network: {image_px: 32, width: 16, layers: 1, heads: 2, feedforward: 32, dropout: 0, chunk: 2,\n"
-      "          track_prior: true, track_points: 4, track_horizon: 3}\n"
+      "          track_prior: true, track_points: 4, track_horizon: 3, reference_frames: " +
+      std::string(variant ? "true, image_pool: mean" : "false") + "}\n"
       "training: {epochs: " +
       std::to_string(epochs) + ", batch_size: " + std::to_string(batch_size) +
       ", learning_rate: 0.003, threads: 1, checkpoint_every: 1000, log_every: 1000}\n";
