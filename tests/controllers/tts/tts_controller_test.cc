@@ -2,9 +2,10 @@
 // state (a wrapper checks what the runner passes), reads its settings strictly (the YAML file
 // states the defaults; overrides land in the effective settings; unknown keys and bad values are
 // refused naming the key), and with the committed checkpoints runs a closed-loop episode that
-// gives the same trace for the same seed.
+// gives the same trace and the same actions for the same seed.
 
 #include <filesystem>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -37,10 +38,14 @@ class GroundTruthProbe final : public Controller {
   Action Step(const Observation& o, StepReport* r) override {
     saw_labels = saw_labels || !o.segmentation_labels.empty();
     ++steps;
-    return inner_->Step(o, r);
+    const Action a = inner_->Step(o, r);
+    for (int i = 0; i < 3; ++i) actions.push_back(a.base_T_tcp_target.translation()[i]);
+    actions.push_back(a.gripper_width_m);
+    return a;
   }
   bool saw_ground_truth = false, saw_labels = false;
   int steps = 0;
+  std::vector<double> actions;  // every step's TCP target position and opening
 
  private:
   Controller* inner_;
@@ -108,14 +113,24 @@ TEST(TtsController, TheSameSeedGivesTheSameTrace) {
   const fs::path dir = fs::temp_directory_path() / ("tts_controller_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::string traces[2];
+  std::vector<double> actions[2];
   for (int i = 0; i < 2; ++i) {
     const ConfiguredController made = MakeConfiguredController("tts", {"", {}});
+    GroundTruthProbe probe(made.controller.get());
     const fs::path trace = dir / ("trace" + std::to_string(i) + ".jsonl");
-    RunShort("dpp_seen", made.controller.get(), trace.string(), 4.0);
+    RunShort("dpp_seen", &probe, trace.string(), 4.0);
     traces[i] = Slurp(trace);
+    actions[i] = probe.actions;
   }
   EXPECT_GT(traces[0].size(), 1000u);
   EXPECT_EQ(traces[0], traces[1]);
+  // The actions too, bit for bit (the trace holds no per-step actions); and the arm moved.
+  ASSERT_EQ(actions[0].size(), actions[1].size());
+  EXPECT_EQ(actions[0], actions[1]);
+  ASSERT_GT(actions[0].size(), 8u);
+  const double moved = std::hypot(actions[0][actions[0].size() - 4] - actions[0][0],
+                                  actions[0][actions[0].size() - 3] - actions[0][1]);
+  EXPECT_GT(moved, 0.005) << "the policy's targets did not move in 4 s";
   EXPECT_NE(traces[0].find("\"subgoal\""), std::string::npos);
   fs::remove_all(dir);
 }
