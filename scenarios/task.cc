@@ -449,6 +449,13 @@ std::vector<relations::Triplet> Task::TrueRelations(const world::World& world) c
 bool Task::GoalHolds(const world::World& world) const {
   for (const relations::Triplet& c : goal_)
     if (!Holds(world, relation_scene_, c)) return false;
+  // "Balance the scale by placing weights in the right tray": a level scale with no weight in
+  // the right pan is not the task done (an arm pressing the pan level is not a balance).
+  if (balance_) {
+    for (const auto& [name, mass] : balance_->weights)
+      if (Holds(world, relation_scene_, {name, rel::kIn, rel::kRightPan})) return true;
+    return false;
+  }
   return true;
 }
 

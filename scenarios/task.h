@@ -94,7 +94,8 @@ class Task {
   void Build(world::World* world);
 
   const std::string& instruction() const { return instruction_; }
-  // The goal as triplets; success is all of them holding for spec().success_hold_s.
+  // The goal as triplets; success is all of them holding for spec().success_hold_s (GoalHolds;
+  // balancing also needs a weight in the right pan).
   const std::vector<relations::Triplet>& goal() const { return goal_; }
   // Ordered pairs (x, y) whose relation TrueRelations reports, in a fixed order.
   const std::vector<std::pair<std::string, std::string>>& relevant_pairs() const { return pairs_; }

@@ -80,6 +80,26 @@ TEST(Perturbation, DsbAddsFrogsAtItsTimeOnce) {
   EXPECT_EQ(ew.world.HealthProblem(), "");
 }
 
+// A level scale is the balancing goal only with a weight in the right pan: the frogs moved off
+// the left pan onto the table level it with no weight (as an arm pressing the right pan would),
+// and that is not the task done.
+TEST(Perturbation, ALevelScaleWithoutAWeightInTheRightPanIsNotTheGoal) {
+  const ScenarioSpec spec = Setting("dsb_seen");
+  Task task(spec, spec.EpisodeSeed(0));
+  EpisodeWorld ew(&task);
+  ew.Simulate(1.0);
+  int k = 0;
+  for (int o = 0; o < ew.world.num_objects(); ++o) {
+    if (task.objects()[o].role != TaskObject::Role::kFrog) continue;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(0.35 + 0.05 * k++, -0.35, 0.03);
+    ew.world.SetObjectPose(o, pose);
+  }
+  ew.Simulate(3.0);
+  ASSERT_EQ(CurrentRelation(ew.world, task.relation_scene(), "left_pan", "right_pan"), "level");
+  EXPECT_FALSE(task.GoalHolds(ew.world));
+}
+
 // dsb_perturbed: two frogs are added at 6 s (the tray always has the slots for them) and two
 // are taken away the moment the goal first holds; the episode stays solvable.
 TEST(Perturbation, DsbAddsFrogsOnTimeAndRemovesThemWhenTheScaleFirstBalances) {
