@@ -118,7 +118,10 @@ EpisodeStages AttributeStages(const std::string& path) {
       e.outcome = j.value("outcome", "");
       e.success = j.value("success", false);
       if (e.outcome == "declared_failure") planner_failure = j.value("reason", "");
-      if (e.outcome == "error") e.detail = j.value("reason", "");
+      if (e.outcome == "error") {
+        e.detail = j.value("reason", "");
+        if (e.detail.rfind("error: ", 0) == 0) e.detail = e.detail.substr(7);
+      }
     }
   }
   if (!has_outcome) throw std::runtime_error(path + ": the trace has no outcome line (the episode did not finish)");
