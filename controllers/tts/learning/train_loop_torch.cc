@@ -269,4 +269,13 @@ int64_t CountParameters(const torch::nn::Module& module) {
   return k;
 }
 
+torch::Tensor ShiftImage(const torch::Tensor& x, int64_t du, int64_t dv) {
+  auto y = torch::zeros_like(x);
+  const int64_t P = x.size(1);
+  const int64_t rs = std::max<int64_t>(0, dv), re = P + std::min<int64_t>(0, dv);
+  const int64_t cs = std::max<int64_t>(0, du), ce = P + std::min<int64_t>(0, du);
+  y.slice(1, rs, re).slice(2, cs, ce).copy_(x.slice(1, rs - dv, re - dv).slice(2, cs - du, ce - du));
+  return y;
+}
+
 }  // namespace tts::learning

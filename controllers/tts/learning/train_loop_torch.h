@@ -70,6 +70,10 @@ void WriteTrainedModel(const std::string& out_dir, const std::string& model, tor
 // A validation figure of the last epoch, 0 if the run had none.
 double FinalValidation(const TrainSummary& summary, const std::string& key);
 
+// A [C,P,P] image (rows dim 1, columns dim 2) shifted by du columns and dv rows; vacated pixels
+// are 0. The shift augmentation of the image models.
+torch::Tensor ShiftImage(const torch::Tensor& x, int64_t du, int64_t dv);
+
 // The number of trainable values of a module.
 int64_t CountParameters(const torch::nn::Module& module);
 

@@ -173,14 +173,7 @@ void Augment(Batch& b, const PolicyAugmentConfig& a) {
     const int64_t* sp = shifts.data_ptr<int64_t>();
     std::vector<torch::Tensor> imgs;
     for (int64_t r = 0; r < BV; ++r) {
-      const int64_t du = sp[2 * r], dv = sp[2 * r + 1];
-      auto x = b.image[r];
-      auto y = torch::zeros_like(x);
-      const int64_t P = x.size(1);
-      const int64_t rs = std::max<int64_t>(0, dv), re = P + std::min<int64_t>(0, dv);
-      const int64_t cs = std::max<int64_t>(0, du), ce = P + std::min<int64_t>(0, du);
-      y.slice(1, rs, re).slice(2, cs, ce).copy_(x.slice(1, rs - dv, re - dv).slice(2, cs - du, ce - du));
-      imgs.push_back(y);
+      imgs.push_back(learning::ShiftImage(b.image[r], sp[2 * r], sp[2 * r + 1]));
     }
     b.image = torch::stack(imgs);
   }

@@ -256,17 +256,8 @@ void Augment(Batch& b, const TrackAugmentConfig& a) {
     std::vector<torch::Tensor> imgs, masks;
     for (int64_t r = 0; r < BV; ++r) {
       const int64_t du = sp[2 * r], dv = sp[2 * r + 1];
-      // Rows (v) are dim 1 and columns (u) dim 2 of a [C,P,P] image; vacated pixels are 0.
-      auto shift = [&](torch::Tensor x) {
-        auto y = torch::zeros_like(x);
-        const int64_t P = x.size(1);
-        const int64_t rs = std::max<int64_t>(0, dv), re = P + std::min<int64_t>(0, dv);
-        const int64_t cs = std::max<int64_t>(0, du), ce = P + std::min<int64_t>(0, du);
-        y.slice(1, rs, re).slice(2, cs, ce).copy_(x.slice(1, rs - dv, re - dv).slice(2, cs - du, ce - du));
-        return y;
-      };
-      imgs.push_back(shift(b.image[r]));
-      masks.push_back(shift(b.masks[r]));
+      imgs.push_back(learning::ShiftImage(b.image[r], du, dv));
+      masks.push_back(learning::ShiftImage(b.masks[r], du, dv));
     }
     b.image = torch::stack(imgs);
     b.masks = torch::stack(masks);
