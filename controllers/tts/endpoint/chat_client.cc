@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include "controllers/tts/endpoint/base64.h"
@@ -92,19 +93,30 @@ ChatResult ChatClient::Complete(nlohmann::json body) const {
       if (status >= 500 || status == 429) continue;
       return result;  // 4xx: retrying will not help
     }
-    try {
-      const auto j = nlohmann::json::parse(reply);
-      const auto& content = j.at("choices").at(0).at("message").at("content");
-      if (!content.is_string()) throw std::runtime_error("content is not a string");
-      result.content = content.get<std::string>();
+    if (auto content = ParseChatReply(reply)) {
+      result.content = std::move(*content);
       result.ok = true;
       result.error.clear();
-    } catch (const std::exception&) {
+    } else {
       result.error = Mask(url + ": reply has no choices[0].message.content: " + reply.substr(0, 200));
     }
     return result;  // a reply that is no chat completion is not retried: the server meant it
   }
   return result;
+}
+
+std::optional<std::string> ParseChatReply(const std::string& body) {
+  const auto j = nlohmann::json::parse(body, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object()) return std::nullopt;
+  const auto choices = j.find("choices");
+  if (choices == j.end() || !choices->is_array() || choices->empty()) return std::nullopt;
+  const auto& first = (*choices)[0];
+  if (!first.is_object()) return std::nullopt;
+  const auto message = first.find("message");
+  if (message == first.end() || !message->is_object()) return std::nullopt;
+  const auto content = message->find("content");
+  if (content == message->end() || !content->is_string()) return std::nullopt;
+  return content->get<std::string>();
 }
 
 nlohmann::json UserMessageWithImages(const std::string& text, const std::vector<std::vector<uint8_t>>& pngs) {

@@ -9,6 +9,7 @@
 // it is sent only as the Authorization header and never appears in a result, an error, a log
 // line or a record (any echo of it in a server's reply is masked before it is shown).
 
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -51,6 +52,11 @@ class ChatClient {
   ChatClientConfig config_;
   std::string key_;
 };
+
+// choices[0].message.content of a chat completion's reply body, when the body is a JSON object
+// that has it as a string; nullopt otherwise (not JSON, no choices, content null or not a
+// string). Never throws: what a server sends is input, not a programmer error.
+std::optional<std::string> ParseChatReply(const std::string& body);
 
 // A user message of text followed by images (PNG bytes), as data: URLs.
 nlohmann::json UserMessageWithImages(const std::string& text, const std::vector<std::vector<uint8_t>>& pngs);

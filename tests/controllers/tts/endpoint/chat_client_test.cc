@@ -33,6 +33,17 @@ TEST(Base64, EncodesWithPadding) {
   EXPECT_EQ(Base64Encode({'f', 'o', 'o', 'b', 'a', 'r'}), "Zm9vYmFy");
 }
 
+TEST(ParseChatReply, ReadsTheFirstChoicesContentAndRefusesEverythingElse) {
+  EXPECT_EQ(ParseChatReply(R"({"choices": [{"message": {"role": "assistant", "content": " on\n"}}]})"), " on\n");
+  EXPECT_EQ(ParseChatReply(R"({"choices": [{"message": {"content": "a"}}, {"message": {"content": "b"}}]})"), "a");
+  for (const char* body : {"", "not json", "[]", "{}", R"({"choices": []})", R"({"choices": {"0": 1}})",
+                           R"({"choices": [1]})", R"({"choices": [{"message": "on"}]})",
+                           R"({"choices": [{"message": {"content": null}}]})", R"({"choices": [{"message": {"content": 3}}]})",
+                           R"({"choices": [{"message": {"content": "on"}}]} trailing)", "{\"choices\": [{\"message\""}) {
+    EXPECT_EQ(ParseChatReply(body), std::nullopt) << body;
+  }
+}
+
 TEST(ChatClient, SendsModelAndKeyAndReadsTheContent) {
   ::setenv(kKeyEnv, kKey, 1);
   testing::StubChatServer server;
