@@ -5,6 +5,7 @@
 #   tts_benchmark(NAME SRCS a_bench.cc DEPS lib)
 #   tts_binary(NAME SRCS main.cc DEPS lib)
 #   tts_interface_library(NAME DEPS lib)     -> headers only, no sources
+#   tts_fuzzer(NAME SRCS a_fuzzer.cc DEPS lib) -> libFuzzer binary (only with -DTTS_FUZZ=ON)
 
 function(_tts_common target)
   target_compile_options(${target} PRIVATE ${TTS_WARNINGS})
@@ -52,4 +53,12 @@ function(tts_interface_library name)
   add_library(${name} INTERFACE)
   target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} INTERFACE ${ARG_DEPS})
+endfunction()
+
+function(tts_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "SRCS;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SRCS})
+  _tts_common(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()

@@ -15,6 +15,7 @@ PACKAGES=(
   libtorch-dev libopenblas0-pthread gnuplot-nox graphviz
   libcurl4-openssl-dev libcpp-httplib-dev  # the chat endpoint client; the stub server of its tests
   slurm-wlm munge  # the one-node Slurm cluster of the sweep tests (tests/support/slurm_cluster.sh)
+  clang-14 libclang-rt-14-dev llvm-14  # libFuzzer, ASan and UBSan (scripts/fuzz.sh, scripts/sanitize.sh)
 )
 
 missing=()
