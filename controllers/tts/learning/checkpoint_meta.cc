@@ -1,5 +1,6 @@
 #include "controllers/tts/learning/checkpoint_meta.h"
 
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -29,23 +30,39 @@ CheckpointMeta CheckpointMetaFromJson(const std::string& text, const std::string
     throw std::runtime_error(source + ": checkpoint metadata is not JSON (" + e.what() + ")");
   }
   CheckpointMeta m;
-  auto get = [&](const char* key, auto& out) {
-    if (!j.contains(key)) throw std::runtime_error(source + ": checkpoint metadata: missing key '" + key + "'");
-    try {
-      j.at(key).get_to(out);
-    } catch (const std::exception& e) {
-      throw std::runtime_error(source + ": checkpoint metadata: key '" + key + "' has the wrong type (" + e.what() +
-                               ")");
-    }
+  auto at = [&](const char* key) -> const nlohmann::json& {
+    if (!j.is_object() || !j.contains(key))
+      throw std::runtime_error(source + ": checkpoint metadata: missing key '" + key + "'");
+    return j.at(key);
   };
-  get("model", m.model);
-  get("config_yaml", m.config_yaml);
-  get("data_hash", m.data_hash);
-  get("commit", m.commit);
-  get("epoch", m.epoch);
-  get("step", m.step);
-  get("steps_per_epoch", m.steps_per_epoch);
-  get("input_shape", m.input_shape);
+  auto wrong = [&](const std::string& key, const char* expected, const nlohmann::json& v) {
+    return std::runtime_error(source + ": checkpoint metadata: key '" + key + "' must be " + expected + ", not " +
+                              v.type_name());
+  };
+  auto get_string = [&](const char* key, std::string& out) {
+    const nlohmann::json& v = at(key);
+    if (!v.is_string()) throw wrong(key, "a string", v);
+    out = v.get<std::string>();
+  };
+  // A JSON integer only: nlohmann would cast a float (1.5, 1e30) or a too large unsigned to int64
+  // (the latter undefined behaviour, found by fuzz/checkpoint_meta_fuzzer.cc).
+  auto as_int64 = [&](const std::string& key, const nlohmann::json& v) -> int64_t {
+    if (v.is_number_unsigned() && v.get<uint64_t>() > static_cast<uint64_t>(INT64_MAX))
+      throw wrong(key, "an integer below 2^63", v);
+    if (!v.is_number_integer()) throw wrong(key, "an integer", v);
+    return v.get<int64_t>();
+  };
+  get_string("model", m.model);
+  get_string("config_yaml", m.config_yaml);
+  get_string("data_hash", m.data_hash);
+  get_string("commit", m.commit);
+  m.epoch = as_int64("epoch", at("epoch"));
+  m.step = as_int64("step", at("step"));
+  m.steps_per_epoch = as_int64("steps_per_epoch", at("steps_per_epoch"));
+  const nlohmann::json& shape = at("input_shape");
+  if (!shape.is_array()) throw wrong("input_shape", "a list of integers", shape);
+  for (size_t i = 0; i < shape.size(); ++i)
+    m.input_shape.push_back(as_int64("input_shape[" + std::to_string(i) + "]", shape[i]));
   return m;
 }
 

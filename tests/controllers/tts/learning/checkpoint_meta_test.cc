@@ -1,6 +1,11 @@
 #include "controllers/tts/learning/checkpoint_meta.h"
 
+#include <cstdint>
+#include <string>
+#include <utility>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace tts::learning {
 namespace {
@@ -40,6 +45,41 @@ TEST(CheckpointMeta, MismatchesAreRefusedNamingTheField) {
   EXPECT_THROW(RequireCompatible(m, "ltp", m.input_shape, "model: ltp\nx: 1\n", "c.pt"), std::runtime_error);
   EXPECT_THROW(CheckpointMetaFromJson("{\"model\": \"ltp\"}", "c.pt"), std::runtime_error);
   EXPECT_THROW(CheckpointMetaFromJson("not json", "c.pt"), std::runtime_error);
+}
+
+// Found by fuzz/checkpoint_meta_fuzzer.cc (fuzz/corpus/checkpoint_meta/crash-epoch-1e30.json): a
+// float or an integer beyond int64 was cast to int64 (undefined behaviour); now refused by key.
+TEST(CheckpointMeta, NumbersMustBeInt64Integers) {
+  const std::string good = ToJson(Meta());
+  EXPECT_NO_THROW(CheckpointMetaFromJson(good, "c.pt"));
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  };
+  const std::pair<std::string, std::string> bad[] = {
+      {"\"epoch\": 2", "\"epoch\": 1e30"},
+      {"\"epoch\": 2", "\"epoch\": 2.5"},
+      {"\"step\": 40", "\"step\": 18446744073709551615"},
+      {"\"steps_per_epoch\": 20", "\"steps_per_epoch\": \"20\""},
+      {"\"model\": \"ltp\"", "\"model\": 3"},
+  };
+  for (const auto& [from, to] : bad) {
+    const std::string key = from.substr(1, from.find('"', 1) - 1);
+    try {
+      CheckpointMetaFromJson(with(from, to), "c.pt");
+      ADD_FAILURE() << to;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("c.pt: checkpoint metadata: key '" + key + "' must be"), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_THROW(CheckpointMetaFromJson("[1, 2]", "c.pt"), std::runtime_error);
+  nlohmann::json shape = nlohmann::json::parse(good);
+  shape["input_shape"] = {2, 4.5};
+  EXPECT_THROW(CheckpointMetaFromJson(shape.dump(), "c.pt"), std::runtime_error);
+  EXPECT_EQ(CheckpointMetaFromJson(with("\"step\": 40", "\"step\": 9223372036854775807"), "c.pt").step, INT64_MAX);
 }
 
 TEST(Fnv1a, KnownValueAndSensitivity) {
