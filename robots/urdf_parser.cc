@@ -4,7 +4,9 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string>
 #include <tuple>
+#include <vector>
 
 #include <console_bridge/console.h>
 #include <tinyxml.h>
@@ -48,6 +50,49 @@ struct ElementCounts {
   int inertial = 0, visual = 0, collision = 0;
 };
 
+std::string Where(const std::string& source, const std::string& element) { return source + ": " + element + ": "; }
+
+// The joints must make a tree before urdfdom sees them: its links own their children by
+// shared_ptr, so a cycle (or a second parent, which urdfdom turns into one) builds a model that
+// owns itself, and when urdfdom then finds no single root it drops the model unfreed (found by
+// fuzz/urdf_fuzzer.cc). Joints without both links are left to urdfdom to refuse.
+void CheckJointTree(const TiXmlElement* robot, const std::string& source) {
+  std::map<std::string, std::string> parent_of, joint_of;  // by child link: its parent link, its joint
+  for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint;
+       joint = joint->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = joint->FirstChildElement("parent");
+    const TiXmlElement* child = joint->FirstChildElement("child");
+    const char* parent_link = parent ? parent->Attribute("link") : nullptr;
+    const char* child_link = child ? child->Attribute("link") : nullptr;
+    if (!parent_link || !child_link) continue;
+    const char* name = joint->Attribute("name");
+    if (!parent_of.emplace(child_link, parent_link).second)
+      throw UrdfError(Where(source, std::string("link '") + child_link + "'") + "is the child of joints '" +
+                      joint_of[child_link] + "' and '" + (name ? name : "") +
+                      "': the joints must form a tree (one parent per link, no cycle)");
+    joint_of[child_link] = name ? name : "";
+  }
+  // One parent each: walk up from every link; meeting the walk itself is a cycle. Links known
+  // to lead to a root are not walked again, so this is linear.
+  std::map<std::string, int> state;  // 1: on the current walk, 2: leads to a root
+  for (const auto& entry : parent_of) {
+    std::vector<std::string> walk;
+    for (std::string at = entry.first;;) {
+      int& s = state[at];
+      if (s == 2) break;
+      if (s == 1)
+        throw UrdfError(Where(source, "link '" + at + "'") + "is its own ancestor (joint '" + joint_of[at] +
+                        "'): the joints form a cycle, not a tree with one root");
+      s = 1;
+      walk.push_back(at);
+      const auto up = parent_of.find(at);
+      if (up == parent_of.end()) break;
+      at = up->second;
+    }
+    for (const std::string& link : walk) state[link] = 2;
+  }
+}
+
 // urdfdom does not know <capsule>. Rewrite each into a <cylinder> of the same radius and
 // length for urdfdom, and remember where they were so the shapes can be turned back.
 std::string RewriteCapsules(const std::string& xml, const std::string& source, std::set<ShapeKey>* capsules,
@@ -59,6 +104,7 @@ std::string RewriteCapsules(const std::string& xml, const std::string& source, s
                     doc.ErrorDesc());
   TiXmlElement* robot = doc.RootElement();
   if (!robot || std::string(robot->Value()) != "robot") throw UrdfError(source + ": the root element must be <robot>");
+  CheckJointTree(robot, source);
   for (TiXmlElement* link = robot->FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
     const char* link_name = link->Attribute("name");
     ElementCounts& count = (*counts)[link_name ? link_name : ""];
@@ -91,8 +137,6 @@ Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
                    .toRotationMatrix();
   return t;
 }
-
-std::string Where(const std::string& source, const std::string& element) { return source + ": " + element + ": "; }
 
 Geometry ToGeometry(const urdf::Geometry& g, bool is_capsule) {
   Geometry out;

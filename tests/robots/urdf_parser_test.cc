@@ -189,6 +189,27 @@ TEST(UrdfParser, CyclesOfJointsOrMimicsAreRefused) {
   ExpectError(with("", "", "<joint name='ca' type='fixed'><parent link='c'/><child link='a'/></joint>"), "root");
 }
 
+// Found by fuzz/urdf_fuzzer.cc (fuzz/corpus/urdf/leak-joint-cycle.urdf): urdfdom's links own
+// their children, so its model of a joint cycle owned itself and leaked whenever urdfdom then
+// found no single root. The joints are now checked to form a tree before urdfdom parses (the
+// sanitizer build, scripts/sanitize.sh, would report a leak here).
+TEST(UrdfParser, JointCyclesAreRefusedBeforeUrdfdomBuildsThem) {
+  const std::string links = "<link name='a'/><link name='b'/><link name='c'/><link name='d'/>";
+  auto fixed = [](const std::string& name, const std::string& parent, const std::string& child) {
+    return "<joint name='" + name + "' type='fixed'><parent link='" + parent + "'/><child link='" + child +
+           "'/></joint>";
+  };
+  EXPECT_NO_THROW(ParseUrdf(Robot(links + fixed("ab", "a", "b") + fixed("bc", "b", "c") + fixed("ad", "a", "d")),
+                            "ok.urdf"));
+  // A second parent that leaves d without one: two roots, on which urdfdom used to leak.
+  ExpectError(Robot(links + fixed("ab", "a", "b") + fixed("bc", "b", "c") + fixed("cd", "c", "d") +
+                    fixed("db", "d", "b")),
+              "link 'b': is the child of joints 'ab' and 'db'");
+  ExpectError(Robot(links + fixed("aa", "a", "a")), "link 'a': is its own ancestor (joint 'aa')");
+  ExpectError(Robot(links + fixed("bc", "b", "c") + fixed("cd", "c", "d") + fixed("db", "d", "b")),
+              "is its own ancestor");
+}
+
 TEST(UrdfParser, DeepOrHugeFilesAreRefusedBeforeParsing) {
   std::string deep;
   for (int i = 0; i < 100000; ++i) deep += "<x>";

@@ -1,0 +1,9 @@
+<?xml version="1.0"?>
+<robot name="cycle">
+  <link name="a"/><link name="b"/><link name="c"/>
+  <joint name="ab" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="bc" type="revolute"><parent link="b"/><child link="c"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="cb" type="fixed"><parent link="c"/><child link="b"/></joint>
+</robot>
