@@ -5,6 +5,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "harness/dataset/h5_heap.h"
 #include "harness/dataset/h5_util.h"
 
 namespace tts::dataset {
@@ -81,6 +82,9 @@ struct FrameSource {
   }
 };
 
+// A demo holds a handful of relation changes; the bound keeps a corrupt extent from allocating.
+constexpr hssize_t kMaxTransitions = 1 << 16;
+
 std::vector<Transition> ReadTransitions(hid_t group, const Loc& demo_loc, int num_samples) {
   Handle ds = h5::OpenDataset(group, "transitions", demo_loc);
   const Loc loc{demo_loc.file, demo_loc.path + "/transitions"};
@@ -93,30 +97,34 @@ std::vector<Transition> ReadTransitions(hid_t group, const Loc& demo_loc, int nu
       h5::Fail(loc.file, loc.path, std::string("missing field ") + f);
     }
   }
+  // The strings as stored (heap IDs), resolved by h5_heap.h rather than by libhdf5.
   struct Row {
     int32_t frame_start, frame_end;
-    char *subject, *relation_from, *relation_to, *object;
+    h5::RawVlen names[4];  // subject, relation_from, relation_to, object
   };
-  Handle str = h5::VlenStringType();
+  Handle str = h5::RawVlenType();
   Handle mem(H5Tcreate(H5T_COMPOUND, sizeof(Row)), H5Tclose);
   H5Tinsert(mem.get(), "frame_start", HOFFSET(Row, frame_start), H5T_NATIVE_INT32);
   H5Tinsert(mem.get(), "frame_end", HOFFSET(Row, frame_end), H5T_NATIVE_INT32);
-  H5Tinsert(mem.get(), "subject", HOFFSET(Row, subject), str.get());
-  H5Tinsert(mem.get(), "relation_from", HOFFSET(Row, relation_from), str.get());
-  H5Tinsert(mem.get(), "relation_to", HOFFSET(Row, relation_to), str.get());
-  H5Tinsert(mem.get(), "object", HOFFSET(Row, object), str.get());
+  for (int f = 0; f < 4; ++f)
+    H5Tinsert(mem.get(), fields[2 + f], HOFFSET(Row, names) + f * sizeof(h5::RawVlen), str.get());
   Handle space = Check(H5Dget_space(ds.get()), H5Sclose, loc, "cannot get dataspace");
   if (H5Sget_simple_extent_ndims(space.get()) != 1) h5::Fail(loc.file, loc.path, "expected rank 1");
   const hssize_t n = H5Sget_simple_extent_npoints(space.get());
   std::vector<Transition> out;
   if (n <= 0) return out;
+  if (n > kMaxTransitions)
+    h5::Fail(loc.file, loc.path, std::to_string(n) + " transitions, more than the " + std::to_string(kMaxTransitions) +
+                                     " a demo may have");
   std::vector<Row> rows(static_cast<size_t>(n));
   CheckStatus(H5Dread(ds.get(), mem.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()), loc, "cannot read dataset");
-  auto s = [](const char* p) { return std::string(p ? p : ""); };
-  for (const Row& r : rows) {
-    out.push_back({r.frame_start, r.frame_end, s(r.subject), s(r.relation_from), s(r.relation_to), s(r.object)});
+  std::vector<h5::RawVlen> ids;
+  for (const Row& r : rows) ids.insert(ids.end(), std::begin(r.names), std::end(r.names));
+  const std::vector<std::string> names = h5::ResolveVlenStrings(ds.get(), ids, loc);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const std::string* s = &names[4 * i];
+    out.push_back({rows[i].frame_start, rows[i].frame_end, s[0], s[1], s[2], s[3]});
   }
-  H5Dvlen_reclaim(mem.get(), space.get(), H5P_DEFAULT, rows.data());
   for (const auto& t : out) {
     if (t.frame_start < 0 || t.frame_end < t.frame_start || t.frame_end >= num_samples)
       h5::Fail(loc.file, loc.path, "transition frames outside the demo");
@@ -235,8 +243,7 @@ DatasetReader::DatasetReader(const std::string& path) : impl_(std::make_unique<I
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) h5::Fail(path, "/", "no such file");
   if (H5Fis_hdf5(path.c_str()) <= 0) h5::Fail(path, "/", "not an HDF5 file");
-  impl_->file = Check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, {path, "/"},
-                      "cannot open (truncated or corrupt?)");
+  impl_->file = h5::OpenForReading(path);
   Handle data = h5::OpenGroup(impl_->file.get(), "data", {path, ""});
   const Loc dloc{path, "/data"};
   impl_->format_version = static_cast<int>(h5::ReadInt64Attr(data.get(), "format_version", dloc));

@@ -1,11 +1,12 @@
 #include "harness/dataset/h5_util.h"
 
 #include <algorithm>
-
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
+
+#include "harness/dataset/h5_heap.h"
 
 namespace tts::dataset::h5 {
 
@@ -45,6 +46,19 @@ void Fail(const std::string& file, const std::string& path, const std::string& w
 Handle Check(hid_t id, Handle::Closer close, const Loc& loc, const char* what) {
   if (id < 0) Fail(loc.file, loc.path, what);
   return Handle(id, close);
+}
+
+Handle OpenForReading(const std::string& path) {
+  const Loc root{path, "/"};
+  Handle file =
+      Check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, root, "cannot open (truncated or corrupt?)");
+  const Handle fcpl = Check(H5Fget_create_plist(file.get()), H5Pclose, root, "cannot get the file's properties");
+  size_t sizeof_addr = 0, sizeof_size = 0;
+  CheckStatus(H5Pget_sizes(fcpl.get(), &sizeof_addr, &sizeof_size), root, "cannot get the file's sizes");
+  if (sizeof_addr != 8 || sizeof_size != 8)
+    Fail(path, "/", "addresses of " + std::to_string(sizeof_addr) + " and lengths of " + std::to_string(sizeof_size) +
+                        " bytes, expected 8 and 8 (as the writer writes)");
+  return file;
 }
 
 void CheckStatus(herr_t status, const Loc& loc, const char* what) {
@@ -207,11 +221,10 @@ std::vector<std::string> ReadStringArrayAttr(hid_t obj, const std::string& name,
   if (n == 0) return out;
   out.reserve(static_cast<size_t>(n));
   if (H5Tis_variable_str(type.get()) > 0) {
-    Handle mem = VlenStringType();
-    std::vector<char*> buf(static_cast<size_t>(n), nullptr);
-    CheckStatus(H5Aread(a.get(), mem.get(), buf.data()), here, "cannot read attribute");
-    for (char* s : buf) out.emplace_back(s ? s : "");
-    H5Dvlen_reclaim(mem.get(), space.get(), H5P_DEFAULT, buf.data());
+    Handle mem = RawVlenType();
+    std::vector<RawVlen> ids(static_cast<size_t>(n));
+    CheckStatus(H5Aread(a.get(), mem.get(), ids.data()), here, "cannot read attribute");
+    out = ResolveVlenStrings(a.get(), ids, here);
   } else {
     const size_t len = H5Tget_size(type.get());
     Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);

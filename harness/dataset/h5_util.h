@@ -58,6 +58,10 @@ struct Loc {
 
 // Checked wrappers: throw via Fail on a negative id/status.
 Handle Check(hid_t id, Handle::Closer close, const Loc& loc, const char* what);
+
+// Opens an existing dataset file read-only, refusing one whose addresses or lengths are not 8
+// bytes (the writer's; h5_heap.h decodes global heap IDs of that size).
+Handle OpenForReading(const std::string& path);
 void CheckStatus(herr_t status, const Loc& loc, const char* what);
 
 Handle OpenGroup(hid_t parent, const std::string& name, const Loc& loc);

@@ -1,8 +1,11 @@
 // The dataset writer and reader: exact round trip, all-or-nothing demos, clear errors on
 // damaged files.
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -366,6 +369,80 @@ TEST(DatasetErrors, CorruptedBytes) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
   }
+}
+
+// Found by fuzz/dataset_fuzzer.cc (fuzz/corpus/dataset/crash-*, timeout-*): libhdf5 1.10 trusts
+// the global heap that holds every string, and looped forever on a free space of size 0,
+// crashed on a string naming a heap object that does not exist, and read out of bounds on an
+// object larger than its collection. The reader resolves strings itself, checked (h5_heap.h).
+std::string Bytes(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+void Patch(const fs::path& p, size_t at, uint64_t value, int bytes) {
+  std::fstream f(p, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(static_cast<std::streamoff>(at));
+  for (int i = 0; i < bytes; ++i) f.put(static_cast<char>((value >> (8 * i)) & 0xff));
+}
+
+uint64_t Le(const std::string& b, size_t at, int bytes) {
+  uint64_t v = 0;
+  for (int i = bytes - 1; i >= 0; --i) v = (v << 8) | static_cast<uint8_t>(b[at + i]);
+  return v;
+}
+
+// Offsets (in the file) of the objects of the first global heap collection: index -> header.
+std::map<unsigned, size_t> HeapObjects(const std::string& b, size_t* collection) {
+  *collection = b.find("GCOL");
+  EXPECT_NE(*collection, std::string::npos);
+  std::map<unsigned, size_t> out;
+  const size_t size = Le(b, *collection + 8, 8);
+  for (size_t at = 16; size - at >= 16;) {
+    const auto index = static_cast<unsigned>(Le(b, *collection + at, 2));
+    out[index] = *collection + at;
+    if (index == 0) break;
+    at += 16 + ((Le(b, *collection + at + 8, 8) + 7) & ~uint64_t{7});
+  }
+  return out;
+}
+
+TEST(DatasetErrors, CorruptGlobalHeapIsRefusedNotTrusted) {
+  const fs::path good = WriteTwoDemos("heap.h5");
+  size_t collection = 0;
+  const auto objects = HeapObjects(Bytes(good), &collection);
+  ASSERT_TRUE(objects.count(0) && objects.count(1));
+  auto copy = [&](const std::string& name) {
+    const fs::path p = TempPath(name);
+    fs::copy_file(good, p, fs::copy_options::overwrite_existing);
+    return p;
+  };
+  // The free space (object 0) of size 0: libhdf5 looped forever.
+  const fs::path free0 = copy("heap_free0.h5");
+  Patch(free0, objects.at(0) + 8, 0, 8);
+  ExpectClearError(free0, true);
+  // Object 1 larger than the collection.
+  const fs::path big = copy("heap_big.h5");
+  Patch(big, objects.at(1) + 8, 1 << 20, 8);
+  ExpectClearError(big, true);
+  // A string naming an object the collection does not have: find each stored heap ID (length,
+  // collection address, index) and point its index past the last object.
+  const fs::path missing = copy("heap_missing.h5");
+  const std::string b = Bytes(missing);
+  std::string addr(8, '\0');
+  for (int i = 0; i < 8; ++i) addr[i] = static_cast<char>((collection >> (8 * i)) & 0xff);
+  int ids = 0;
+  for (size_t at = b.find(addr); at != std::string::npos; at = b.find(addr, at + 1)) {
+    if (at < 4 || at + 12 > b.size() || !objects.count(static_cast<unsigned>(Le(b, at + 8, 4)))) continue;
+    Patch(missing, at + 8, 0x6c000002, 4);
+    ++ids;
+  }
+  ASSERT_GT(ids, 0);
+  ExpectClearError(missing, true);
+  // The good file still reads whole.
+  DatasetReader r(good.string());
+  EXPECT_EQ(r.env_args_json(), R"({"scenario":"ss_seen"})");
+  EXPECT_EQ(r.demos()[0].transitions, MakeTransitions(0));
 }
 
 }  // namespace
