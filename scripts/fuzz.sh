@@ -7,6 +7,7 @@
 # oom-*, leak-*); docs/fuzzing.md says how it becomes a corpus file and a regression test.
 #
 #   scripts/fuzz.sh [SECONDS] [TARGET...]    TARGET: scenario urdf dataset checkpoint_meta chat_reply
+#   scripts/fuzz.sh 0 dataset                # replay the committed corpus once, no fuzzing
 #   BUILD_JOBS=1 nice -n 19 scripts/fuzz.sh 600 urdf    # on a shared machine
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,8 +28,10 @@ echo "fuzz: built in $(($(date +%s) - start)) s"
 
 for t in "${targets[@]}"; do
   run=build-fuzz/fuzz-run/$t
-  mkdir -p "$run/corpus"
+  mkdir -p "$run/corpus"  # kept: a rerun goes on from what earlier runs found
+  rm -f "$run"/crash-* "$run"/timeout-* "$run"/oom-* "$run"/leak-* "$run"/slow-unit-*
   options=(-rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -artifact_prefix="$run/")
+  if [ "$seconds" = 0 ]; then options+=(-runs=0); else options+=(-max_total_time="$seconds"); fi
   [ -f "fuzz/$t.dict" ] && options+=(-dict="fuzz/$t.dict")
   # libhdf5 allocates a metadata image as large as a corrupt size field says (up to 4 GB) and
   # frees it when the read past the end of the file fails: never touched, so RSS is what
@@ -38,13 +41,15 @@ for t in "${targets[@]}"; do
   # allocator_may_return_null=1: a C malloc of an impossible size returns NULL as glibc's does
   # (libhdf5 checks and fails cleanly on sizes read from a corrupt file); C++ `new` still
   # reports it, and any allocation that succeeds counts against -rss_limit_mb.
-  if ! TMPDIR="$run" ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    LSAN_OPTIONS=suppressions="$PWD/fuzz/lsan.supp" "build-fuzz/fuzz/${t}_fuzzer" -max_total_time="$seconds" \
+  # fuzz/asan.supp, fuzz/lsan.supp: what libhdf5 1.10 itself does wrong (the files say what).
+  if ! TMPDIR="$run" ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1:suppressions="$PWD/fuzz/asan.supp" \
+    UBSAN_OPTIONS=print_stacktrace=1 \
+    LSAN_OPTIONS=suppressions="$PWD/fuzz/lsan.supp" "build-fuzz/fuzz/${t}_fuzzer" \
     "${options[@]}" "$run/corpus" "fuzz/corpus/$t" > "$run/log" 2>&1; then
     tail -n 60 "$run/log"
     echo "fuzz: FINDING in $t (log: $run/log; input: $(ls "$run"/{crash,timeout,oom,leak}-* 2>/dev/null | head -1))" >&2
     exit 1
   fi
-  echo "fuzz: $t: $(grep -E '^#[0-9]+.*(DONE|pulse|NEW|REDUCE)' "$run/log" | tail -1)"
+  echo "fuzz: $t: $(grep -E '^#[0-9]+.*(DONE|INITED|pulse|NEW|REDUCE)' "$run/log" | tail -1)"
 done
 echo "fuzz: ${#targets[@]} target(s), ${seconds} s each, no finding; $(($(date +%s) - start)) s in all"

@@ -18,5 +18,7 @@ cmake --build build-sanitize -j"${BUILD_JOBS:-$(nproc)}"
 echo "sanitize: built in $(($(date +%s) - start)) s"
 cd build-sanitize
 # A report aborts the test that made it (-fno-sanitize-recover); leaks are reported at exit.
-ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions="$PWD/../fuzz/lsan.supp" \
+# fuzz/asan.supp, fuzz/lsan.supp: what libhdf5 1.10 itself does wrong on corrupt files.
+ASAN_OPTIONS=detect_leaks=1:suppressions="$PWD/../fuzz/asan.supp" UBSAN_OPTIONS=print_stacktrace=1 \
+  LSAN_OPTIONS=suppressions="$PWD/../fuzz/lsan.supp" \
   ctest --output-on-failure -j"$(nproc)" "$@"
