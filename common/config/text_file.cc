@@ -52,6 +52,31 @@ std::size_t FirstInvalidUtf8Line(const std::string& text) {
   return 0;
 }
 
+std::string OneLineExcerpt(const std::string& text, std::size_t max_bytes) {
+  std::string shown;
+  for (std::size_t i = 0; i < text.size();) {
+    if (shown.size() >= max_bytes) {
+      shown += "...";
+      break;
+    }
+    const std::size_t n = SequenceLength(text, i);
+    if (n == 0) {
+      shown += '?';
+      ++i;
+      continue;
+    }
+    if (text[i] == '\n') {
+      shown += "\\n";
+    } else if (n == 1 && static_cast<unsigned char>(text[i]) < 0x20) {
+      shown += '?';
+    } else {
+      shown.append(text, i, n);
+    }
+    i += n;
+  }
+  return shown;
+}
+
 std::string ReadTextFile(const std::string& path, std::size_t max_bytes) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);

@@ -17,4 +17,9 @@ std::string ReadTextFile(const std::string& path, std::size_t max_bytes = kMaxTe
 // The 1-based line of the first byte that is not UTF-8, or 0 if all of `text` is valid.
 std::size_t FirstInvalidUtf8Line(const std::string& text);
 
+// `text` as one short line for a message: cut at a character once `max_bytes` are shown (then
+// "..."), a newline shown as \n, other control bytes and bytes that are not UTF-8 as '?'. Always
+// valid UTF-8, so that it can go into a JSON record (a trace, a result) whatever `text` held.
+std::string OneLineExcerpt(const std::string& text, std::size_t max_bytes);
+
 }  // namespace tts::config

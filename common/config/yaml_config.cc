@@ -94,24 +94,8 @@ ConfigNode ConfigNode::LoadWithOverrides(const std::string& path, const std::vec
 
 std::string ConfigNode::Describe() const {
   if (!node_.IsDefined() || node_.IsNull()) return "nothing";
-  if (node_.IsScalar()) {
-    // One line, and short: a value is echoed to say what was found, not to reprint it.
-    std::string shown;
-    for (char c : node_.Scalar()) {
-      if (shown.size() >= 60 && (static_cast<unsigned char>(c) & 0xC0) != 0x80) {  // not mid-character
-        shown += "...";
-        break;
-      }
-      if (c == '\n') {
-        shown += "\\n";
-      } else if (static_cast<unsigned char>(c) < 0x20) {
-        shown += '?';
-      } else {
-        shown += c;
-      }
-    }
-    return "'" + shown + "'";
-  }
+  // One line, and short: a value is echoed to say what was found, not to reprint it.
+  if (node_.IsScalar()) return "'" + OneLineExcerpt(node_.Scalar(), 60) + "'";
   if (node_.IsSequence()) return "a list";
   return "a map";
 }

@@ -30,7 +30,7 @@ tts_library(tts_verifier
 tts_library(tts_endpoint
   SRCS endpoint/base64.cc endpoint/chat_client.cc
   DEPS nlohmann_json::nlohmann_json
-  PRIVATE_DEPS CURL::libcurl)
+  PRIVATE_DEPS CURL::libcurl tts_config)
 
 tts_library(tts_endpoint_verifier
   SRCS relation/endpoint_verifier.cc

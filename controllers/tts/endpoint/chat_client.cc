@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "common/config/text_file.h"
 #include "controllers/tts/endpoint/base64.h"
 
 namespace tts::endpoint {
@@ -47,6 +48,8 @@ ChatClient::ChatClient(ChatClientConfig config) : config_(std::move(config)) {
 }
 
 ChatClient::~ChatClient() = default;
+
+std::string ChatClient::Excerpt(const std::string& reply) const { return config::OneLineExcerpt(Mask(reply), 200); }
 
 std::string ChatClient::Mask(std::string text) const {
   if (key_.empty()) return text;
@@ -89,7 +92,7 @@ ChatResult ChatClient::Complete(nlohmann::json body) const {
     long status = 0;
     curl_easy_getinfo(curl.get(), CURLINFO_RESPONSE_CODE, &status);
     if (status != 200) {
-      result.error = Mask(url + " answered HTTP " + std::to_string(status) + ": " + reply.substr(0, 200));
+      result.error = Mask(url + " answered HTTP " + std::to_string(status) + ": ") + Excerpt(reply);
       if (status >= 500 || status == 429) continue;
       return result;  // 4xx: retrying will not help
     }
@@ -98,7 +101,7 @@ ChatResult ChatClient::Complete(nlohmann::json body) const {
       result.ok = true;
       result.error.clear();
     } else {
-      result.error = Mask(url + ": reply has no choices[0].message.content: " + reply.substr(0, 200));
+      result.error = Mask(url + ": reply has no choices[0].message.content: ") + Excerpt(reply);
     }
     return result;  // a reply that is no chat completion is not retried: the server meant it
   }

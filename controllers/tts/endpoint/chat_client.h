@@ -47,6 +47,9 @@ class ChatClient {
   bool has_key() const { return !key_.empty(); }
   // `text` with every occurrence of the key replaced by "***".
   std::string Mask(std::string text) const;
+  // What an error shows of a server's reply: masked, then one line of at most 200 bytes, valid
+  // UTF-8 whatever the server sent (errors end up in traces and records, which are JSON).
+  std::string Excerpt(const std::string& reply) const;
 
  private:
   ChatClientConfig config_;

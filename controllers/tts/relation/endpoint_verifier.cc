@@ -4,6 +4,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/config/text_file.h"
 #include "common/config/yaml_config.h"
 #include "common/relations/vocabulary.h"
 
@@ -131,7 +132,7 @@ class EndpointVerifier final : public RelationVerifier {
     }
     const std::string name = ParseRelationReply(r.content, allowed);
     if (name.empty()) {
-      a.note = "reply not one of {" + list + "}: '" + client_.Mask(r.content.substr(0, 80)) + "'";
+      a.note = "reply not one of {" + list + "}: '" + config::OneLineExcerpt(client_.Mask(r.content), 80) + "'";
       std::cerr << "endpoint verifier: " << pair << ": " << a.note << "; not confirmed\n";
       return a;
     }

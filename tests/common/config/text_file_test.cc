@@ -73,5 +73,20 @@ TEST(Utf8, RejectsOverlongSurrogateAndTruncatedSequences) {
   EXPECT_EQ(FirstInvalidUtf8Line("\xE2\x82\xAC\xF0\x9F\x90\xB8"), 0u);
 }
 
+TEST(OneLineExcerpt, CutsAtACharacterAndShowsOnlyValidUtf8OnOneLine) {
+  EXPECT_EQ(OneLineExcerpt("short", 60), "short");
+  EXPECT_EQ(OneLineExcerpt("a\nb\tc", 60), "a\\nb?c");
+  EXPECT_EQ(OneLineExcerpt("abcdef", 3), "abc...");
+  // The euro sign (3 bytes) is not split: the cut comes before the next character.
+  EXPECT_EQ(OneLineExcerpt("ab\xE2\x82\xAC" "cd", 3), "ab\xE2\x82\xAC...");
+  EXPECT_EQ(OneLineExcerpt("caf\xE9 \xFF\xE2\x82", 60), "caf? ???");
+  const std::string bytes = [] {
+    std::string b;
+    for (int i = 0; i < 256; ++i) b += static_cast<char>(i);
+    return b + b;
+  }();
+  for (size_t max = 0; max < bytes.size(); max += 7) EXPECT_EQ(FirstInvalidUtf8Line(OneLineExcerpt(bytes, max)), 0u);
+}
+
 }  // namespace
 }  // namespace tts::config

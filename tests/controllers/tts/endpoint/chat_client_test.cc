@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/config/text_file.h"
 #include "controllers/tts/endpoint/base64.h"
 #include "tests/controllers/tts/endpoint/stub_chat_server.h"
 
@@ -105,6 +106,28 @@ TEST(ChatClient, TimeoutsAndServerErrorsAreRetriedThenReportedWithoutTheKey) {
   r = ChatClient(closed).Complete(Hello());
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.error.find("failed"), std::string::npos) << r.error;
+  ::unsetenv(kKeyEnv);
+}
+
+// An error quotes the server's reply; it goes into traces and records (JSON), so it must be
+// valid UTF-8 on one line whatever the server sent: a Latin-1 page, a cut through a character.
+TEST(ChatClient, ErrorsQuoteTheReplyAsOneLineOfValidUtf8) {
+  ::setenv(kKeyEnv, kKey, 1);
+  testing::StubChatServer server;
+  ChatClientConfig cfg = Config(server.base_url());
+  cfg.retries = 0;
+  ChatClient client(cfg);
+  std::string long_reply(199, 'x');
+  long_reply += "\xE2\x82\xAC\xE2\x82\xAC";  // a 3-byte character across the 200-byte cut
+  for (const std::string& body : {std::string("<html>caf\xE9\n</html>"), long_reply,
+                                  std::string("{\"key\": \"") + kKey + "\"}\n\xFF"}) {
+    server.Set({"", 503, 0, body});
+    const ChatResult r = client.Complete(Hello());
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(config::FirstInvalidUtf8Line(r.error), 0u) << r.error;
+    EXPECT_EQ(r.error.find('\n'), std::string::npos) << r.error;
+    EXPECT_EQ(r.error.find(kKey), std::string::npos) << r.error;
+  }
   ::unsetenv(kKeyEnv);
 }
 
