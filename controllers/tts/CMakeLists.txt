@@ -10,7 +10,7 @@ tts_library(tts_learning_torch
   DEPS tts_learning_base ${TORCH_LIBRARIES})
 
 tts_library(tts_perception
-  SRCS perception/perception_stand_in.cc
+  SRCS perception/perception_stand_in.cc perception/object_estimate.cc
   DEPS tts_controller_api)
 
 tts_library(tts_relation_base
@@ -66,7 +66,7 @@ tts_library(tts_track
 
 # The Action Policy: its input/config without LibTorch, the model with it.
 tts_library(tts_policy_base
-  SRCS policy/policy_input.cc policy/policy_config.cc
+  SRCS policy/policy_input.cc policy/policy_config.cc policy/waypoint_follower.cc
   DEPS tts_relation_base tts_track_base tts_perception tts_vision tts_learning_base)
 
 tts_library(tts_policy

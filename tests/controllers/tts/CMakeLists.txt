@@ -1,4 +1,5 @@
 tts_test(perception_stand_in_test SRCS perception/perception_stand_in_test.cc DEPS tts_perception)
+tts_test(object_estimate_test SRCS perception/object_estimate_test.cc DEPS tts_perception)
 tts_test(change_flag_test SRCS relation/change_flag_test.cc DEPS tts_relation_base)
 tts_test(relation_monitor_test SRCS relation/relation_monitor_test.cc DEPS tts_relation_base)
 tts_test(ltp_input_test SRCS relation/ltp_input_test.cc DEPS tts_relation_base)
@@ -19,4 +20,5 @@ tts_test(planner_oracle_options_test SRCS oracle/planner_oracle_options_test.cc 
 tts_test(track_model_test SRCS track/track_model_test.cc DEPS tts_track)
 tts_test(policy_input_test SRCS policy/policy_input_test.cc DEPS tts_policy_base)
 tts_test(policy_model_test SRCS policy/policy_model_test.cc DEPS tts_policy)
+tts_test(waypoint_follower_test SRCS policy/waypoint_follower_test.cc DEPS tts_policy_base)
 tts_test(tts_controller_test SRCS tts_controller_test.cc DEPS tts_controllers tts_episode tts_scenarios tts_config)
