@@ -30,3 +30,9 @@ policy_checkpoint: controllers/checkpoints/policy.pt   # the Action Policy (its 
 track_checkpoint: controllers/checkpoints/track.pt     # the Track Predictor (the track prior)
 ensemble: true                 # temporal ensembling of the overlapping action chunks
 ensemble_m: 0.1                # chunk weights exp(-m i), i = 0 the oldest prediction
+waypoint_speed_mps: 0.15       # a waypoint policy (output: waypoint): the TCP's speed towards the waypoint
+waypoint_gate_m: 0.015         # ... how near the waypoint the TCP must be for the gripper to change
+waypoint_smoothing: 1.0        # ... the newest waypoint's weight in an average over steps (1: newest only)
+waypoint_top_down: true        # ... only the waypoint rotation's yaw, the gripper pointing down
+stall_s: 4.0                   # ... the TCP within stall_radius_m this long: back to the start pose (0: never)
+stall_radius_m: 0.01

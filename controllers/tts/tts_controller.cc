@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "common/config/data_path.h"
@@ -19,6 +20,12 @@ TtsController::TtsController(const TtsOptions& options) : options_(options), pla
                              " points over " + std::to_string(tracker_->config().network.horizon) +
                              " steps do not fit the policy " + options_.policy_checkpoint + " (" +
                              std::to_string(net.track_points) + " over " + std::to_string(net.track_horizon) + ")");
+  waypoints_ = net.output == "waypoint";
+  policy::WaypointFollowerOptions follow;
+  follow.control_period_s = 1.0 / specs().control_rate_hz;
+  follow.max_speed_mps = options_.waypoint_speed_mps;
+  follow.gripper_gate_m = options_.waypoint_gate_m;
+  follower_ = policy::WaypointFollower(follow);
 }
 
 ControllerSpecs TtsController::specs() const {
@@ -39,6 +46,11 @@ void TtsController::Reset(const EpisodeInfo& episode, const GroundTruth* /*groun
   relation_from_ = 0;
   last_.reset();
   unseen_ = false;
+  waypoint_.reset();
+  follower_started_ = false;
+  steps_ = stall_since_ = 0;
+  last_follow_ = -2;
+  recovering_ = false;
 }
 
 std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation& obs, const Triplet& subgoal,
@@ -78,7 +90,8 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
   const std::vector<float> out = policy_->Predict(in);
   std::vector<policy::PolicyAction> chunk;
   for (int k = 0; k < net.chunk; ++k)
-    chunk.push_back(policy::DecodeAction(obs.robot.base_T_tcp, &out[static_cast<size_t>(k) * policy::kActionSize]));
+    chunk.push_back(policy::DecodeAction(obs.robot.base_T_tcp, &out[static_cast<size_t>(k) * policy::kActionSize],
+                                         waypoints_));
   return chunk;
 }
 
@@ -105,7 +118,54 @@ Action TtsController::Ensemble() const {
   return action;
 }
 
+Action TtsController::FollowWaypoint(const policy::PolicyAction& predicted, const robots::RobotState& robot,
+                                     StepReport* report) {
+  if (!follower_started_) {
+    follower_.Reset(robot);
+    follower_started_ = true;
+    home_ = robot.base_T_tcp;
+  }
+  const Eigen::Vector3d tcp = robot.base_T_tcp.translation();
+  if (steps_ != last_follow_ + 1 || (tcp - stall_anchor_).norm() > options_.stall_radius_m) {
+    stall_anchor_ = tcp;  // moved (or the policy was paused: waiting for the scale)
+    stall_since_ = steps_;
+  }
+  last_follow_ = steps_;
+  const double still_s = static_cast<double>(steps_ - stall_since_) / specs().control_rate_hz;
+  if (!recovering_ && options_.stall_s > 0 && still_s >= options_.stall_s && !follower_.waiting_for_gripper()) {
+    recovering_ = true;
+    char event[128];
+    std::snprintf(event, sizeof event, "policy: the TCP stayed within %.1f cm for %.1f s: back to the start pose",
+                  100 * options_.stall_radius_m, options_.stall_s);
+    report->events.push_back(event);
+  }
+  if (recovering_) {
+    if ((tcp - home_.translation()).norm() < 0.02) {
+      recovering_ = false;
+      stall_anchor_ = tcp;
+      stall_since_ = steps_;
+    } else {
+      const policy::PolicyAction home{home_, follower_.closed() ? 0.0 : 1.0};  // the gripper as it is
+      return follower_.Step(home, robot);
+    }
+  }
+  const double a = waypoint_ ? options_.waypoint_smoothing : 1.0;
+  if (!waypoint_) waypoint_ = predicted;
+  policy::PolicyAction& w = *waypoint_;
+  w.base_T_tcp_target.translation() =
+      a * predicted.base_T_tcp_target.translation() + (1 - a) * w.base_T_tcp_target.translation();
+  const Eigen::Quaterniond from(w.base_T_tcp_target.rotation()), to(predicted.base_T_tcp_target.rotation());
+  w.base_T_tcp_target.linear() = from.slerp(a, to).toRotationMatrix();
+  w.gripper_width_m = a * predicted.gripper_width_m + (1 - a) * w.gripper_width_m;
+  if (options_.waypoint_top_down) {
+    // Only the yaw: a relative rotation's small tilts would otherwise add up from step to step.
+    w.base_T_tcp_target.linear() = policy::TopDownRotation(policy::TcpYaw(w.base_T_tcp_target.rotation()));
+  }
+  return follower_.Step(w, robot);
+}
+
 Action TtsController::Step(const Observation& obs, StepReport* report) {
+  ++steps_;
   planning_.Step(obs, report);
   const std::optional<Triplet>& subgoal = planning_.subgoal();
   report->subgoal = subgoal;
@@ -113,6 +173,7 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
   if (pursue != pursued_) {
     // A new subgoal: its r is the relation perceived now; earlier chunks were for another one.
     chunks_.clear();
+    waypoint_.reset();
     const int code = planning_.RelationCode(pursue->subject, pursue->object);
     relation_from_ = code >= 0 ? code : relations::Code(relations::kApart);
     pursued_ = pursue;
@@ -138,6 +199,10 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
                              (unseen_ ? std::string(": ") + (seen_x ? pursue->object : pursue->subject) +
                                             " not perceived in either view"
                                       : ": perceived again"));
+  }
+  if (waypoints_) {
+    last_ = FollowWaypoint(PredictChunk(obs, *pursue, report).front(), obs.robot, report);
+    return *last_;
   }
   chunks_.push_back(PredictChunk(obs, *pursue, report));
   const Action action = Ensemble();

@@ -4,11 +4,14 @@
 // check_every_steps steps, graph-guarded planner with guards and replanning) sets the active
 // subgoal; the Track Predictor gives both views' track prior for it (points seeded in the
 // masks of its x and y); the Action Policy turns observation, subgoal and prior into an action
-// chunk; overlapping chunks are ensembled into the step's action. Sees only the Observation:
+// chunk; overlapping chunks are ensembled into the step's action (or, for a policy with
+// `output: waypoint`, a waypoint the arm moves towards: policy/waypoint_follower.h). Sees only the Observation:
 // camera frames (with the stand-in's instance masks and nouns), proprioception, instruction.
 // When the plan has no next subgoal (done, or waiting for the scale to settle) the policy goes on
 // with the last one: in the demos the release and the retreat follow a subgoal's change. Before
-// the first subgoal it holds still.
+// the first subgoal it holds still. A waypoint policy that leaves the arm where it is for
+// stall_s (nothing in the demos shows what to do after, say, a block dropped beside its target)
+// sends it back to its start pose, where the demos begin, and goes on from there.
 
 #include <deque>
 #include <memory>
@@ -19,6 +22,7 @@
 #include "controllers/tts/loop/planning_stack.h"
 #include "controllers/tts/policy/policy_input.h"
 #include "controllers/tts/policy/policy_model.h"
+#include "controllers/tts/policy/waypoint_follower.h"
 #include "controllers/tts/track/track_model.h"
 #include "controllers/tts/tts_options.h"
 
@@ -40,6 +44,9 @@ class TtsController final : public Controller {
   // report->tracks for videos.
   std::vector<policy::PolicyAction> PredictChunk(const Observation& obs, const Triplet& subgoal, StepReport* report);
   Action Ensemble() const;
+  // A waypoint policy's action: the (averaged) waypoint, followed; or, after a stall, the way
+  // back to the start pose.
+  Action FollowWaypoint(const policy::PolicyAction& waypoint, const robots::RobotState& robot, StepReport* report);
 
   TtsOptions options_;
   loop::PlanningStack planning_;
@@ -48,6 +55,16 @@ class TtsController final : public Controller {
   // The chunks predicted for this step and the next ones, oldest first; chunks_[i][j] is the
   // prediction for step (now - age_i + j).
   std::deque<std::vector<policy::PolicyAction>> chunks_;
+  bool waypoints_ = false;  // the policy's output is a waypoint
+  policy::WaypointFollower follower_;
+  bool follower_started_ = false;  // Reset from the first observation's robot state
+  std::optional<policy::PolicyAction> waypoint_;  // the averaged waypoint of this subgoal
+  // Stall recovery (options stall_s, stall_radius_m): the TCP has stayed near stall_anchor_
+  // since step stall_since_; recovering_: on the way back to home_, the first TCP pose.
+  Eigen::Isometry3d home_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d stall_anchor_ = Eigen::Vector3d::Zero();
+  long steps_ = 0, stall_since_ = 0, last_follow_ = -2;
+  bool recovering_ = false;
   std::optional<Triplet> pursued_;  // what the policy is conditioned on: the planner's, or its last one
   int relation_from_ = 0;
   std::optional<Action> last_;

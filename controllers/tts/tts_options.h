@@ -19,6 +19,19 @@ struct TtsOptions {
   // Off: the newest chunk's first action.
   bool ensemble = true;
   double ensemble_m = 0.1;
+  // A policy with `output: waypoint` (policy/waypoint_follower.h): the TCP's speed towards the
+  // waypoint, how near it must be for a gripper change, and the weight of the newest waypoint
+  // in an exponential average over steps (1: the newest alone).
+  double waypoint_speed_mps = 0.15;
+  double waypoint_gate_m = 0.015;
+  double waypoint_smoothing = 1.0;
+  // Keep only the yaw of a waypoint's rotation, the gripper pointing down (the demos' grasps and
+  // placements are top-down).
+  bool waypoint_top_down = true;
+  // A waypoint policy that keeps the TCP within stall_radius_m for stall_s is sent back to its
+  // start pose (0: never).
+  double stall_s = 4.0;
+  double stall_radius_m = 0.01;
 };
 
 // Reads and checks the settings. Throws config::ConfigError naming the source and the key.
@@ -31,6 +44,12 @@ void DescribeFields(TtsOptions& o, V& v) {
   v("track_checkpoint", o.track_checkpoint);
   v("ensemble", o.ensemble);
   v("ensemble_m", o.ensemble_m);
+  v("waypoint_speed_mps", o.waypoint_speed_mps);
+  v("waypoint_gate_m", o.waypoint_gate_m);
+  v("waypoint_smoothing", o.waypoint_smoothing);
+  v("waypoint_top_down", o.waypoint_top_down);
+  v("stall_s", o.stall_s);
+  v("stall_radius_m", o.stall_radius_m);
 }
 
 }  // namespace tts::controllers::tts_loop

@@ -1,6 +1,8 @@
 #include "harness/cli/train_command.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -112,6 +114,17 @@ void RunTrainPolicy(const TrainArgs& a) {
     std::cerr << "train: subgoal labels from the relation predictor agree with the true ones on "
               << data.label_frames_agree << " of " << data.label_frames << " frames ("
               << 100.0 * data.label_frames_agree / data.label_frames << "%)\n";
+  if (!data.estimate_xy_error_m.empty()) {
+    std::vector<double> e = data.estimate_xy_error_m;
+    std::sort(e.begin(), e.end());
+    std::cerr << "train: x's estimated top centre is " << 1000 * e[e.size() / 2] << " mm (median; 90th percentile "
+              << 1000 * e[e.size() * 9 / 10] << " mm) from its true position in xy, over " << e.size()
+              << " examples\n";
+    std::vector<double> y = data.estimate_yaw_error_rad;
+    std::sort(y.begin(), y.end());
+    std::cerr << "train: the yaw of its sides is " << y[y.size() / 2] * 180 / M_PI << " degrees (median; 90th percentile "
+              << y[y.size() * 9 / 10] * 180 / M_PI << ") from its true yaw, modulo 90 degrees\n";
+  }
   if (data.train.empty()) throw UsageError(a.config + ": no training examples (data.files: no robot demos?)");
   MakeDirectories(a.out);
   const std::string commit = episode::CurrentProvenance().commit;

@@ -1,11 +1,13 @@
 #include "harness/learn/policy_examples.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 
 #include "common/config/data_path.h"
 #include "common/relations/vocabulary.h"
+#include "controllers/tts/perception/object_estimate.h"
 #include "controllers/tts/perception/perception_stand_in.h"
 #include "controllers/tts/planner/instruction_grammar.h"
 #include "controllers/tts/planner/triplet_generator.h"
@@ -13,6 +15,7 @@
 #include "controllers/tts/track/track_model.h"
 #include "harness/learn/ltp_examples.h"
 #include "harness/learn/track_examples.h"
+#include "harness/learn/waypoint_labels.h"
 
 namespace tts::learn {
 namespace {
@@ -162,6 +165,13 @@ PolicyTrainingData LoadPolicyTrainingData(const policy::PolicyConfig& config, co
           for (auto& o : tracker->PredictBatch(batch)) track_out.push_back(std::move(o));
         }
       }
+      // output: waypoint: each frame's target is the action at its next waypoint.
+      std::vector<int> next_waypoint;
+      if (net.output == "waypoint") {
+        std::vector<dataset::Action> actions;
+        for (const auto& sample : frames.samples) actions.push_back(*sample.action);
+        next_waypoint = NextWaypointPerFrame(WaypointFrames(actions), demo.num_samples);
+      }
       if (at.empty()) ++skipped;
       for (size_t i = 0; i < at.size(); ++i) {
         const int t = at[i];
@@ -178,9 +188,26 @@ PolicyTrainingData LoadPolicyTrainingData(const policy::PolicyConfig& config, co
                                             tracker ? &track_in[i] : nullptr, tracker ? &track_out[i] : nullptr);
         ex.target.resize(static_cast<size_t>(net.chunk) * policy::kActionSize);
         for (int k = 0; k < net.chunk; ++k) {
-          const dataset::Sample& a = frames.samples[std::min(t + k, demo.num_samples - 1)];
+          const int target_frame = next_waypoint.empty() ? std::min(t + k, demo.num_samples - 1) : next_waypoint[t];
+          const dataset::Sample& a = frames.samples[target_frame];
           policy::PolicyAction target{a.action->base_T_tcp_target, a.action->gripper_width_m};
-          policy::EncodeAction(s.base_T_tcp, target, &ex.target[static_cast<size_t>(k) * policy::kActionSize]);
+          policy::EncodeAction(s.base_T_tcp, target, &ex.target[static_cast<size_t>(k) * policy::kActionSize],
+                               net.output == "waypoint");
+        }
+        // How far the estimate of x's centre is from its true pose (reported, never used).
+        const auto& names = demo.spec.object_names;
+        const auto it = std::find(names.begin(), names.end(), subgoal[t]->subject);
+        if (ex.input.objects.size() >= 4 && ex.input.objects[0] > 0.5f && it != names.end()) {
+          const Eigen::Vector3d estimate =
+              s.base_T_tcp.translation() +
+              Eigen::Vector3d(ex.input.objects[1], ex.input.objects[2], ex.input.objects[3]) / policy::kPositionScale;
+          const Eigen::Vector3d truth = s.world_T_objects[static_cast<size_t>(it - names.begin())].translation();
+          data.estimate_xy_error_m.push_back((estimate - truth).head<2>().norm());
+          // The sides' yaw (modulo 90 degrees) against the object's: the angle of its x axis.
+          const Eigen::Matrix3d R = s.world_T_objects[static_cast<size_t>(it - names.begin())].linear();
+          const double true_yaw = std::atan2(R(1, 0), R(0, 0));
+          const double yaw = ex.input.objects[6] + policy::TcpYaw(s.base_T_tcp.rotation());
+          data.estimate_yaw_error_rad.push_back(std::abs(perception::FoldAngle(yaw - true_yaw, M_PI / 2)));
         }
         (validation ? data.val : data.train).push_back(std::move(ex));
       }

@@ -2,7 +2,8 @@
 // Action Policy examples from the robot demos (issue 13 item 1): every stride-th frame of a demo
 // goes through the perception stand-in, the Track Predictor (the prior of both views, seeded in
 // the subgoal's masks as the controller seeds it) and the policy's featurizer; its target is
-// the demo's commanded actions at that frame and the chunk-1 after it. The subgoal a frame
+// the demo's commanded actions at that frame and the chunk-1 after it (output: chunk), or the
+// commanded action at its next waypoint (output: waypoint; waypoint_labels.h). The subgoal a frame
 // pursues is the next actionable change (planner::IsActionable: what the planner issues) at or
 // after it. Where changes come from:
 //  - demos with @annotated: their recorded transitions (the labels a learner may use);
@@ -39,6 +40,10 @@ struct PolicyTrainingData {
   // Over the demos labelled by the relation predictor: frames whose subgoal equals the one the
   // true labels give (reported, never trained on).
   long label_frames = 0, label_frames_agree = 0;
+  // Per example with x perceived: the xy distance of x's estimated top centre
+  // (perception/object_estimate.h) from its true position (reported, never trained on).
+  std::vector<double> estimate_xy_error_m;
+  std::vector<double> estimate_yaw_error_rad;  // the sides' yaw against x's, modulo 90 degrees
   std::vector<std::string> summary;  // one line per file
 };
 

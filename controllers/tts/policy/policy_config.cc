@@ -14,7 +14,7 @@ PolicyConfig PolicyConfigFromYaml(const std::string& text, const std::string& so
   if (root.Has("network")) {
     const auto n = root["network"];
     n.RequireOnlyKeys({"image_px", "width", "layers", "heads", "feedforward", "dropout", "chunk", "track_prior",
-                       "track_points", "track_horizon", "reference_frames", "image_pool"});
+                       "track_points", "track_horizon", "reference_frames", "image_pool", "output", "object_estimates"});
     auto& w = c.network;
     w.image_px = n.Get("image_px", w.image_px);
     w.width = n.Get("width", w.width);
@@ -28,7 +28,14 @@ PolicyConfig PolicyConfigFromYaml(const std::string& text, const std::string& so
     w.track_horizon = n.Get("track_horizon", w.track_horizon);
     w.reference_frames = n.Get("reference_frames", w.reference_frames);
     w.image_pool = n.Get("image_pool", w.image_pool);
+    w.output = n.Get("output", w.output);
+    w.object_estimates = n.Get("object_estimates", w.object_estimates);
     if (w.image_pool != "flatten" && w.image_pool != "mean") n["image_pool"].Fail("'flatten' or 'mean'");
+    if (w.output != "chunk" && w.output != "waypoint") n["output"].Fail("'chunk' or 'waypoint'");
+    if (w.output == "waypoint") {
+      if (n.Has("chunk") && w.chunk != 1) n["chunk"].Fail("1 or left out (output: waypoint predicts one pose)");
+      w.chunk = 1;
+    }
     if (w.image_px < 32 || w.image_px % 16 != 0) n["image_px"].Fail("a multiple of 16, >= 32 (the encoder's stride)");
     if (w.width < 8) n["width"].Fail("an integer >= 8");
     if (w.layers < 1) n["layers"].Fail("an integer >= 1");
@@ -74,6 +81,8 @@ std::vector<int64_t> PolicyInputShape(const PolicyNetworkConfig& n) {
                                 n.track_horizon, n.chunk, n.width, n.layers};
   if (n.reference_frames) shape.push_back(1);  // a head of another size
   if (n.image_pool == "mean") shape.push_back(2);  // an image layer of another size
+  if (n.output == "waypoint") shape.push_back(3);  // the same weights, another meaning
+  if (n.object_estimates) shape.push_back(4);  // one more token
   return shape;
 }
 

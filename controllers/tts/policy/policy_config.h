@@ -30,6 +30,16 @@ struct PolicyNetworkConfig {
   // 8 numbers into a linear layer) or "mean" (the channels averaged over the map: appearance
   // without position, which the subgoal geometry and the track prior carry).
   std::string image_pool = "flatten";
+  // What the head predicts: "chunk" (the next `chunk` commanded actions, ensembled by the
+  // controller) or "waypoint" (the pose and opening the demo's motion heads for next: the end of
+  // its current move or its next gripper change; chunk must be 1; the controller moves towards it
+  // at a bounded speed, controllers/tts/policy/waypoint_follower.h). A waypoint's rotation is
+  // relative to the TCP's (a chunk's is in the base frame).
+  std::string output = "chunk";
+  // An object token from perception/object_estimate.h (where x's and y's tops are and how they
+  // are turned, relative to the TCP); with reference_frames the references are those tops'
+  // centres instead of the mean of the masks' pixels.
+  bool object_estimates = false;
 };
 
 struct PolicyAugmentConfig {

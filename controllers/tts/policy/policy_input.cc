@@ -6,6 +6,7 @@
 
 #include "common/relations/vocabulary.h"
 #include "common/vision/point_seeds.h"
+#include "controllers/tts/perception/object_estimate.h"
 #include "controllers/tts/relation/ltp_input.h"
 
 namespace tts::policy {
@@ -55,17 +56,32 @@ std::vector<float> ProprioOf(const robots::RobotState& robot) {
   return p;
 }
 
-void EncodeAction(const Eigen::Isometry3d& tcp_now, const PolicyAction& target, float* out) {
+double TcpYaw(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
+Eigen::Matrix3d TopDownRotation(double yaw) {
+  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+void EncodeAction(const Eigen::Isometry3d& tcp_now, const PolicyAction& target, float* out, bool relative_rotation) {
   const Eigen::Vector3d d = target.base_T_tcp_target.translation() - tcp_now.translation();
   for (int i = 0; i < 3; ++i) out[i] = static_cast<float>(kPositionScale * d[i]);
-  const auto r6 = RotationTo6d(target.base_T_tcp_target.rotation());
+  Eigen::Matrix3d R = relative_rotation ? Eigen::Matrix3d(tcp_now.rotation().transpose() * target.base_T_tcp_target.rotation())
+                                        : Eigen::Matrix3d(target.base_T_tcp_target.rotation());
+  // The hand is symmetric about its z axis: of a relative turn and the same turned by half a
+  // revolution (the same grasp), the smaller (else the expert's choice between the two, made
+  // for the place it goes to, leaves two labels for one view).
+  if (relative_rotation && std::abs(std::atan2(R(1, 0), R(0, 0))) > M_PI / 2)
+    R = R * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const auto r6 = RotationTo6d(R);
   std::copy(r6.begin(), r6.end(), out + 3);
   out[9] = static_cast<float>(kPositionScale * target.gripper_width_m);
 }
 
-PolicyAction DecodeAction(const Eigen::Isometry3d& tcp_now, const float* out) {
+PolicyAction DecodeAction(const Eigen::Isometry3d& tcp_now, const float* out, bool relative_rotation) {
   PolicyAction a;
-  a.base_T_tcp_target.linear() = RotationFrom6d(out + 3);
+  a.base_T_tcp_target.linear() =
+      relative_rotation ? Eigen::Matrix3d(tcp_now.rotation() * RotationFrom6d(out + 3)) : RotationFrom6d(out + 3);
   a.base_T_tcp_target.translation() =
       tcp_now.translation() + Eigen::Vector3d(out[0], out[1], out[2]) / kPositionScale;
   a.gripper_width_m = std::max(0.0, out[9] / kPositionScale);
@@ -169,6 +185,23 @@ PolicyInput BuildPolicyInput(const std::vector<robots::CameraFrame>& views,
       for (int i = 0; i < 3; ++i) s[rel + i] = static_cast<float>(kPositionScale * d[i]);
       s[vis] = 1.0f;
     }
+  }
+  // Where x and y are and how they are turned (perception/object_estimate.h), relative to the TCP.
+  in.objects.assign(2 * kObjectFeatures, 0.0f);
+  const double tcp_yaw = TcpYaw(robot.base_T_tcp.rotation());
+  for (int i = 0; i < 2; ++i) {
+    const perception::ObjectEstimate e = perception::EstimateObject(views, instances, i == 0 ? subgoal.subject : subgoal.object);
+    if (!e.seen) continue;
+    float* f = &in.objects[static_cast<size_t>(i) * kObjectFeatures];
+    const Eigen::Vector3d d = e.top_centre - tcp;
+    f[0] = 1.0f;
+    for (int k = 0; k < 3; ++k) f[1 + k] = static_cast<float>(kPositionScale * d[k]);
+    f[4] = static_cast<float>(kPositionScale * e.top_centre.z());
+    f[5] = static_cast<float>(kPositionScale * e.top_radius_m);
+    f[6] = static_cast<float>(perception::FoldAngle(e.yaw4_rad - tcp_yaw, M_PI / 2));
+    f[7] = static_cast<float>(e.strength4);
+    f[8] = static_cast<float>(perception::FoldAngle(e.yaw2_rad - tcp_yaw, M_PI));
+    f[9] = static_cast<float>(e.strength2);
   }
   const int base = kSubgoalRelativeOffset + 8;
   s[base + subgoal.relation_from] = 1.0f;

@@ -37,6 +37,10 @@ inline constexpr int kProprioSize = 17;
 inline constexpr int kGeometrySize = 15;  // per instance and view: relation::kGeometrySize
 inline constexpr int kActionSize = 10;    // per chunk step: position (3), rotation (6), opening (1)
 inline constexpr int kTrackChannels = 3;  // per point and step: du, dv (scaled), visibility
+// Per instance (x, then y), from perception/object_estimate.h: seen, its top's centre relative to
+// the TCP (3, scaled), the top's height (scaled), radius (scaled), the yaw of its sides and of
+// its long axis relative to the TCP's yaw (folded to +-45 and +-90 degrees) with their strengths.
+inline constexpr int kObjectFeatures = 10;
 // Scale of positions and openings in the network (1 = 10 cm) and of track displacements (px).
 inline constexpr double kPositionScale = 10.0;
 inline constexpr double kTrackScalePx = 16.0;
@@ -55,6 +59,7 @@ struct PolicyInput {
   std::vector<float> subgoal;   // SubgoalSize()
   // kNumViews x points x horizon x kTrackChannels; empty when the policy takes no track prior.
   std::vector<float> track;
+  std::vector<float> objects;  // 2 x kObjectFeatures (x, y)
 };
 
 // The subgoal a step pursues: (x, r -> r', y) with r the relation perceived when it was issued.
@@ -92,10 +97,19 @@ PolicyInput BuildPolicyInput(const std::vector<robots::CameraFrame>& views,
 // The proprioception numbers of a robot state.
 std::vector<float> ProprioOf(const robots::RobotState& robot);
 
-// The training target of one chunk step: `target` relative to `tcp_now` (kActionSize numbers).
-void EncodeAction(const Eigen::Isometry3d& tcp_now, const PolicyAction& target, float* out);
+// The training target of one chunk step: `target` relative to `tcp_now` (kActionSize numbers):
+// its position relative to the TCP's, its rotation in the base frame or, with
+// `relative_rotation`, relative to the TCP's (tcp_now.R^T target.R), of a turn about the TCP's z
+// more than 90 degrees the equal grasp turned by 180 (the hand is symmetric).
+void EncodeAction(const Eigen::Isometry3d& tcp_now, const PolicyAction& target, float* out,
+                  bool relative_rotation = false);
 // And back: one chunk step of a network output, given the TCP when the input was taken.
-PolicyAction DecodeAction(const Eigen::Isometry3d& tcp_now, const float* out);
+PolicyAction DecodeAction(const Eigen::Isometry3d& tcp_now, const float* out, bool relative_rotation = false);
+
+// The yaw of a TCP rotation: the heading of its x axis in the base frame.
+double TcpYaw(const Eigen::Matrix3d& R);
+// The top-down TCP rotation (the gripper pointing down, z along -z of the base) of that yaw.
+Eigen::Matrix3d TopDownRotation(double yaw);
 
 // The masks of x and y in one view (perceived instances by label), view-sized.
 void SubgoalMasks(const robots::CameraFrame& frame, const std::vector<perception::InstanceView>& instances,

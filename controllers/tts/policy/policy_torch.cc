@@ -24,6 +24,7 @@ struct Batch {
   torch::Tensor proprio;  // [B,kProprioSize]
   torch::Tensor subgoal;  // [B,S]
   torch::Tensor track;    // [2B,Q*H*3], undefined without the prior
+  torch::Tensor objects;  // [B,2*kObjectFeatures], undefined without object_estimates
   torch::Tensor target;   // [B,K*10], training and validation only
 };
 
@@ -38,6 +39,9 @@ void CheckInput(const PolicyInput& in, const PolicyNetworkConfig& c) {
   if (c.track_prior && in.track.size() != track)
     throw std::invalid_argument("policy: the track prior has " + std::to_string(in.track.size()) + " numbers, expected " +
                                 std::to_string(track));
+  if (c.object_estimates && in.objects.size() != 2 * static_cast<size_t>(kObjectFeatures))
+    throw std::invalid_argument("policy: the object estimates have " + std::to_string(in.objects.size()) +
+                                " numbers, expected " + std::to_string(2 * kObjectFeatures));
 }
 
 Batch MakeBatch(const std::vector<const PolicyInput*>& inputs, const std::vector<const PolicyExample*>* examples,
@@ -73,6 +77,12 @@ Batch MakeBatch(const std::vector<const PolicyInput*>& inputs, const std::vector
     for (int64_t e = 0; e < B; ++e)
       std::copy(inputs[e]->track.begin(), inputs[e]->track.end(), track.data_ptr<float>() + 2 * e * T);
     b.track = track;
+  }
+  if (c.object_estimates) {
+    auto objects = torch::empty({B, 2 * kObjectFeatures});
+    for (int64_t e = 0; e < B; ++e)
+      std::copy(inputs[e]->objects.begin(), inputs[e]->objects.end(), objects.data_ptr<float>() + e * 2 * kObjectFeatures);
+    b.objects = objects;
   }
   if (examples) {
     const int64_t A = static_cast<int64_t>(c.chunk) * kActionSize;
@@ -114,6 +124,7 @@ struct PolicyNetImpl : torch::nn::Module {
       track_in =
           register_module("track_in", Mlp(static_cast<int64_t>(c.track_points) * c.track_horizon * kTrackChannels, 2 * d, d));
     }
+    if (c.object_estimates) objects_in = register_module("objects_in", Mlp(2 * kObjectFeatures, 2 * d, d));
     auto layer = nn::TransformerEncoderLayerOptions(d, c.heads).dim_feedforward(c.feedforward).dropout(c.dropout);
     transformer =
         register_module("transformer", nn::TransformerEncoder(nn::TransformerEncoderOptions(layer, c.layers)));
@@ -134,6 +145,7 @@ struct PolicyNetImpl : torch::nn::Module {
       track = track_in->forward(b.track).view({B, kNumViews, d}) + view_emb + type_emb[2];  // [B,2,d]
       tokens.push_back(track);
     }
+    if (cfg.object_estimates) tokens.push_back((objects_in->forward(b.objects) + type_emb[4]).unsqueeze(1));
     tokens.push_back((action_token + type_emb[3]).expand({B, 1, d}));
     auto seq = torch::cat(tokens, 1);                               // [B,S,d]
     auto h = transformer->forward(seq.transpose(0, 1)).transpose(0, 1);  // [B,S,d]
@@ -143,12 +155,21 @@ struct PolicyNetImpl : torch::nn::Module {
     auto out = head->forward(act);  // [B,K*per_step]
     if (!cfg.reference_frames) return out;  // [B,K*10]
     // Each step's position: the weighted sum of (TCP + d0), (x + d1), (y + d2), all relative to
-    // the TCP; x and y from the subgoal numbers, left out where not perceived.
+    // the TCP; x and y from the subgoal numbers (or the object estimates), left out where not
+    // perceived.
     const int64_t K = cfg.chunk;
     out = out.view({B, K, kReferenceHeadSize});
-    const auto x = b.subgoal.slice(1, kSubgoalRelativeOffset, kSubgoalRelativeOffset + 3);
-    const auto y = b.subgoal.slice(1, kSubgoalRelativeOffset + 3, kSubgoalRelativeOffset + 6);
-    const auto seen = b.subgoal.slice(1, kSubgoalRelativeOffset + 6, kSubgoalRelativeOffset + 8) > 0.5;  // [B,2]
+    torch::Tensor x, y, seen;
+    if (cfg.object_estimates) {
+      const int64_t F = kObjectFeatures;
+      x = b.objects.slice(1, 1, 4);
+      y = b.objects.slice(1, F + 1, F + 4);
+      seen = torch::stack({b.objects.select(1, 0), b.objects.select(1, F)}, 1) > 0.5;  // [B,2]
+    } else {
+      x = b.subgoal.slice(1, kSubgoalRelativeOffset, kSubgoalRelativeOffset + 3);
+      y = b.subgoal.slice(1, kSubgoalRelativeOffset + 3, kSubgoalRelativeOffset + 6);
+      seen = b.subgoal.slice(1, kSubgoalRelativeOffset + 6, kSubgoalRelativeOffset + 8) > 0.5;  // [B,2]
+    }
     auto refs = torch::stack({torch::zeros_like(x), x, y}, 1).unsqueeze(1);                         // [B,1,3,3]
     auto pos = refs + out.slice(2, 0, 9).view({B, K, 3, 3});                                           // [B,K,3,3]
     auto available = torch::cat({torch::ones({B, 1}, torch::kBool), seen}, 1).unsqueeze(1);          // [B,1,3]
@@ -159,7 +180,8 @@ struct PolicyNetImpl : torch::nn::Module {
   }
 
   PolicyNetworkConfig cfg;
-  torch::nn::Sequential encoder{nullptr}, proprio_in{nullptr}, subgoal_in{nullptr}, track_in{nullptr}, head{nullptr};
+  torch::nn::Sequential encoder{nullptr}, proprio_in{nullptr}, subgoal_in{nullptr}, track_in{nullptr},
+      objects_in{nullptr}, head{nullptr};
   torch::nn::Linear image_fc{nullptr};
   torch::nn::TransformerEncoder transformer{nullptr};
   torch::Tensor view_emb, action_token, type_emb;
@@ -180,6 +202,13 @@ void Augment(Batch& b, const PolicyAugmentConfig& a) {
   if (a.proprio_noise > 0) {
     b.proprio = b.proprio + torch::randn_like(b.proprio) * a.proprio_noise;
     b.subgoal = b.subgoal + torch::randn_like(b.subgoal) * a.proprio_noise;
+    if (b.objects.defined()) {
+      // Noise on the estimates, not on the seen flags.
+      auto noise = torch::randn_like(b.objects) * a.proprio_noise;
+      noise.select(1, 0).zero_();
+      noise.select(1, kObjectFeatures).zero_();
+      b.objects = b.objects + noise;
+    }
   }
 }
 
@@ -295,6 +324,7 @@ std::string HashPolicyExamples(const std::vector<PolicyExample>& train, const st
       h.UpdateVector(e.input.proprio);
       h.UpdateVector(e.input.subgoal);
       h.UpdateVector(e.input.track);
+      h.UpdateVector(e.input.objects);
       h.UpdateVector(e.target);
     }
   }

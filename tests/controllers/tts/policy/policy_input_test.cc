@@ -2,6 +2,8 @@
 // slots inside their masks, and the input carries the subgoal's masks and where x and y are
 // relative to the TCP (from depth and the camera pose).
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "common/relations/vocabulary.h"
@@ -41,6 +43,26 @@ TEST(PolicyInput, ActionsAreRelativeToTheTcpAndRoundTrip) {
   EXPECT_NEAR(back.gripper_width_m, 0.03, 1e-7);
   enc[9] = -0.2;  // a negative opening is no opening
   EXPECT_EQ(DecodeAction(now, enc).gripper_width_m, 0.0);
+}
+
+TEST(PolicyInput, RelativeRotationsAreInTheTcpFrameAndRoundTrip) {
+  Eigen::Isometry3d now = Eigen::Isometry3d::Identity();
+  now.linear() = (Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+  PolicyAction target;
+  target.base_T_tcp_target.linear() = now.linear() * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  float enc[kActionSize];
+  EncodeAction(now, target, enc, /*relative_rotation=*/true);
+  // A turn of 0.3 rad about the TCP's z: the first column (cos, sin, 0).
+  EXPECT_NEAR(enc[3], std::cos(0.3), 1e-5);
+  EXPECT_NEAR(enc[4], std::sin(0.3), 1e-5);
+  const PolicyAction back = DecodeAction(now, enc, true);
+  EXPECT_LT((back.base_T_tcp_target.linear() - target.base_T_tcp_target.linear()).norm(), 1e-5);
+  EXPECT_NEAR(TcpYaw(now.linear()), 0.4, 1e-9);
+  // A turn of 2.8 rad is the same grasp as one of 2.8 - pi: that is the label.
+  target.base_T_tcp_target.linear() = now.linear() * Eigen::AngleAxisd(2.8, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  EncodeAction(now, target, enc, true);
+  EXPECT_NEAR(std::atan2(enc[4], enc[3]), 2.8 - M_PI, 1e-5);
 }
 
 TEST(PolicyInput, TrackPointsSitInTheirSlotsInsideTheirMasks) {
@@ -90,6 +112,13 @@ TEST(PolicyInput, CarriesTheMasksAndWhereXAndYAreFromTheTcp) {
   EXPECT_EQ(in.subgoal[rel + 8 + relations::Code(relations::kApart)], 1.0f);
   EXPECT_EQ(in.subgoal[rel + 8 + R + relations::Code(relations::kOn)], 1.0f);
   EXPECT_TRUE(in.track.empty());
+  // The object estimates: red's top (a flat square, all 2 m deep) has the same centre.
+  ASSERT_EQ(in.objects.size(), 2u * kObjectFeatures);
+  EXPECT_EQ(in.objects[0], 1.0f);
+  EXPECT_NEAR(in.objects[1], -9.0, 0.5);
+  EXPECT_NEAR(in.objects[2], -8.0, 0.5);
+  EXPECT_NEAR(in.objects[3], 70.0, 1e-3);
+  EXPECT_EQ(in.objects[kObjectFeatures], 1.0f);  // blue seen
   // Views of another size than the policy takes are refused.
   EXPECT_THROW(BuildPolicyInput(views, instances, robot, sg, 32), std::invalid_argument);
 }

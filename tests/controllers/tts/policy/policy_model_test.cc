@@ -79,6 +79,9 @@ TEST(PolicyConfig, RefusesWhatDoesNotFit) {
   EXPECT_NE(error("network: {track_points: 7}").find("track_points"), std::string::npos);
   EXPECT_NE(error("data: {labels: true_labels}").find("labels"), std::string::npos);
   EXPECT_NE(error("network: {image_pool: max}").find("image_pool"), std::string::npos);
+  EXPECT_NE(error("network: {output: pose}").find("output"), std::string::npos);
+  EXPECT_NE(error("network: {output: waypoint, chunk: 8}").find("chunk"), std::string::npos);
+  EXPECT_EQ(PolicyConfigFromYaml("network: {output: waypoint}", "p.yaml").network.chunk, 1);
   EXPECT_NE(error("network: {colour: 1}").find("colour"), std::string::npos);
   EXPECT_NE(error("model: track").find("'policy'"), std::string::npos);
   EXPECT_EQ(error("model: policy"), "");

@@ -1,5 +1,5 @@
 #pragma once
-// A tiny policy config (32 px views, width 16, one layer, chunk 2, a small track prior) and
+// A tiny policy config (32 px views, width 16, one layer, chunk 2 or a waypoint, a small track prior) and
 // random examples of its sizes: inputs for policy model tests.
 
 #include <random>
@@ -11,13 +11,16 @@
 
 namespace tts::policy::testing {
 
-// `variant` true: reference frames and a mean-pooled image token (the other network options).
+// `variant` true: the other network options (a waypoint output with reference frames, the
+// object token, a mean-pooled image token).
 inline PolicyConfig TinyPolicyConfig(int epochs, int batch_size, bool variant = false) {
   const std::string yaml =
       "model: policy\n"
-      "network: {image_px: 32, width: 16, layers: 1, heads: 2, feedforward: 32, dropout: 0, chunk: 2,\n"
-      "          track_prior: true, track_points: 4, track_horizon: 3, reference_frames: " +
-      std::string(variant ? "true, image_pool: mean" : "false") + "}\n"
+      "network: {image_px: 32, width: 16, layers: 1, heads: 2, feedforward: 32, dropout: 0,\n"
+      "          track_prior: true, track_points: 4, track_horizon: 3, " +
+      std::string(variant ? "output: waypoint, reference_frames: true, object_estimates: true, image_pool: mean"
+                          : "chunk: 2, reference_frames: false") +
+      "}\n"
       "training: {epochs: " +
       std::to_string(epochs) + ", batch_size: " + std::to_string(batch_size) +
       ", learning_rate: 0.003, threads: 1, checkpoint_every: 1000, log_every: 1000}\n";
@@ -38,6 +41,9 @@ inline std::vector<PolicyExample> SyntheticPolicyExamples(const PolicyConfig& cf
     for (auto& p : in.proprio) p = u(rng);
     in.subgoal.resize(SubgoalSize());
     for (auto& p : in.subgoal) p = u(rng);
+    in.objects.resize(2 * kObjectFeatures);
+    for (auto& p : in.objects) p = u(rng);
+    in.objects[0] = in.objects[kObjectFeatures] = 1.0f;  // both seen
     in.track.resize(static_cast<size_t>(kNumViews) * net.track_points * net.track_horizon * kTrackChannels);
     for (auto& p : in.track) p = u(rng);
     out[e].target.resize(static_cast<size_t>(net.chunk) * kActionSize);
