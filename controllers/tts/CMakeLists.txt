@@ -11,7 +11,7 @@ tts_library(tts_learning_torch
 
 tts_library(tts_perception
   SRCS perception/perception_stand_in.cc perception/object_estimate.cc
-  DEPS tts_controller_api)
+  DEPS tts_controller_api tts_vision)
 
 tts_library(tts_relation_base
   SRCS relation/ltp_input.cc relation/ltp_config.cc relation/change_flag.cc relation/relation_monitor.cc

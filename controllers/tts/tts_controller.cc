@@ -86,7 +86,7 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
   }
   const policy::PolicyInput in =
       policy::BuildPolicyInput(obs.views, instances, obs.robot, spec, net.image_px, track_in ? &*track_in : nullptr,
-                               track_out ? &*track_out : nullptr);
+                               track_out ? &*track_out : nullptr, net.object_estimates);
   const std::vector<float> out = policy_->Predict(in);
   std::vector<policy::PolicyAction> chunk;
   for (int k = 0; k < net.chunk; ++k)

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -115,15 +116,17 @@ void RunTrainPolicy(const TrainArgs& a) {
               << data.label_frames_agree << " of " << data.label_frames << " frames ("
               << 100.0 * data.label_frames_agree / data.label_frames << "%)\n";
   if (!data.estimate_xy_error_m.empty()) {
-    std::vector<double> e = data.estimate_xy_error_m;
-    std::sort(e.begin(), e.end());
-    std::cerr << "train: x's estimated top centre is " << 1000 * e[e.size() / 2] << " mm (median; 90th percentile "
-              << 1000 * e[e.size() * 9 / 10] << " mm) from its true position in xy, over " << e.size()
-              << " examples\n";
-    std::vector<double> y = data.estimate_yaw_error_rad;
-    std::sort(y.begin(), y.end());
-    std::cerr << "train: the yaw of its sides is " << y[y.size() / 2] * 180 / M_PI << " degrees (median; 90th percentile "
-              << y[y.size() * 9 / 10] * 180 / M_PI << ") from its true yaw, modulo 90 degrees\n";
+    // The median and the 90th percentile, scaled.
+    const auto quantiles = [](std::vector<double> v, double scale) {
+      std::sort(v.begin(), v.end());
+      return std::pair{scale * v[v.size() / 2], scale * v[v.size() * 9 / 10]};
+    };
+    const auto [xy50, xy90] = quantiles(data.estimate_xy_error_m, 1000);
+    const auto [yaw50, yaw90] = quantiles(data.estimate_yaw_error_rad, 180 / M_PI);
+    std::cerr << "train: x's estimated top centre is " << xy50 << " mm (median; 90th percentile " << xy90
+              << " mm) from its true position in xy, over " << data.estimate_xy_error_m.size() << " examples\n"
+              << "train: the yaw of its sides is " << yaw50 << " degrees (median; 90th percentile " << yaw90
+              << ") from its true yaw, modulo 90 degrees\n";
   }
   if (data.train.empty()) throw UsageError(a.config + ": no training examples (data.files: no robot demos?)");
   MakeDirectories(a.out);

@@ -185,7 +185,8 @@ PolicyTrainingData LoadPolicyTrainingData(const policy::PolicyConfig& config, co
         ex.demo = demo_id;
         ex.frame = t;
         ex.input = policy::BuildPolicyInput(frames.views[t], frames.instances[t], robot, *subgoal[t], net.image_px,
-                                            tracker ? &track_in[i] : nullptr, tracker ? &track_out[i] : nullptr);
+                                            tracker ? &track_in[i] : nullptr, tracker ? &track_out[i] : nullptr,
+                                            net.object_estimates);
         ex.target.resize(static_cast<size_t>(net.chunk) * policy::kActionSize);
         for (int k = 0; k < net.chunk; ++k) {
           const int target_frame = next_waypoint.empty() ? std::min(t + k, demo.num_samples - 1) : next_waypoint[t];
@@ -205,7 +206,7 @@ PolicyTrainingData LoadPolicyTrainingData(const policy::PolicyConfig& config, co
           data.estimate_xy_error_m.push_back((estimate - truth).head<2>().norm());
           // The sides' yaw (modulo 90 degrees) against the object's: the angle of its x axis.
           const Eigen::Matrix3d R = s.world_T_objects[static_cast<size_t>(it - names.begin())].linear();
-          const double true_yaw = std::atan2(R(1, 0), R(0, 0));
+          const double true_yaw = policy::TcpYaw(R);
           const double yaw = ex.input.objects[6] + policy::TcpYaw(s.base_T_tcp.rotation());
           data.estimate_yaw_error_rad.push_back(std::abs(perception::FoldAngle(yaw - true_yaw, M_PI / 2)));
         }

@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 
+#include "common/vision/camera_model.h"
+
 namespace tts::perception {
 
 double FoldAngle(double a, double period) {
@@ -31,7 +33,7 @@ ObjectEstimate EstimateObject(const std::vector<robots::CameraFrame>& views,
           const double d = f.depth_m.at(u, v);
           if (!(d > 0) || !std::isfinite(d)) continue;
           // Pixel centres at +0.5 (docs/dataset.md).
-          cloud.push_back(f.world_T_cam * Eigen::Vector3d((u + 0.5 - K.cx) / K.fx * d, (v + 0.5 - K.cy) / K.fy * d, d));
+          cloud.push_back(vision::Unproject(K, f.world_T_cam, Eigen::Vector2d(u + 0.5, v + 0.5), d));
         }
     }
   }
@@ -45,10 +47,11 @@ ObjectEstimate EstimateObject(const std::vector<robots::CameraFrame>& views,
   const size_t q = static_cast<size_t>(0.95 * static_cast<double>(z.size() - 1));
   std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(q), z.end());
   const double top = z[q];
+  const auto on_top = [&](const Eigen::Vector3d& p) { return p.z() >= top - top_band_m && p.z() <= top + top_band_m; };
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   int n = 0;
   for (const auto& p : cloud)
-    if (p.z() >= top - top_band_m && p.z() <= top + top_band_m) {
+    if (on_top(p)) {
       sum += p;
       ++n;
     }
@@ -60,7 +63,7 @@ ObjectEstimate EstimateObject(const std::vector<robots::CameraFrame>& views,
   const int every = std::max(1, n / 2000);
   int i = 0;
   for (const auto& p : cloud)
-    if (p.z() >= top - top_band_m && p.z() <= top + top_band_m && i++ % every == 0)
+    if (on_top(p) && i++ % every == 0)
       pts.push_back(p.head<2>() - e.top_centre.head<2>());
   // The extent along axes turned by a: 2nd to 98th percentile (a few stray pixels do not count).
   struct Extent {

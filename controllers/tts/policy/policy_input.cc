@@ -71,7 +71,7 @@ void EncodeAction(const Eigen::Isometry3d& tcp_now, const PolicyAction& target, 
   // The hand is symmetric about its z axis: of a relative turn and the same turned by half a
   // revolution (the same grasp), the smaller (else the expert's choice between the two, made
   // for the place it goes to, leaves two labels for one view).
-  if (relative_rotation && std::abs(std::atan2(R(1, 0), R(0, 0))) > M_PI / 2)
+  if (relative_rotation && std::abs(TcpYaw(R)) > M_PI / 2)
     R = R * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const auto r6 = RotationTo6d(R);
   std::copy(r6.begin(), r6.end(), out + 3);
@@ -125,7 +125,8 @@ track::TrackViewInput SeedTrackView(const robots::CameraFrame& frame, const perc
 PolicyInput BuildPolicyInput(const std::vector<robots::CameraFrame>& views,
                              const std::vector<std::vector<perception::InstanceView>>& instances,
                              const robots::RobotState& robot, const SubgoalSpec& subgoal, int image_px,
-                             const track::TrackInput* track_in, const track::TrackOutput* track_out) {
+                             const track::TrackInput* track_in, const track::TrackOutput* track_out,
+                             bool object_estimates) {
   if (views.size() != kNumViews || instances.size() != kNumViews)
     throw std::invalid_argument("policy input: expected " + std::to_string(kNumViews) + " views, got " +
                                 std::to_string(views.size()));
@@ -187,9 +188,9 @@ PolicyInput BuildPolicyInput(const std::vector<robots::CameraFrame>& views,
     }
   }
   // Where x and y are and how they are turned (perception/object_estimate.h), relative to the TCP.
-  in.objects.assign(2 * kObjectFeatures, 0.0f);
+  if (object_estimates) in.objects.assign(2 * kObjectFeatures, 0.0f);
   const double tcp_yaw = TcpYaw(robot.base_T_tcp.rotation());
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < (object_estimates ? 2 : 0); ++i) {
     const perception::ObjectEstimate e = perception::EstimateObject(views, instances, i == 0 ? subgoal.subject : subgoal.object);
     if (!e.seen) continue;
     float* f = &in.objects[static_cast<size_t>(i) * kObjectFeatures];

@@ -59,7 +59,7 @@ struct PolicyInput {
   std::vector<float> subgoal;   // SubgoalSize()
   // kNumViews x points x horizon x kTrackChannels; empty when the policy takes no track prior.
   std::vector<float> track;
-  std::vector<float> objects;  // 2 x kObjectFeatures (x, y)
+  std::vector<float> objects;  // 2 x kObjectFeatures (x, y); empty without object_estimates
 };
 
 // The subgoal a step pursues: (x, r -> r', y) with r the relation perceived when it was issued.
@@ -87,12 +87,14 @@ track::TrackViewInput SeedTrackView(const robots::CameraFrame& frame, const perc
 // Builds the input. `instances[k]` are the perceived instances of views[k]; x and y are looked
 // up by label (an instance not perceived in a view gives an empty mask and zero geometry there).
 // `track_in`/`track_out` (both or neither) are the Track Predictor's input and prediction for
-// this frame; with neither, `track` stays empty. Throws std::invalid_argument on a view count
-// other than kNumViews or images of another size than image_px.
+// this frame; with neither, `track` stays empty. `objects` is filled only with object_estimates
+// (a policy without the object token does not pay for them). Throws std::invalid_argument on a
+// view count other than kNumViews or images of another size than image_px.
 PolicyInput BuildPolicyInput(const std::vector<robots::CameraFrame>& views,
                              const std::vector<std::vector<perception::InstanceView>>& instances,
                              const robots::RobotState& robot, const SubgoalSpec& subgoal, int image_px,
-                             const track::TrackInput* track_in = nullptr, const track::TrackOutput* track_out = nullptr);
+                             const track::TrackInput* track_in = nullptr, const track::TrackOutput* track_out = nullptr,
+                             bool object_estimates = false);
 
 // The proprioception numbers of a robot state.
 std::vector<float> ProprioOf(const robots::RobotState& robot);

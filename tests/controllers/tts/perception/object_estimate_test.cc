@@ -9,6 +9,8 @@
 
 #include <Eigen/Geometry>
 
+#include "common/vision/camera_model.h"
+
 namespace tts::perception {
 namespace {
 
@@ -37,7 +39,7 @@ Scene Top(const Eigen::Vector2d& centre, double length, double width, double yaw
   for (int v = 0; v < N; ++v)
     for (int u = 0; u < N; ++u) {
       const double d = 0.46;
-      const Eigen::Vector3d p = f.world_T_cam * Eigen::Vector3d((u + 0.5 - f.K.cx) / f.K.fx * d, (v + 0.5 - f.K.cy) / f.K.fy * d, d);
+      const Eigen::Vector3d p = vision::Unproject(f.K, f.world_T_cam, Eigen::Vector2d(u + 0.5, v + 0.5), d);
       const Eigen::Vector2d local = turn * (p.head<2>() - centre);
       f.depth_m.at(u, v) = static_cast<float>(d);
       if (std::abs(local.x()) > length / 2 || std::abs(local.y()) > width / 2) continue;

@@ -91,7 +91,7 @@ TEST(PolicyInput, CarriesTheMasksAndWhereXAndYAreFromTheTcp) {
   robot.base_T_tcp.translation() = Eigen::Vector3d(0.1, 0.0, 0.0);
   robot.gripper_width_m = 0.08;
   const SubgoalSpec sg{"red_block", "blue_block", relations::Code(relations::kApart), relations::Code(relations::kOn)};
-  const PolicyInput in = BuildPolicyInput(views, instances, robot, sg, 16);
+  const PolicyInput in = BuildPolicyInput(views, instances, robot, sg, 16, nullptr, nullptr, /*object_estimates=*/true);
   ASSERT_EQ(in.images.size(), 2u * 16 * 16 * kImageChannels);
   EXPECT_EQ(in.images[(3 * 16 + 3) * kImageChannels + 3], 255);   // x's mask at (3, 3)
   EXPECT_EQ(in.images[(3 * 16 + 3) * kImageChannels + 4], 0);
@@ -119,6 +119,7 @@ TEST(PolicyInput, CarriesTheMasksAndWhereXAndYAreFromTheTcp) {
   EXPECT_NEAR(in.objects[2], -8.0, 0.5);
   EXPECT_NEAR(in.objects[3], 70.0, 1e-3);
   EXPECT_EQ(in.objects[kObjectFeatures], 1.0f);  // blue seen
+  EXPECT_TRUE(BuildPolicyInput(views, instances, robot, sg, 16).objects.empty());  // not asked for
   // Views of another size than the policy takes are refused.
   EXPECT_THROW(BuildPolicyInput(views, instances, robot, sg, 32), std::invalid_argument);
 }
