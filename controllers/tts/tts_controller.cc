@@ -20,7 +20,7 @@ TtsController::TtsController(const TtsOptions& options) : options_(options), pla
                              " points over " + std::to_string(tracker_->config().network.horizon) +
                              " steps do not fit the policy " + options_.policy_checkpoint + " (" +
                              std::to_string(net.track_points) + " over " + std::to_string(net.track_horizon) + ")");
-  waypoints_ = net.output == "waypoint";
+  waypoints_ = net.output != "chunk";
   policy::WaypointFollowerOptions follow;
   follow.control_period_s = 1.0 / specs().control_rate_hz;
   follow.max_speed_mps = options_.waypoint_speed_mps;
@@ -51,6 +51,7 @@ void TtsController::Reset(const EpisodeInfo& episode, const GroundTruth* /*groun
   steps_ = stall_since_ = 0;
   last_follow_ = -2;
   recovering_ = false;
+  anchor_ = -1;
 }
 
 std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation& obs, const Triplet& subgoal,
@@ -89,9 +90,21 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
                                track_out ? &*track_out : nullptr, net.object_estimates);
   const std::vector<float> out = policy_->Predict(in);
   std::vector<policy::PolicyAction> chunk;
-  for (int k = 0; k < net.chunk; ++k)
-    chunk.push_back(policy::DecodeAction(obs.robot.base_T_tcp, &out[static_cast<size_t>(k) * policy::kActionSize],
-                                         waypoints_));
+  const int step = policy::StepSize(net);
+  for (int k = 0; k < net.chunk; ++k) {
+    const float* o = &out[static_cast<size_t>(k) * step];
+    if (net.output == "anchored") {
+      chunk.push_back(policy::DecodeAnchored(policy::AnchorsOf(obs.robot.base_T_tcp, in.objects), o));
+      const int anchor = static_cast<int>(std::lround(o[0]));  // 0..2: DecodeAnchored checked
+      if (anchor != anchor_) {
+        static const char* kNames[] = {"the TCP", "x", "y"};
+        report->events.push_back(std::string("policy: the waypoint against ") + kNames[anchor]);
+        anchor_ = anchor;
+      }
+    } else {
+      chunk.push_back(policy::DecodeAction(obs.robot.base_T_tcp, o, waypoints_));
+    }
+  }
   return chunk;
 }
 

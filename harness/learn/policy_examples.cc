@@ -87,6 +87,7 @@ PolicyTrainingData LoadPolicyTrainingData(const policy::PolicyConfig& config, co
   for (const std::string& file : files) {
     const dataset::DatasetReader reader(file);
     int used = 0, n_train = 0, n_val = 0, n_ltp = 0, skipped = 0;
+    int anchors[policy::kNumAnchors] = {0, 0, 0};  // output: anchored: the labels' anchors
     size_t examples_before = data.train.size() + data.val.size();
     std::vector<const dataset::DemoInfo*> demos;
     for (const auto& d : reader.demos()) {
@@ -167,7 +168,7 @@ PolicyTrainingData LoadPolicyTrainingData(const policy::PolicyConfig& config, co
       }
       // output: waypoint: each frame's target is the action at its next waypoint.
       std::vector<int> next_waypoint;
-      if (net.output == "waypoint") {
+      if (net.output != "chunk") {
         std::vector<dataset::Action> actions;
         for (const auto& sample : frames.samples) actions.push_back(*sample.action);
         next_waypoint = NextWaypointPerFrame(WaypointFrames(actions), demo.num_samples);
@@ -187,13 +188,22 @@ PolicyTrainingData LoadPolicyTrainingData(const policy::PolicyConfig& config, co
         ex.input = policy::BuildPolicyInput(frames.views[t], frames.instances[t], robot, *subgoal[t], net.image_px,
                                             tracker ? &track_in[i] : nullptr, tracker ? &track_out[i] : nullptr,
                                             net.object_estimates);
-        ex.target.resize(static_cast<size_t>(net.chunk) * policy::kActionSize);
+        const int step = policy::StepSize(net);
+        ex.target.resize(static_cast<size_t>(net.chunk) * step);
         for (int k = 0; k < net.chunk; ++k) {
           const int target_frame = next_waypoint.empty() ? std::min(t + k, demo.num_samples - 1) : next_waypoint[t];
           const dataset::Sample& a = frames.samples[target_frame];
           policy::PolicyAction target{a.action->base_T_tcp_target, a.action->gripper_width_m};
-          policy::EncodeAction(s.base_T_tcp, target, &ex.target[static_cast<size_t>(k) * policy::kActionSize],
-                               net.output == "waypoint");
+          float* out = &ex.target[static_cast<size_t>(k) * step];
+          if (net.output == "anchored") {
+            // x is held while the commanded opening is closed (the expert grasps with 0).
+            const bool x_held = s.action->gripper_width_m < 1e-3;
+            policy::EncodeAnchored(policy::AnchorsOf(s.base_T_tcp, ex.input.objects), target, x_held,
+                                   config.data.anchor_radius_m, out);
+            ++anchors[static_cast<int>(out[0])];
+          } else {
+            policy::EncodeAction(s.base_T_tcp, target, out, net.output == "waypoint");
+          }
         }
         // How far the estimate of x's centre is from its true pose (reported, never used).
         const auto& names = demo.spec.object_names;
@@ -222,7 +232,11 @@ PolicyTrainingData LoadPolicyTrainingData(const policy::PolicyConfig& config, co
                            std::to_string(n_val) + " validate; " + std::to_string(n_ltp) +
                            " labelled by the relation predictor), " +
                            std::to_string(data.train.size() + data.val.size() - examples_before) + " examples" +
-                           (skipped ? ", " + std::to_string(skipped) + " demos without an actionable change" : ""));
+                           (skipped ? ", " + std::to_string(skipped) + " demos without an actionable change" : "") +
+                           (net.output == "anchored" ? "; labelled against the TCP " + std::to_string(anchors[0]) +
+                                                           ", x " + std::to_string(anchors[1]) + ", y " +
+                                                           std::to_string(anchors[2])
+                                                     : std::string()));
   }
   return data;
 }

@@ -31,11 +31,16 @@ PolicyConfig PolicyConfigFromYaml(const std::string& text, const std::string& so
     w.output = n.Get("output", w.output);
     w.object_estimates = n.Get("object_estimates", w.object_estimates);
     if (w.image_pool != "flatten" && w.image_pool != "mean") n["image_pool"].Fail("'flatten' or 'mean'");
-    if (w.output != "chunk" && w.output != "waypoint") n["output"].Fail("'chunk' or 'waypoint'");
-    if (w.output == "waypoint") {
-      if (n.Has("chunk") && w.chunk != 1) n["chunk"].Fail("1 or left out (output: waypoint predicts one pose)");
+    if (w.output != "chunk" && w.output != "waypoint" && w.output != "anchored")
+      n["output"].Fail("'chunk', 'waypoint' or 'anchored'");
+    if (w.output != "chunk") {
+      if (n.Has("chunk") && w.chunk != 1) n["chunk"].Fail("1 or left out (output: " + w.output + " predicts one pose)");
       w.chunk = 1;
     }
+    if (w.output == "anchored" && !w.object_estimates)
+      n["output"].Fail("'chunk' or 'waypoint' without object_estimates (output: anchored is relative to their tops)");
+    if (w.output == "anchored" && w.reference_frames)
+      n["reference_frames"].Fail("false or left out with output: anchored (its anchors are the reference frames)");
     if (w.image_px < 32 || w.image_px % 16 != 0) n["image_px"].Fail("a multiple of 16, >= 32 (the encoder's stride)");
     if (w.width < 8) n["width"].Fail("an integer >= 8");
     if (w.layers < 1) n["layers"].Fail("an integer >= 1");
@@ -56,7 +61,8 @@ PolicyConfig PolicyConfigFromYaml(const std::string& text, const std::string& so
   }
   if (root.Has("data")) {
     const auto d = root["data"];
-    d.RequireOnlyKeys({"files", "stride", "validation_demos", "labels", "ltp_checkpoint", "track_checkpoint"});
+    d.RequireOnlyKeys({"files", "stride", "validation_demos", "labels", "ltp_checkpoint", "track_checkpoint",
+                       "anchor_radius_m"});
     if (d.Has("files")) {
       const auto files = d["files"];
       for (size_t i = 0; i < files.size(); ++i) c.data.files.push_back(files[i].AsString());
@@ -66,6 +72,8 @@ PolicyConfig PolicyConfigFromYaml(const std::string& text, const std::string& so
     c.data.labels = d.Get("labels", c.data.labels);
     c.data.ltp_checkpoint = d.Get("ltp_checkpoint", c.data.ltp_checkpoint);
     c.data.track_checkpoint = d.Get("track_checkpoint", c.data.track_checkpoint);
+    c.data.anchor_radius_m = d.Get("anchor_radius_m", c.data.anchor_radius_m);
+    if (c.data.anchor_radius_m <= 0 || c.data.anchor_radius_m > 0.5) d["anchor_radius_m"].Fail("a number in (0, 0.5] (m)");
     if (c.data.stride < 1) d["stride"].Fail("an integer >= 1");
     if (c.data.validation_demos < 0) d["validation_demos"].Fail("an integer >= 0");
     if (c.data.labels != "ltp" && c.data.labels != "annotated_only") d["labels"].Fail("'ltp' or 'annotated_only'");
@@ -83,6 +91,7 @@ std::vector<int64_t> PolicyInputShape(const PolicyNetworkConfig& n) {
   if (n.image_pool == "mean") shape.push_back(2);  // an image layer of another size
   if (n.output == "waypoint") shape.push_back(3);  // the same weights, another meaning
   if (n.object_estimates) shape.push_back(4);  // one more token
+  if (n.output == "anchored") shape.push_back(5);  // a head of another size
   return shape;
 }
 

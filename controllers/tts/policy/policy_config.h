@@ -34,7 +34,9 @@ struct PolicyNetworkConfig {
   // controller) or "waypoint" (the pose and opening the demo's motion heads for next: the end of
   // its current move or its next gripper change; chunk must be 1; the controller moves towards it
   // at a bounded speed, controllers/tts/policy/waypoint_follower.h). A waypoint's rotation is
-  // relative to the TCP's (a chunk's is in the base frame).
+  // relative to the TCP's (a chunk's is in the base frame). Or "anchored": that waypoint against
+  // the TCP, x's top or y's top, a hard choice (policy/anchored_waypoint.h; needs
+  // object_estimates, replaces reference_frames).
   std::string output = "chunk";
   // An object token from perception/object_estimate.h (where x's and y's tops are and how they
   // are turned, relative to the TCP); with reference_frames the references are those tops'
@@ -56,6 +58,9 @@ struct PolicyDataConfig {
   std::string labels = "ltp";
   std::string ltp_checkpoint = "controllers/checkpoints/ltp.pt";
   std::string track_checkpoint = "controllers/checkpoints/track.pt";
+  // output: anchored: a waypoint within this (xy) of x's or y's perceived top is labelled
+  // against it (policy/anchored_waypoint.h).
+  double anchor_radius_m = 0.04;
 };
 
 struct PolicyConfig {

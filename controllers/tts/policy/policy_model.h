@@ -11,14 +11,19 @@
 #include <vector>
 
 #include "controllers/tts/learning/checkpoint_meta.h"
+#include "controllers/tts/policy/anchored_waypoint.h"
 #include "controllers/tts/policy/policy_config.h"
 #include "controllers/tts/policy/policy_input.h"
 
 namespace tts::policy {
 
+// Numbers per chunk step of a target and of Predict's output: kActionSize (EncodeAction), or with
+// output: anchored kAnchoredSize (EncodeAnchored).
+inline int StepSize(const PolicyNetworkConfig& n) { return n.output == "anchored" ? kAnchoredSize : kActionSize; }
+
 struct PolicyExample {
   PolicyInput input;
-  std::vector<float> target;  // chunk x kActionSize (EncodeAction relative to the TCP at the frame)
+  std::vector<float> target;  // chunk x StepSize (relative to the TCP at the frame)
   int demo = 0;               // global demo id (split by demo)
   int frame = 0;
 };
@@ -30,7 +35,7 @@ class ActionPolicy {
   // Throws std::runtime_error naming the file when it is not a policy checkpoint.
   static std::unique_ptr<ActionPolicy> Load(const std::string& checkpoint_path);
 
-  // chunk x kActionSize numbers (decode each step with DecodeAction). Throws
+  // chunk x StepSize numbers (decode each step with DecodeAction or DecodeAnchored). Throws
   // std::invalid_argument on inputs of the wrong size.
   virtual std::vector<float> Predict(const PolicyInput& input) = 0;
   virtual const PolicyConfig& config() const = 0;

@@ -17,6 +17,9 @@ constexpr int kEncoderChannels = 64;
 // Per chunk step with reference frames: 3 offsets of 3 (from the TCP, x, y), 3 weights' logits,
 // rotation (6), opening (1).
 constexpr int kReferenceHeadSize = 9 + 3 + 6 + 1;
+// Per step with output: anchored (anchored_waypoint.h): 3 offsets of 3 (from the TCP, x, y), 3
+// anchor logits, cos 2d and sin 2d, opening.
+constexpr int kAnchoredHeadSize = 9 + kNumAnchors + 2 + 1;
 
 // A batch of B examples; the two views are rows 2e and 2e+1 of the per-view tensors.
 struct Batch {
@@ -25,7 +28,7 @@ struct Batch {
   torch::Tensor subgoal;  // [B,S]
   torch::Tensor track;    // [2B,Q*H*3], undefined without the prior
   torch::Tensor objects;  // [B,2*kObjectFeatures], undefined without object_estimates
-  torch::Tensor target;   // [B,K*10], training and validation only
+  torch::Tensor target;   // [B,K*StepSize], training and validation only
 };
 
 void CheckInput(const PolicyInput& in, const PolicyNetworkConfig& c) {
@@ -85,7 +88,7 @@ Batch MakeBatch(const std::vector<const PolicyInput*>& inputs, const std::vector
     b.objects = objects;
   }
   if (examples) {
-    const int64_t A = static_cast<int64_t>(c.chunk) * kActionSize;
+    const int64_t A = static_cast<int64_t>(c.chunk) * StepSize(c);
     auto target = torch::empty({B, A});
     for (int64_t e = 0; e < B; ++e) {
       const auto& t = (*examples)[e]->target;
@@ -129,7 +132,8 @@ struct PolicyNetImpl : torch::nn::Module {
     transformer =
         register_module("transformer", nn::TransformerEncoder(nn::TransformerEncoderOptions(layer, c.layers)));
     const int64_t head_in = c.track_prior ? 3 * d : d;
-    const int64_t per_step = c.reference_frames ? kReferenceHeadSize : kActionSize;
+    const int64_t per_step =
+        c.output == "anchored" ? kAnchoredHeadSize : c.reference_frames ? kReferenceHeadSize : kActionSize;
     head = register_module("head", Mlp(head_in, 2 * d, static_cast<int64_t>(c.chunk) * per_step));
   }
 
@@ -153,7 +157,7 @@ struct PolicyNetImpl : torch::nn::Module {
     // The action token fused with the track prior again.
     if (cfg.track_prior) act = torch::cat({act, track.flatten(1)}, 1);
     auto out = head->forward(act);  // [B,K*per_step]
-    if (!cfg.reference_frames) return out;  // [B,K*10]
+    if (!cfg.reference_frames) return out;  // [B,K*10] or, anchored, [B,K*kAnchoredHeadSize]
     // Each step's position: the weighted sum of (TCP + d0), (x + d1), (y + d2), all relative to
     // the TCP; x and y from the subgoal numbers (or the object estimates), left out where not
     // perceived.
@@ -187,6 +191,46 @@ struct PolicyNetImpl : torch::nn::Module {
   torch::Tensor view_emb, action_token, type_emb;
 };
 TORCH_MODULE(PolicyNet);
+
+// output: anchored. The head's numbers per step, [B,K,kAnchoredHeadSize], and the anchors' logits
+// with the anchors not perceived left out.
+torch::Tensor AnchorLogits(const torch::Tensor& head, const Batch& b) {
+  const int64_t B = head.size(0), F = kObjectFeatures;
+  auto seen = torch::stack({torch::ones({B}, torch::kBool), b.objects.select(1, 0) > 0.5, b.objects.select(1, F) > 0.5},
+                           1).unsqueeze(1);  // [B,1,3]
+  return head.slice(2, 9, 9 + kNumAnchors).masked_fill(seen.logical_not(), -1e9);
+}
+
+// The offset of the given anchor per step: [B,K,3].
+torch::Tensor AnchorOffset(const torch::Tensor& head, const torch::Tensor& anchor) {
+  const int64_t B = head.size(0), K = head.size(1);
+  const auto offsets = head.slice(2, 0, 9).view({B, K, kNumAnchors, 3});
+  return offsets.gather(2, anchor.view({B, K, 1, 1}).expand({B, K, 1, 3})).squeeze(2);
+}
+
+// Cross-entropy of the anchor plus the L2 losses of the labelled anchor's offset, the yaw's
+// (cos, sin) and the opening.
+torch::Tensor AnchoredLoss(const torch::Tensor& out, const Batch& b) {
+  const int64_t B = out.size(0);
+  const auto head = out.view({B, -1, kAnchoredHeadSize});
+  const int64_t K = head.size(1);
+  const auto target = b.target.view({B, K, kAnchoredSize});
+  const auto anchor = target.select(2, 0).round().to(torch::kLong);  // [B,K]
+  const auto ce = torch::nn::functional::cross_entropy(AnchorLogits(head, b).reshape({B * K, kNumAnchors}),
+                                                       anchor.reshape({B * K}));
+  return ce + torch::mse_loss(AnchorOffset(head, anchor), target.slice(2, 1, 4)) +
+         torch::mse_loss(head.slice(2, 12, 14), target.slice(2, 4, 6)) +
+         torch::mse_loss(head.select(2, 14), target.select(2, 6));
+}
+
+// The prediction per step (anchored_waypoint.h's kAnchoredSize numbers): the most likely anchor
+// and its offset, the yaw's (cos, sin), the opening. [B,K,kAnchoredSize].
+torch::Tensor AnchoredPrediction(const torch::Tensor& out, const Batch& b) {
+  const int64_t B = out.size(0);
+  const auto head = out.view({B, -1, kAnchoredHeadSize});
+  const auto anchor = AnchorLogits(head, b).argmax(2);  // [B,K]
+  return torch::cat({anchor.to(torch::kFloat).unsqueeze(2), AnchorOffset(head, anchor), head.slice(2, 12, 15)}, 2);
+}
 
 void Augment(Batch& b, const PolicyAugmentConfig& a) {
   if (a.shift_px > 0) {
@@ -229,11 +273,13 @@ class PolicyTask final : public learning::TrainTask {
     }
     Batch b = MakeBatch(in, &ex, config_.network);
     Augment(b, config_.augment);
+    if (config_.network.output == "anchored") return AnchoredLoss(net_->forward(b), b);
     return torch::mse_loss(net_->forward(b), b.target);
   }
 
   std::map<std::string, double> Validate() override {
     if (val_.empty()) return {};
+    if (config_.network.output == "anchored") return ValidateAnchored();
     double loss = 0, pos = 0, grip = 0;
     int64_t n = 0, batches = 0;
     const size_t bs = static_cast<size_t>(config_.training.batch_size);
@@ -260,6 +306,63 @@ class PolicyTask final : public learning::TrainTask {
   }
 
  private:
+  // output: anchored: the first step's position error (m: the chosen anchor plus its offset
+  // against the labelled one's), yaw error (degrees, modulo a half turn), opening error (m) and
+  // how often the anchor is the labelled one; for the position and the yaw also over the
+  // examples labelled against x (the grasps and the moves towards them).
+  std::map<std::string, double> ValidateAnchored() {
+    double loss = 0, pos = 0, yaw = 0, grip = 0, hits = 0, pos_x = 0, yaw_x = 0;
+    int64_t n = 0, n_x = 0, batches = 0;
+    const size_t bs = static_cast<size_t>(config_.training.batch_size);
+    for (size_t b0 = 0; b0 < val_.size(); b0 += bs) {
+      std::vector<const PolicyExample*> ex;
+      std::vector<const PolicyInput*> in;
+      for (size_t i = b0; i < std::min(val_.size(), b0 + bs); ++i) {
+        ex.push_back(&val_[i]);
+        in.push_back(&val_[i].input);
+      }
+      const Batch b = MakeBatch(in, &ex, config_.network);
+      const int64_t B = static_cast<int64_t>(ex.size());
+      const auto out = net_->forward(b);
+      loss += AnchoredLoss(out, b).item<double>();
+      ++batches;
+      const auto pred = AnchoredPrediction(out, b).select(1, 0);                   // [B,7]
+      const auto target = b.target.view({B, -1, kAnchoredSize}).select(1, 0);       // [B,7]
+      const int64_t F = kObjectFeatures;
+      const auto refs = torch::stack({torch::zeros({B, 3}), b.objects.slice(1, 1, 4), b.objects.slice(1, F + 1, F + 4)},
+                                     1) / kPositionScale;                            // [B,3,3], m from the TCP
+      const auto ref_yaw = torch::stack({torch::zeros({B}), b.objects.select(1, 6), torch::zeros({B})}, 1);  // [B,3]
+      auto where = [&](const torch::Tensor& p) {  // m from the TCP
+        const auto a = p.select(1, 0).round().to(torch::kLong);
+        return refs.gather(1, a.view({B, 1, 1}).expand({B, 1, 3})).squeeze(1) + p.slice(1, 1, 4) / kAnchorOffsetScale;
+      };
+      auto turn = [&](const torch::Tensor& p) {  // rad from the TCP's yaw
+        const auto a = p.select(1, 0).round().to(torch::kLong);
+        return ref_yaw.gather(1, a.view({B, 1})).squeeze(1) + 0.5 * torch::atan2(p.select(1, 5), p.select(1, 4));
+      };
+      const auto e_pos = (where(pred) - where(target)).norm(2, 1);
+      auto e_yaw = torch::remainder(turn(pred) - turn(target) + M_PI / 2, M_PI) - M_PI / 2;
+      e_yaw = e_yaw.abs() * (180.0 / M_PI);
+      const auto at_x = target.select(1, 0).round() == kAnchorX;
+      pos += e_pos.sum().item<double>();
+      yaw += e_yaw.sum().item<double>();
+      pos_x += e_pos.masked_select(at_x).sum().item<double>();
+      yaw_x += e_yaw.masked_select(at_x).sum().item<double>();
+      n_x += at_x.sum().item<int64_t>();
+      grip += ((pred.select(1, 6) - target.select(1, 6)).abs() / kPositionScale).sum().item<double>();
+      hits += (pred.select(1, 0) == target.select(1, 0).round()).sum().item<double>();
+      n += B;
+    }
+    const double N = static_cast<double>(std::max<int64_t>(n, 1)), NX = static_cast<double>(std::max<int64_t>(n_x, 1));
+    return {{"val_loss", loss / std::max<int64_t>(batches, 1)},
+            {"val_position_error_m", pos / N},
+            {"val_yaw_error_deg", yaw / N},
+            {"val_opening_error_m", grip / N},
+            {"val_anchor_accuracy", hits / N},
+            {"val_at_x_position_error_m", pos_x / NX},
+            {"val_at_x_yaw_error_deg", yaw_x / NX}};
+  }
+
   PolicyNet net_;
   const PolicyConfig& config_;
   const std::vector<PolicyExample>& train_;
@@ -275,7 +378,9 @@ class TorchActionPolicy final : public ActionPolicy {
   std::vector<float> Predict(const PolicyInput& input) override {
     c10::InferenceMode inference;
     const Batch b = MakeBatch({&input}, nullptr, config_.network);
-    const auto out = net_->forward(b).contiguous();
+    auto out = net_->forward(b);
+    if (config_.network.output == "anchored") out = AnchoredPrediction(out, b);
+    out = out.contiguous();
     return std::vector<float>(out.data_ptr<float>(), out.data_ptr<float>() + out.numel());
   }
   const PolicyConfig& config() const override { return config_; }

@@ -65,6 +65,33 @@ TEST(PolicyModel, TrainingFitsASmallSetInBothNetworkVariants) {
   }
 }
 
+// output: anchored: the anchor comes out as the index it was trained on, the rest as its label.
+TEST(PolicyModel, TrainingFitsAnchoredLabels) {
+  const PolicyConfig cfg = PolicyConfigFromYaml(
+      "network: {image_px: 32, width: 16, layers: 1, heads: 2, feedforward: 32, dropout: 0, track_prior: false,\n"
+      "          output: anchored, object_estimates: true, image_pool: mean}\n"
+      "training: {epochs: 60, batch_size: 3, learning_rate: 0.003, threads: 1, checkpoint_every: 1000, log_every: 1000}\n",
+      "tiny anchored policy");
+  auto examples = SyntheticPolicyExamples(cfg, 3, 5);
+  ASSERT_EQ(examples[0].target.size(), static_cast<size_t>(kAnchoredSize));
+  for (int e = 0; e < 3; ++e) examples[e].target[0] = static_cast<float>(e);  // one of each anchor
+  const fs::path dir = fs::temp_directory_path() / ("tts_policy_anchored_test_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  TrainPolicy(cfg, examples, {examples[0]}, "h", "test", dir.string());
+  auto trained = ActionPolicy::Load((dir / "policy.pt").string());
+  for (const auto& ex : examples) {
+    const auto out = trained->Predict(ex.input);
+    ASSERT_EQ(out.size(), static_cast<size_t>(kAnchoredSize));
+    EXPECT_EQ(out[0], ex.target[0]);
+    for (int i = 1; i < kAnchoredSize; ++i) EXPECT_NEAR(out[i], ex.target[i], 0.15) << i;
+  }
+  // x not perceived: never its anchor.
+  PolicyInput unseen = examples[1].input;
+  unseen.objects[0] = 0;
+  EXPECT_NE(trained->Predict(unseen)[0], kAnchorX);
+  fs::remove_all(dir);
+}
+
 TEST(PolicyConfig, RefusesWhatDoesNotFit) {
   auto error = [](const std::string& yaml) {
     try {
@@ -82,6 +109,10 @@ TEST(PolicyConfig, RefusesWhatDoesNotFit) {
   EXPECT_NE(error("network: {output: pose}").find("output"), std::string::npos);
   EXPECT_NE(error("network: {output: waypoint, chunk: 8}").find("chunk"), std::string::npos);
   EXPECT_EQ(PolicyConfigFromYaml("network: {output: waypoint}", "p.yaml").network.chunk, 1);
+  EXPECT_NE(error("network: {output: anchored}").find("object_estimates"), std::string::npos);
+  EXPECT_NE(error("network: {output: anchored, object_estimates: true, reference_frames: true}").find("reference_frames"),
+            std::string::npos);
+  EXPECT_NE(error("data: {anchor_radius_m: 0}").find("anchor_radius_m"), std::string::npos);
   EXPECT_NE(error("network: {colour: 1}").find("colour"), std::string::npos);
   EXPECT_NE(error("model: track").find("'policy'"), std::string::npos);
   EXPECT_EQ(error("model: policy"), "");

@@ -46,8 +46,9 @@ inline std::vector<PolicyExample> SyntheticPolicyExamples(const PolicyConfig& cf
     in.objects[0] = in.objects[kObjectFeatures] = 1.0f;  // both seen
     in.track.resize(static_cast<size_t>(kNumViews) * net.track_points * net.track_horizon * kTrackChannels);
     for (auto& p : in.track) p = u(rng);
-    out[e].target.resize(static_cast<size_t>(net.chunk) * kActionSize);
+    out[e].target.resize(static_cast<size_t>(net.chunk) * StepSize(net));
     for (auto& p : out[e].target) p = 0.5f * u(rng);
+    if (net.output == "anchored") out[e].target[0] = static_cast<float>(rng() % kNumAnchors);
     out[e].demo = e;
   }
   return out;
