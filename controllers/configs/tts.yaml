@@ -36,3 +36,4 @@ waypoint_smoothing: 1.0        # ... the newest waypoint's weight in an average 
 waypoint_top_down: true        # ... only the waypoint rotation's yaw, the gripper pointing down
 stall_s: 4.0                   # ... the TCP within stall_radius_m this long: back to the start pose (0: never)
 stall_radius_m: 0.01
+latch_tcp_waypoints: true      # output: anchored: a waypoint against the TCP held until reached, not re-taken each step

@@ -52,6 +52,7 @@ void TtsController::Reset(const EpisodeInfo& episode, const GroundTruth* /*groun
   last_follow_ = -2;
   recovering_ = false;
   anchor_ = -1;
+  tcp_waypoint_.reset();
 }
 
 std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation& obs, const Triplet& subgoal,
@@ -187,6 +188,7 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
     // A new subgoal: its r is the relation perceived now; earlier chunks were for another one.
     chunks_.clear();
     waypoint_.reset();
+    tcp_waypoint_.reset();
     const int code = planning_.RelationCode(pursue->subject, pursue->object);
     relation_from_ = code >= 0 ? code : relations::Code(relations::kApart);
     pursued_ = pursue;
@@ -214,7 +216,16 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
                                       : ": perceived again"));
   }
   if (waypoints_) {
-    last_ = FollowWaypoint(PredictChunk(obs, *pursue, report).front(), obs.robot, report);
+    policy::PolicyAction next = PredictChunk(obs, *pursue, report).front();
+    if (anchor_ == policy::kAnchorTcp && options_.latch_tcp_waypoints) {
+      const bool reached = tcp_waypoint_ && (obs.robot.base_T_tcp.translation() -
+                                             tcp_waypoint_->base_T_tcp_target.translation()).norm() < options_.waypoint_gate_m;
+      if (!tcp_waypoint_ || reached) tcp_waypoint_ = next;
+      next.base_T_tcp_target = tcp_waypoint_->base_T_tcp_target;  // the opening as the policy says now
+    } else {
+      tcp_waypoint_.reset();
+    }
+    last_ = FollowWaypoint(next, obs.robot, report);
     return *last_;
   }
   chunks_.push_back(PredictChunk(obs, *pursue, report));

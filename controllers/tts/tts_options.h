@@ -32,6 +32,11 @@ struct TtsOptions {
   // start pose (0: never).
   double stall_s = 4.0;
   double stall_radius_m = 0.01;
+  // A policy with `output: anchored` (policy/anchored_waypoint.h): a waypoint against the TCP is
+  // taken once, against the TCP where it was given, and held until the TCP is within
+  // waypoint_gate_m of it (or the anchor changes); the next one is taken from there. Off: taken
+  // again every step, against the TCP as it moves (a biased offset then never ends).
+  bool latch_tcp_waypoints = true;
 };
 
 // Reads and checks the settings. Throws config::ConfigError naming the source and the key.
@@ -50,6 +55,7 @@ void DescribeFields(TtsOptions& o, V& v) {
   v("waypoint_top_down", o.waypoint_top_down);
   v("stall_s", o.stall_s);
   v("stall_radius_m", o.stall_radius_m);
+  v("latch_tcp_waypoints", o.latch_tcp_waypoints);
 }
 
 }  // namespace tts::controllers::tts_loop
