@@ -26,7 +26,7 @@ perception:                    # the stand-in's degradations (none by default), 
   miss_probability: 0
   swap_probability: 0
   min_pixels: 1
-policy_checkpoint: controllers/checkpoints/policy.pt   # the Action Policy (its config names chunk and track prior)
+policy_checkpoint: controllers/checkpoints/policy_anchored.pt   # the Action Policy (its config names its output and track prior; policy.pt: the chunk variant v5)
 track_checkpoint: controllers/checkpoints/track.pt     # the Track Predictor (the track prior)
 ensemble: true                 # temporal ensembling of the overlapping action chunks
 ensemble_m: 0.1                # chunk weights exp(-m i), i = 0 the oldest prediction

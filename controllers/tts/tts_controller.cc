@@ -193,8 +193,10 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
     relation_from_ = code >= 0 ? code : relations::Code(relations::kApart);
     pursued_ = pursue;
   }
-  if (!pursue || planning_.failed()) {
-    // Nothing to pursue yet: hold the last target (or where the arm is).
+  if (!pursue || planning_.failed() || planning_.goal_holds()) {
+    // Nothing to pursue yet, or the goal holds (the demos show nothing after it, and a policy
+    // run on the last subgoal goes back to it and disturbs it): hold the last target (or
+    // where the arm is).
     if (last_) return *last_;
     Action hold;
     hold.base_T_tcp_target = obs.robot.base_T_tcp;

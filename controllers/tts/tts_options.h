@@ -12,7 +12,7 @@ namespace tts::controllers::tts_loop {
 
 struct TtsOptions {
   loop::PlanningOptions planning;
-  std::string policy_checkpoint = "controllers/checkpoints/policy.pt";
+  std::string policy_checkpoint = "controllers/checkpoints/policy_anchored.pt";
   std::string track_checkpoint = "controllers/checkpoints/track.pt";
   // Temporal ensembling of the overlapping chunks (ACT): the action of a step is the weighted
   // mean of every chunk's prediction for it, weight exp(-ensemble_m * i) with i = 0 the oldest.

@@ -36,6 +36,8 @@ class PlanningStack {
 
   const std::optional<Triplet>& subgoal() const { return subgoal_; }
   bool failed() const { return failed_; }
+  // Whether the planner perceives the whole goal holding (and has dropped its subgoal).
+  bool goal_holds() const { return planner_ && planner_->goal_perceived(); }
   // The perceived instances of this step's views (perceived once per step, for every user).
   const std::vector<std::vector<perception::InstanceView>>& instances() const { return instances_; }
   // The relation of (subject, object) at the last check, -1 if it was not perceived.

@@ -78,7 +78,7 @@ TEST(TtsController, OverridesLandInTheSettingsAndUnknownKeysAreRefused) {
   const ConfiguredController made = MakeConfiguredController("tts", {"", {"ensemble=false", "relation_mode=cascade"}});
   EXPECT_EQ(made.settings["ensemble"], false);
   EXPECT_EQ(made.settings["relation_mode"], "cascade");
-  EXPECT_EQ(made.settings["policy_checkpoint"], "controllers/checkpoints/policy.pt");
+  EXPECT_EQ(made.settings["policy_checkpoint"], "controllers/checkpoints/policy_anchored.pt");
   auto error = [](const std::vector<std::string>& overrides) {
     try {
       MakeConfiguredController("tts", {"", overrides});
