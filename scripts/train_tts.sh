@@ -30,9 +30,11 @@ fi
 step "track predictor"
 $tts train track --config controllers/configs/track.yaml --out "$out/track" --data-dir "$data"
 step "action policy"
-# The policy's config, with this run's LTP (subgoal labels) and Track Predictor (track prior).
+# The default policy's config (anchored waypoints; POLICY_CONFIG for another, e.g. the chunk
+# variant controllers/configs/policy.yaml), with this run's LTP (subgoal labels) and Track
+# Predictor (track prior).
 sed -e "s#ltp_checkpoint: .*#ltp_checkpoint: $(realpath "$out")/ltp/ltp.pt#" \
     -e "s#track_checkpoint: .*#track_checkpoint: $(realpath "$out")/track/track.pt#" \
-    controllers/configs/policy.yaml > "$out/policy.yaml"
+    "${POLICY_CONFIG:-controllers/configs/policy_anchored.yaml}" > "$out/policy.yaml"
 $tts train policy --config "$out/policy.yaml" --out "$out/policy" --data-dir "$data"
 step "done"

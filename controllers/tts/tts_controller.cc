@@ -26,6 +26,7 @@ TtsController::TtsController(const TtsOptions& options) : options_(options), pla
   follow.max_speed_mps = options_.waypoint_speed_mps;
   follow.gripper_gate_m = options_.waypoint_gate_m;
   follower_ = policy::WaypointFollower(follow);
+  tcp_latch_ = policy::WaypointLatch(options_.waypoint_gate_m);
 }
 
 ControllerSpecs TtsController::specs() const {
@@ -52,7 +53,7 @@ void TtsController::Reset(const EpisodeInfo& episode, const GroundTruth* /*groun
   last_follow_ = -2;
   recovering_ = false;
   anchor_ = -1;
-  tcp_waypoint_.reset();
+  tcp_latch_.Reset();
 }
 
 std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation& obs, const Triplet& subgoal,
@@ -188,7 +189,7 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
     // A new subgoal: its r is the relation perceived now; earlier chunks were for another one.
     chunks_.clear();
     waypoint_.reset();
-    tcp_waypoint_.reset();
+    tcp_latch_.Reset();
     const int code = planning_.RelationCode(pursue->subject, pursue->object);
     relation_from_ = code >= 0 ? code : relations::Code(relations::kApart);
     pursued_ = pursue;
@@ -220,12 +221,9 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
   if (waypoints_) {
     policy::PolicyAction next = PredictChunk(obs, *pursue, report).front();
     if (anchor_ == policy::kAnchorTcp && options_.latch_tcp_waypoints) {
-      const bool reached = tcp_waypoint_ && (obs.robot.base_T_tcp.translation() -
-                                             tcp_waypoint_->base_T_tcp_target.translation()).norm() < options_.waypoint_gate_m;
-      if (!tcp_waypoint_ || reached) tcp_waypoint_ = next;
-      next.base_T_tcp_target = tcp_waypoint_->base_T_tcp_target;  // the opening as the policy says now
+      next = tcp_latch_.Follow(next, obs.robot.base_T_tcp.translation());
     } else {
-      tcp_waypoint_.reset();
+      tcp_latch_.Reset();
     }
     last_ = FollowWaypoint(next, obs.robot, report);
     return *last_;

@@ -23,6 +23,7 @@
 #include "controllers/tts/policy/policy_input.h"
 #include "controllers/tts/policy/policy_model.h"
 #include "controllers/tts/policy/waypoint_follower.h"
+#include "controllers/tts/policy/waypoint_latch.h"
 #include "controllers/tts/track/track_model.h"
 #include "controllers/tts/tts_options.h"
 
@@ -66,7 +67,7 @@ class TtsController final : public Controller {
   long steps_ = 0, stall_since_ = 0, last_follow_ = -2;
   bool recovering_ = false;
   int anchor_ = -1;  // output: anchored: the anchor of the last waypoint (an event when it changes)
-  std::optional<policy::PolicyAction> tcp_waypoint_;  // a waypoint against the TCP, latched (latch_tcp_waypoints)
+  policy::WaypointLatch tcp_latch_;  // waypoints against the TCP (latch_tcp_waypoints)
   std::optional<Triplet> pursued_;  // what the policy is conditioned on: the planner's, or its last one
   int relation_from_ = 0;
   std::optional<Action> last_;

@@ -22,4 +22,5 @@ tts_test(policy_input_test SRCS policy/policy_input_test.cc DEPS tts_policy_base
 tts_test(policy_model_test SRCS policy/policy_model_test.cc DEPS tts_policy)
 tts_test(waypoint_follower_test SRCS policy/waypoint_follower_test.cc DEPS tts_policy_base)
 tts_test(anchored_waypoint_test SRCS policy/anchored_waypoint_test.cc DEPS tts_policy_base)
+tts_test(waypoint_latch_test SRCS policy/waypoint_latch_test.cc DEPS tts_policy_base)
 tts_test(tts_controller_test SRCS tts_controller_test.cc DEPS tts_controllers tts_episode tts_scenarios tts_config)
