@@ -23,6 +23,19 @@ class EmulatedRigArm final : public robots::EmulatedArm {
     std::lock_guard<std::mutex> lock(mutex_);
     rig_.backend().CommandJoints(q);
   }
+  void GripperMove(double width_m, double speed_mps) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    rig_.backend().GripperMove(width_m, speed_mps);
+  }
+  void GripperGrasp(double width_m, double speed_mps, double force_n, double epsilon_inner_m,
+                    double epsilon_outer_m) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    rig_.backend().GripperGrasp(width_m, speed_mps, force_n, epsilon_inner_m, epsilon_outer_m);
+  }
+  void GripperStop() override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    rig_.backend().GripperStop();
+  }
   void Advance(double dt_s) override {
     std::lock_guard<std::mutex> lock(mutex_);
     due_s_ += dt_s;

@@ -1,9 +1,11 @@
 #include "robots/franka/franka_backend.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
 #include <franka/exception.h>
+#include <franka/gripper.h>
 #include <franka/robot.h>
 
 namespace tts::robots {
@@ -36,6 +38,20 @@ FrankaBackend::FrankaBackend(const FrankaBackendOptions& options, InverseKinemat
   } catch (const franka::Exception& e) {
     throw std::runtime_error("franka backend: cannot connect to the robot at " + options_.robot_ip + ": " + e.what());
   }
+  if (options_.gripper) {
+    try {
+      gripper_ = std::make_unique<franka::Gripper>(options_.robot_ip);
+      const franka::GripperState g = gripper_->readOnce();
+      gripper_width_m_ = g.width;
+      gripper_grasped_ = g.is_grasped;
+    } catch (const franka::Exception& e) {
+      throw std::runtime_error("franka backend: cannot connect to the gripper at " + options_.robot_ip +
+                               " (options: gripper=false for an arm without a Franka Hand): " + e.what());
+    }
+    gripper_worker_ = std::thread([this] { GripperWorker(); });
+    gripper_stopper_ = std::thread([this] { GripperStopper(); });
+    gripper_reader_ = std::thread([this] { GripperReader(); });
+  }
   running_ = true;
   thread_ = std::thread([this] { ControlLoop(); });
 }
@@ -47,6 +63,92 @@ FrankaBackend::~FrankaBackend() {
     goal_ = limiter_.q();  // brake where it is
   }
   if (thread_.joinable()) thread_.join();
+  {
+    // A running move or grasp ends by itself (a grasp keeps holding on the gripper's side).
+    std::lock_guard<std::mutex> lock(gripper_mutex_);
+    gripper_quit_ = true;
+    gripper_pending_.reset();
+  }
+  gripper_cv_.notify_all();
+  for (std::thread* t : {&gripper_worker_, &gripper_stopper_, &gripper_reader_})
+    if (t->joinable()) t->join();
+}
+
+void FrankaBackend::StartGripper(const GripperOp& op) {
+  if (!gripper_) throw std::logic_error("franka backend: no gripper (connected with gripper=false)");
+  std::lock_guard<std::mutex> lock(gripper_mutex_);
+  gripper_pending_ = op;
+  if (gripper_running_) gripper_stop_wanted_ = gripper_op_stopped_ = true;  // the latest command wins
+  gripper_cv_.notify_all();
+}
+
+void FrankaBackend::GripperWorker() {
+  std::unique_lock<std::mutex> lock(gripper_mutex_);
+  while (true) {
+    // Not while a stop is wanted or under way: it would stop the next operation instead.
+    gripper_cv_.wait(
+        lock, [this] { return gripper_quit_ || (gripper_pending_ && !gripper_stop_wanted_ && !gripper_stopping_); });
+    if (gripper_quit_) return;
+    const GripperOp op = *gripper_pending_;
+    gripper_pending_.reset();
+    gripper_running_ = true;
+    gripper_op_stopped_ = false;
+    lock.unlock();
+    std::string failure;
+    try {
+      if (op.grasp)
+        gripper_->grasp(op.width_m, op.speed_mps, op.force_n, op.epsilon_inner_m, op.epsilon_outer_m);
+      else
+        gripper_->move(op.width_m, op.speed_mps);
+    } catch (const franka::Exception& e) {
+      failure = e.what();
+    }
+    lock.lock();
+    gripper_running_ = false;
+    // Stopped on purpose (a stop or a newer command): libfranka reports "Command aborted!".
+    if (!failure.empty() && !gripper_op_stopped_) gripper_error_ = failure;
+    gripper_cv_.notify_all();
+  }
+}
+
+void FrankaBackend::GripperStopper() {
+  std::unique_lock<std::mutex> lock(gripper_mutex_);
+  while (true) {
+    gripper_cv_.wait(lock, [this] { return gripper_quit_ || gripper_stop_wanted_; });
+    if (gripper_quit_) return;
+    gripper_stop_wanted_ = false;
+    gripper_stopping_ = true;
+    lock.unlock();
+    std::string failure;
+    try {
+      gripper_->stop();
+    } catch (const franka::Exception& e) {
+      failure = e.what();
+    }
+    lock.lock();
+    gripper_stopping_ = false;
+    if (!failure.empty()) gripper_error_ = failure;
+    gripper_cv_.notify_all();
+  }
+}
+
+void FrankaBackend::GripperReader() {
+  while (true) {
+    {
+      std::lock_guard<std::mutex> lock(gripper_mutex_);
+      if (gripper_quit_) return;
+    }
+    try {
+      const franka::GripperState g = gripper_->readOnce();
+      std::lock_guard<std::mutex> lock(gripper_mutex_);
+      gripper_width_m_ = g.width;
+      gripper_grasped_ = g.is_grasped;
+    } catch (const franka::Exception& e) {
+      std::lock_guard<std::mutex> lock(gripper_mutex_);
+      gripper_error_ = std::string("gripper state: ") + e.what();
+      return;
+    }
+  }
 }
 
 void FrankaBackend::ControlLoop() {
@@ -63,6 +165,8 @@ void FrankaBackend::ControlLoop() {
               limiter_.Step(goal_, period.toSec());
             }
             state_.time_s += period.toSec();
+            min_success_rate_ = std::min(min_success_rate_, s.control_command_success_rate);
+            ++states_read_;
             state_.q = ToVector(s.q);
             state_.dq = ToVector(s.dq);
             state_.base_T_tcp = ik_.chain().FK(state_.q);
@@ -93,8 +197,16 @@ void FrankaBackend::ControlLoop() {
 }
 
 RobotState FrankaBackend::ReadState() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return state_;
+  RobotState out;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    out = state_;
+  }
+  std::lock_guard<std::mutex> lock(gripper_mutex_);
+  out.gripper_width_m = gripper_width_m_;
+  out.grasp_detected = gripper_grasped_;
+  out.gripper_busy = gripper_running_ || gripper_pending_.has_value();
+  return out;
 }
 
 void FrankaBackend::CommandJoints(const Vector7d& q_target) {
@@ -114,14 +226,46 @@ bool FrankaBackend::CommandTcp(const Eigen::Isometry3d& base_T_tcp_target) {
   return true;
 }
 
-void FrankaBackend::GripperMove(double, double) {
-  throw std::logic_error("franka backend: the gripper (franka::Gripper) is not implemented yet");
+void FrankaBackend::GripperMove(double width_m, double speed_mps) {
+  GripperOp op;
+  op.width_m = width_m;
+  op.speed_mps = speed_mps;
+  StartGripper(op);
 }
-void FrankaBackend::GripperGrasp(double, double, double, double, double) {
-  throw std::logic_error("franka backend: the gripper (franka::Gripper) is not implemented yet");
+
+void FrankaBackend::GripperGrasp(double width_m, double speed_mps, double force_n, double epsilon_inner_m,
+                                 double epsilon_outer_m) {
+  GripperOp op;
+  op.grasp = true;
+  op.width_m = width_m;
+  op.speed_mps = speed_mps;
+  op.force_n = force_n;
+  op.epsilon_inner_m = epsilon_inner_m;
+  op.epsilon_outer_m = epsilon_outer_m;
+  StartGripper(op);
 }
+
 void FrankaBackend::GripperStop() {
-  throw std::logic_error("franka backend: the gripper (franka::Gripper) is not implemented yet");
+  if (!gripper_) throw std::logic_error("franka backend: no gripper (connected with gripper=false)");
+  std::lock_guard<std::mutex> lock(gripper_mutex_);
+  gripper_pending_.reset();
+  if (gripper_running_) gripper_stop_wanted_ = gripper_op_stopped_ = true;
+  gripper_cv_.notify_all();
+}
+
+std::string FrankaBackend::gripper_error() const {
+  std::lock_guard<std::mutex> lock(gripper_mutex_);
+  return gripper_error_;
+}
+
+double FrankaBackend::min_command_success_rate() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return min_success_rate_;
+}
+
+uint64_t FrankaBackend::states_read() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return states_read_;
 }
 
 std::string FrankaBackend::error() const {

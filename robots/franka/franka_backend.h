@@ -9,12 +9,20 @@
 // commanded any more, unless automatic_error_recovery is set, which calls
 // automaticErrorRecovery() once and restarts the loop.
 //
-// NOT IMPLEMENTED: the gripper (franka::Gripper on a worker thread): the Gripper* calls throw
-// std::logic_error; impedance settings from config.
+// The gripper (a Franka Hand) is a franka::Gripper on the same address, its blocking calls on
+// worker threads: one runs move/grasp (the latest command wins: a command while one runs
+// stops it first, through a second thread calling stop(), as franka::Gripper allows), one
+// reads the gripper's state (width, is_grasped) for ReadState(). A gripper failure (libfranka's
+// CommandException) is recorded in gripper_error() and does not stop the arm; a grasp that
+// closes on nothing is an outcome (grasp_detected stays false), not an error.
+//
+// NOT IMPLEMENTED: impedance settings from config; homing (the hand is assumed homed).
 
 #include <atomic>
+#include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -25,7 +33,8 @@
 
 namespace franka {
 class Robot;
-}
+class Gripper;
+}  // namespace franka
 
 namespace tts::robots {
 
@@ -39,6 +48,8 @@ struct FrankaBackendOptions {
   bool libfranka_rate_limit = true;
   double libfranka_cutoff_hz = 100.0;
   bool automatic_error_recovery = false;
+  // Connect to the gripper service too (a Panda with its Franka Hand).
+  bool gripper = true;
 };
 
 class FrankaBackend final : public RobotBackend {
@@ -58,12 +69,27 @@ class FrankaBackend final : public RobotBackend {
 
   // Empty while the loop runs; otherwise libfranka's exception message.
   std::string error() const;
+  // Empty unless a gripper command failed or the gripper's state stopped coming (libfranka's
+  // message; the last one).
+  std::string gripper_error() const;
+  // The control_command_success_rate of the robot's states since construction: the lowest
+  // seen, and the number of states read (a lost packet lowers the first below 1).
+  double min_command_success_rate() const;
+  uint64_t states_read() const;
   bool running() const { return running_.load(); }
   // True once the reference has come to rest at the current goal.
   bool Settled() const;
 
  private:
   void ControlLoop();
+  struct GripperOp {
+    bool grasp = false;
+    double width_m = 0, speed_mps = 0, force_n = 0, epsilon_inner_m = 0, epsilon_outer_m = 0;
+  };
+  void StartGripper(const GripperOp& op);
+  void GripperWorker();
+  void GripperStopper();
+  void GripperReader();
 
   FrankaBackendOptions options_;
   InverseKinematics ik_;
@@ -76,8 +102,24 @@ class FrankaBackend final : public RobotBackend {
   bool started_ = false;
   bool finish_ = false;
   std::string error_;
+  double min_success_rate_ = 1.0;
+  uint64_t states_read_ = 0;
   std::atomic<bool> running_{false};
   std::thread thread_;
+
+  std::unique_ptr<franka::Gripper> gripper_;
+  mutable std::mutex gripper_mutex_;  // guards everything below
+  std::condition_variable gripper_cv_;
+  std::optional<GripperOp> gripper_pending_;
+  bool gripper_running_ = false;
+  bool gripper_stop_wanted_ = false;  // the stopper is to call stop()
+  bool gripper_stopping_ = false;     // the stopper's stop() is under way
+  bool gripper_op_stopped_ = false;   // the running operation was stopped on purpose
+  bool gripper_quit_ = false;
+  double gripper_width_m_ = 0.0;
+  bool gripper_grasped_ = false;
+  std::string gripper_error_;
+  std::thread gripper_worker_, gripper_stopper_, gripper_reader_;
 };
 
 }  // namespace tts::robots

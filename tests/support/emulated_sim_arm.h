@@ -1,6 +1,6 @@
 #pragma once
 // Test helper: the simulated Panda of a ServoedWorld as the FCI emulator's arm; the physics
-// steps as the emulator's 1 kHz clock makes them due.
+// steps as the emulator's 1 kHz clock makes them due; objects can be put on its table.
 
 #include <mutex>
 
@@ -19,6 +19,19 @@ class EmulatedSimArm final : public robots::EmulatedArm {
     std::lock_guard<std::mutex> lock(mutex_);
     rig_.backend.CommandJoints(q);
   }
+  void GripperMove(double width_m, double speed_mps) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    rig_.backend.GripperMove(width_m, speed_mps);
+  }
+  void GripperGrasp(double width_m, double speed_mps, double force_n, double epsilon_inner_m,
+                    double epsilon_outer_m) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    rig_.backend.GripperGrasp(width_m, speed_mps, force_n, epsilon_inner_m, epsilon_outer_m);
+  }
+  void GripperStop() override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    rig_.backend.GripperStop();
+  }
   void Advance(double dt_s) override {
     std::lock_guard<std::mutex> lock(mutex_);
     due_s_ += dt_s;
@@ -31,6 +44,15 @@ class EmulatedSimArm final : public robots::EmulatedArm {
   void Reset(const robots::Vector7d& q) {
     std::lock_guard<std::mutex> lock(mutex_);
     rig_.backend.Reset(q, 0.08);
+  }
+  // An object on the table (before a client moves the arm); its position in the world (m).
+  int AddObject(const world::ObjectSpec& spec) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return rig_.world.AddObject(spec);
+  }
+  Eigen::Vector3d ObjectPosition(int object) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return rig_.world.ObjectPose(object).translation();
   }
 
  private:

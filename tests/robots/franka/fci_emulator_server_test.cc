@@ -2,7 +2,8 @@
 // franka::Robot connects (Connect with the research-interface version of the headers) and
 // reads the simulated Panda; a smooth joint-position motion through franka::Robot::control
 // moves the simulated arm there; a discontinuous one ends as a reflex that libfranka reports
-// as a ControlException; a robot with another interface version is refused by libfranka.
+// as a ControlException; a robot with another interface version is refused by libfranka; the
+// gripper service answers franka::Gripper.
 // libfranka always connects to port 1337, so all cases share one test (one process).
 
 #include "robots/franka/fci_emulator_server.h"
@@ -12,6 +13,7 @@
 #include <iostream>
 
 #include <franka/exception.h>
+#include <franka/gripper.h>
 #include <franka/robot.h>
 #include <gtest/gtest.h>
 
@@ -93,6 +95,20 @@ TEST(FciEmulatorServer, LibfrankaConnectsMovesTheSimulatedArmAndMeetsReflexesAnd
     EXPECT_EQ(robot.readOnce().robot_mode, franka::RobotMode::kReflex);
     robot.automaticErrorRecovery();
     EXPECT_EQ(robot.readOnce().robot_mode, franka::RobotMode::kIdle);
+
+    // The gripper service (port 1338): franka::Gripper's blocking calls on the simulated hand.
+    franka::Gripper gripper("127.0.0.1");
+    EXPECT_EQ(gripper.serverVersion(), FciEmulatorServer::BuiltGripperVersion());
+    EXPECT_NEAR(gripper.readOnce().width, 0.08, 1e-3);
+    EXPECT_NEAR(gripper.readOnce().max_width, 0.08, 1e-9);
+    EXPECT_TRUE(gripper.move(0.05, 0.1));
+    EXPECT_NEAR(gripper.readOnce().width, 0.05, 2e-3);
+    EXPECT_FALSE(gripper.grasp(0.03, 0.05, 20, 0.005, 0.005));  // closes on air: not grasped
+    EXPECT_FALSE(gripper.readOnce().is_grasped);
+    EXPECT_TRUE(gripper.homing());
+    EXPECT_NEAR(gripper.readOnce().width, 0.08, 2e-3);
+    EXPECT_THROW(gripper.move(0.5, 0.1), franka::CommandException);  // wider than the hand
+    EXPECT_GE(emulator.stats().gripper_commands, 4u);
   }
   {
     FciEmulatorOptions o;

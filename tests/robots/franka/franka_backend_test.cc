@@ -3,7 +3,10 @@
 // emulator moving the simulated Panda. Each pose is reached within 1 mm (measured on the
 // simulated arm, not on what libfranka reports), with no libfranka exception and no reflex;
 // the tracking error and lost packets are printed. Then an adversarial stream (NaN, under the
-// table, jumps) through the same path leaves the arm within its limits without a reflex.
+// table, jumps) through the same path leaves the arm within its limits without a reflex. And
+// the gripper through franka::Gripper and the emulator's gripper service: a 4 cm cube grasped
+// by friction and lifted with the hand; a move stopped halfway; a command replacing a running
+// one.
 
 #include "robots/franka/franka_backend.h"
 
@@ -124,6 +127,94 @@ TEST(FrankaBackend, AnAdversarialStreamThroughTheSafetyLayerCausesNoReflex) {
   EXPECT_GE(min_z, limits.table_z_m);
   EXPECT_EQ(franka.error(), "");
   EXPECT_EQ(emulator.stats().reflexes, 0) << emulator.stats().last_reflex;
+}
+
+void WaitGripper(const RobotBackend& backend) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  for (int k = 0; k < 500 && backend.ReadState().gripper_busy; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the next gripper state (100 Hz)
+}
+
+TEST(FrankaBackend, GraspsAndLiftsACubeThroughFrankaGripperAndTheEmulator) {
+  testing::EmulatedSimArm arm;
+  world::ObjectSpec cube;
+  cube.name = "cube";
+  cube.geometry.type = Geometry::Type::kBox;
+  cube.geometry.box_size_m.setConstant(0.04);
+  cube.mass_kg = 0.1;
+  cube.pose.translation() << 0.5, 0.0, 0.02;
+  const int id = arm.AddObject(cube);
+  const SafetyLimits limits = PandaSafetyLimits();
+  FciEmulatorServer emulator(&arm, limits);
+  FrankaBackend franka(EmulatorOptions(), PandaIk(), limits);
+  SafeBackend safe(&franka, PandaIk(), limits, 1.0 / kRate);
+  EXPECT_NEAR(safe.ReadState().gripper_width_m, 0.08, 1e-3);
+
+  // Pointing down over the cube (the base is the world origin), then at its centre.
+  Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
+  grasp.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  grasp.translation() = arm.ObjectPosition(id);
+  Eigen::Isometry3d above = grasp, lifted = grasp;
+  above.translation().z() += 0.12;
+  lifted.translation().z() += 0.2;
+  Stream(StraightTcpPath(arm.Read().base_T_tcp, above, 0.2, 0.5, kRate), &safe, &arm);
+  Stream(StraightTcpPath(above, grasp, 0.1, 0.5, kRate), &safe, &arm);
+  WaitSettled(franka);
+  safe.GripperGrasp(0.04, 0.05, 40, 0.01, 0.01);
+  WaitGripper(safe);
+  RobotState s = safe.ReadState();
+  std::cout << "grasp: width " << s.gripper_width_m * 1e3 << " mm, grasped " << s.grasp_detected << "\n";
+  EXPECT_TRUE(s.grasp_detected);
+  EXPECT_NEAR(s.gripper_width_m, 0.04, 0.005);
+  Stream(StraightTcpPath(grasp, lifted, 0.1, 0.5, kRate), &safe, &arm);
+  WaitSettled(franka);
+  const double lift = arm.ObjectPosition(id).z() - cube.pose.translation().z();
+  std::cout << "cube lifted " << lift * 1e3 << " mm of 200\n";
+  EXPECT_GT(lift, 0.18);
+  EXPECT_TRUE(safe.ReadState().grasp_detected);
+  EXPECT_EQ(franka.gripper_error(), "");
+  EXPECT_EQ(franka.error(), "");
+  EXPECT_GE(emulator.stats().gripper_commands, 1u);
+
+  // Release: a move opens the hand and the cube drops.
+  safe.GripperMove(0.08, 0.1);
+  WaitGripper(safe);
+  EXPECT_NEAR(safe.ReadState().gripper_width_m, 0.08, 2e-3);
+  EXPECT_FALSE(safe.ReadState().grasp_detected);
+  EXPECT_EQ(franka.gripper_error(), "");
+}
+
+TEST(FrankaBackend, AGripperMoveIsStoppedOrReplacedWithoutAnError) {
+  testing::EmulatedSimArm arm;
+  const SafetyLimits limits = PandaSafetyLimits();
+  FciEmulatorServer emulator(&arm, limits);
+  FrankaBackend franka(EmulatorOptions(), PandaIk(), limits);
+  // Closing at 2 cm/s takes 4 s; stopped after a moment it stays part-open.
+  franka.GripperMove(0.0, 0.02);
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  EXPECT_TRUE(franka.ReadState().gripper_busy);
+  franka.GripperStop();
+  WaitGripper(franka);
+  const double stopped_at = franka.ReadState().gripper_width_m;
+  std::cout << "stopped at " << stopped_at * 1e3 << " mm\n";
+  EXPECT_FALSE(franka.ReadState().gripper_busy);
+  EXPECT_GT(stopped_at, 0.01);
+  EXPECT_LT(stopped_at, 0.079);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_NEAR(franka.ReadState().gripper_width_m, stopped_at, 1e-3);
+  // A command while one runs replaces it: the last one is where the fingers end.
+  franka.GripperMove(0.0, 0.02);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  franka.GripperMove(0.06, 0.05);
+  WaitGripper(franka);
+  EXPECT_NEAR(franka.ReadState().gripper_width_m, 0.06, 2e-3);
+  EXPECT_EQ(franka.gripper_error(), "");
+  // A width the hand cannot reach is refused by the gripper: libfranka's CommandException.
+  franka.GripperMove(0.2, 0.05);
+  WaitGripper(franka);
+  EXPECT_NE(franka.gripper_error(), "");
+  EXPECT_EQ(franka.error(), "");
 }
 
 }  // namespace
