@@ -27,5 +27,5 @@ target_include_directories(tts_controller_expert SYSTEM PRIVATE ${OMPL_INCLUDE_D
 # The registry: every controller by name (what sweeps and the CLI create controllers from).
 add_subdirectory(tts)
 tts_library(tts_controllers
-  SRCS registry.cc idle/idle_controller.cc
+  SRCS registry.cc idle/idle_controller.cc scripted/tcp_square_controller.cc
   DEPS tts_controller_api tts_controller_expert tts_planner_oracle tts_controller_tts)

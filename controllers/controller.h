@@ -67,6 +67,9 @@ struct ControllerSpecs {
   std::string name;
   bool privileged = false;          // reads GroundTruth; results are marked
   bool needs_segmentation = false;  // camera frames carry instance masks (perception stand-in)
+  // Reads the camera frames at all. `tts run --backend franka` has no cameras yet and refuses
+  // a controller that needs them (docs/hardware.md).
+  bool needs_cameras = true;
   // Both views, px; 0 takes the scenario's `cameras` size (a learned model asks for its own).
   int camera_width = 0;
   int camera_height = 0;

@@ -6,6 +6,7 @@
 #include "controllers/expert/expert_controller.h"
 #include "controllers/expert/expert_options.h"
 #include "controllers/idle/idle_controller.h"
+#include "controllers/scripted/tcp_square_controller.h"
 #include "controllers/tts/oracle/planner_oracle_controller.h"
 #include "controllers/tts/tts_controller.h"
 
@@ -27,6 +28,11 @@ const std::map<std::string, ControllerFactory>& Factories() {
        [](const config::ConfigNode& settings) {
          const expert::ExpertOptions options = expert::ReadExpertOptions(settings);
          return ConfiguredController{std::make_unique<expert::ExpertController>(options), config::DumpFields(options)};
+       }},
+      {"tcp_square",
+       [](const config::ConfigNode& settings) {
+         const TcpSquareOptions options = ReadTcpSquareOptions(settings);
+         return ConfiguredController{std::make_unique<TcpSquareController>(options), config::DumpFields(options)};
        }},
       {"tts_planner_oracle",
        [](const config::ConfigNode& settings) {

@@ -5,6 +5,7 @@ namespace tts::controllers {
 ControllerSpecs IdleController::specs() const {
   ControllerSpecs s;
   s.name = "idle";
+  s.needs_cameras = false;
   return s;
 }
 

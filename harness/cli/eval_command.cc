@@ -46,6 +46,12 @@ struct ReportArgs {
 };
 
 struct RunArgs {
+  std::string backend = "sim";
+  std::string robot_ip;
+  bool realtime = true;
+  std::string safety;
+  std::string instruction;
+  double duration_s = 0;
   std::string scenario;
   std::string controller;
   std::string config;
@@ -208,11 +214,74 @@ void AddReport(CLI::App& app) {
   });
 }
 
+HardwareRunner& TheHardwareRunner() {
+  static HardwareRunner runner;
+  return runner;
+}
+
+// tts run --backend franka: the controller on a robot in real time, nothing from a simulator.
+void RunOnHardware(const RunArgs& a) {
+  if (!TheHardwareRunner())
+    throw UsageError(
+        "--backend franka: this tts was built without libfranka (scripts/install_libfranka.sh; "
+        "docs/hardware.md)");
+  if (a.robot_ip.empty()) throw UsageError("--backend franka needs --robot-ip");
+  if (!a.video.empty()) throw UsageError("--video: there are no cameras with --backend franka yet (docs/hardware.md)");
+  std::string instruction = a.instruction;
+  double duration = a.duration_s;
+  if (!a.scenario.empty()) {  // only its instruction and time limit: the scene is not simulated
+    const std::string path = eval::ScenarioPath(a.scenario);
+    RequireFile(path, "--scenario");
+    const scenarios::ScenarioSpec spec = scenarios::LoadScenario(path);
+    if (instruction.empty()) instruction = spec.instruction;
+    if (duration <= 0) duration = spec.time_limit_s;
+  }
+  if (duration <= 0) duration = 60.0;
+  controllers::ConfiguredController made = Controller(a.controller, a.config, a.overrides);
+  const controllers::ControllerSpecs specs = made.controller->specs();
+  if (specs.privileged)
+    throw UsageError("--backend franka: controller '" + a.controller +
+                     "' is privileged (it reads the simulator's ground truth), which a real robot does not have");
+  if (specs.needs_segmentation)
+    throw UsageError("--backend franka: controller '" + a.controller +
+                     "' needs the renderer's instance masks (the perception stand-in); on a robot that is the "
+                     "learned segmenter, not done yet (docs/hardware.md)");
+  if (specs.needs_cameras)
+    throw UsageError("--backend franka: controller '" + a.controller +
+                     "' needs cameras, and the hardware path has none yet (docs/hardware.md)");
+  if (!a.trace.empty()) RequireOutputFile(a.trace, "--trace", {{a.config, "--config"}});
+  HardwareRunRequest request;
+  request.robot_ip = a.robot_ip;
+  request.realtime = a.realtime;
+  request.safety = a.safety;
+  request.instruction = instruction;
+  request.duration_s = duration;
+  request.seed = a.seed;
+  request.trace = a.trace;
+  request.controller = made.controller.get();
+  TheHardwareRunner()(request);
+}
+
 void AddRun(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "run", "Run one episode; optionally write a video of both views with the subgoal and time drawn on");
-  cmd->add_option("--scenario", a->scenario, "setting name or file")->required()->check(NotAFlag());
+      "run",
+      "Run one episode (simulated, or with --backend franka on a Franka or the FCI emulator in real time); "
+      "optionally write a video of both views with the subgoal and time drawn on");
+  cmd->add_option("--backend", a->backend, "sim (a simulated episode) or franka (libfranka, real time)")
+      ->check(CLI::IsMember({"sim", "franka"}))
+      ->capture_default_str();
+  cmd->add_option("--robot-ip", a->robot_ip, "with --backend franka: the robot's (or emulator's) address");
+  cmd->add_flag("!--no-realtime", a->realtime,
+                "with --backend franka: let libfranka run without a real-time kernel (the emulator)");
+  cmd->add_option("--safety", a->safety, "with --backend franka: safety limits YAML (default: panda_safety.yaml)");
+  cmd->add_option("--instruction", a->instruction, "with --backend franka: the instruction (default: the scenario's)");
+  cmd->add_option("--duration", a->duration_s,
+                  "with --backend franka: seconds to run (default: the scenario's "
+                  "time limit, or 60)")
+      ->check(FiniteRange(0.0, 1e6));
+  cmd->add_option("--scenario", a->scenario, "setting name or file (with --backend franka: only its instruction)")
+      ->check(NotAFlag());
   cmd->add_option("--controller", a->controller, "controller name")->required()->check(NotAFlag());
   cmd->add_option("--config", a->config, "controller YAML");
   AddSetOption(cmd, &a->overrides);
@@ -221,6 +290,10 @@ void AddRun(CLI::App& app) {
   cmd->add_option("--trace", a->trace, "output trace (.jsonl)");
   cmd->callback([a] {
     a->config = ConfigPath(a->config);
+    if (a->backend == "franka") return RunOnHardware(*a);
+    if (!a->robot_ip.empty() || !a->instruction.empty() || a->duration_s > 0 || !a->safety.empty())
+      throw UsageError("--robot-ip, --instruction, --duration and --safety go with --backend franka");
+    if (a->scenario.empty()) throw UsageError("--scenario is required (with --backend sim)");
     const std::string path = eval::ScenarioPath(a->scenario);
     RequireFile(path, "--scenario");
     const std::vector<NamedInput> inputs = {{path, "--scenario"}, {a->config, "--config"}};
@@ -250,6 +323,8 @@ void AddRun(CLI::App& app) {
 }
 
 }  // namespace
+
+void SetHardwareRunner(HardwareRunner runner) { TheHardwareRunner() = std::move(runner); }
 
 void AddEvalCommands(CLI::App& app) {
   AddEval(app);

@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
 #ifdef TTS_HAVE_FRANKA
   tts::cli::AddFrankaEmulatorCommand(app);
   tts::cli::AddRobotMoveCommand(*app.get_subcommand("robot"));
+  tts::cli::AddRobotGripperCommand(*app.get_subcommand("robot"));
+  tts::cli::RegisterFrankaRunner();
 #endif
   tts::cli::AddDemoCommand(app);
   tts::cli::AddEvalCommands(app);

@@ -3,8 +3,10 @@
 // emulated_arm.h): commands go to the sim backend's joint servo, physics steps as the
 // emulator's 1 kHz clock makes them due (every 1/240 s of it).
 
+#include <cstdio>
 #include <memory>
 #include <mutex>
+#include <string>
 
 #include "harness/rig/sim_rig.h"
 #include "robots/franka/emulated_arm.h"
@@ -44,6 +46,22 @@ class EmulatedRigArm final : public robots::EmulatedArm {
       rig_.world().Step();
       due_s_ -= step;
     }
+  }
+
+  // "name x y z" (world frame, m) of every object on the scene, one a line: what an emulator
+  // run did to the scene (a rehearsal's only ground truth, printed by tts franka-emulator).
+  std::string ObjectsReport() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::string out;
+    for (int i = 0; i < rig_.world().num_objects(); ++i) {
+      if (rig_.world().ObjectRemoved(i)) continue;
+      const Eigen::Vector3d p = rig_.world().ObjectPose(i).translation();
+      char line[256];
+      std::snprintf(line, sizeof(line), "%s %.4f %.4f %.4f\n", rig_.world().object_spec(i).name.c_str(), p.x(), p.y(),
+                    p.z());
+      out += line;
+    }
+    return out;
   }
 
  private:
