@@ -1,2 +1,3 @@
 add_subdirectory(expert)
 add_subdirectory(tts)
+add_subdirectory(scripted)

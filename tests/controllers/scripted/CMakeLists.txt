@@ -1,0 +1,1 @@
+tts_test(tcp_square_controller_test SRCS tcp_square_controller_test.cc DEPS tts_controllers)
