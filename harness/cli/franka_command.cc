@@ -109,7 +109,9 @@ void RunOnFranka(const HardwareRunRequest& r) {
   o.seed = r.seed;
   o.trace_path = r.trace;
   o.backend_error = [&franka] { return franka.error(); };
+  o.interrupted = [] { return g_interrupted.load(); };
   std::signal(SIGINT, [](int) { g_interrupted = true; });
+  std::signal(SIGTERM, [](int) { g_interrupted = true; });
   const episode::WallClockRunResult result = episode::RunOnWallClock(r.controller, &safe, o);
   std::printf(
       "run on %s: %s after %d steps in %.1f s (%d late), tracking error up to %.1f mm, %d gripper commands, "

@@ -44,6 +44,10 @@ WallClockRunResult RunOnWallClock(controllers::Controller* controller, robots::S
       result.ended_by = "duration";
       break;
     }
+    if (options.interrupted && options.interrupted()) {
+      result.ended_by = "interrupted";
+      break;
+    }
     if (options.backend_error) {
       const std::string why = options.backend_error();
       if (!why.empty()) {

@@ -26,6 +26,8 @@ struct WallClockRunOptions {
   std::string trace_path;  // JSON lines, one per control step and one per safety event; "" for none
   // Non-empty: the backend has failed (why); the run ends.
   std::function<std::string()> backend_error;
+  // True: the user asked to stop (Ctrl-C); the run ends.
+  std::function<bool()> interrupted;
 };
 
 struct WallClockRunResult {
@@ -36,7 +38,7 @@ struct WallClockRunResult {
   int gripper_commands = 0;
   int safety_events = 0;
   double wall_time_s = 0;
-  std::string ended_by;  // "duration", "controller: ...", "backend: ..."
+  std::string ended_by;  // "duration", "interrupted", "controller: ...", "backend: ..."
 };
 
 WallClockRunResult RunOnWallClock(controllers::Controller* controller, robots::SafeBackend* backend,

@@ -45,6 +45,9 @@ template <typename T>
 void WriteAt(void* object, size_t offset, const T& value) {
   std::memcpy(static_cast<uint8_t*>(object) + offset, &value, sizeof(T));
 }
+// A member of robot state bytes `w`, written as the member's own type.
+#define TTS_PUT(w, member, value) \
+  WriteAt<decltype(ri::RobotState::member)>((w).data(), offsetof(ri::RobotState, member), (value))
 std::array<double, 7> ToArray7(const Vector7d& v) {
   std::array<double, 7> a{};
   Eigen::Map<Vector7d>(a.data()) = v;
@@ -559,40 +562,39 @@ void FciEmulatorServer::ApplyRobotCommands(Session* s) {
 
 // A clock tick's second half: the state after the world's millisecond, to the client.
 void FciEmulatorServer::SendRobotState(Session* s, const RobotState& measured) {
-  using R = ri::RobotState;
-  std::array<uint8_t, sizeof(R)> w{};
-  WriteAt(w.data(), offsetof(R, message_id), ++message_id_);
+  std::array<uint8_t, sizeof(ri::RobotState)> w{};
+  TTS_PUT(w, message_id, ++message_id_);
   const std::array<double, 16> o_t_ee = ColumnMajor(measured.base_T_tcp);
-  for (size_t offset : {offsetof(R, O_T_EE), offsetof(R, O_T_EE_d), offsetof(R, O_T_EE_c)})
-    WriteAt(w.data(), offset, o_t_ee);
+  TTS_PUT(w, O_T_EE, o_t_ee);
+  TTS_PUT(w, O_T_EE_d, o_t_ee);
+  TTS_PUT(w, O_T_EE_c, o_t_ee);
   // The Franka Hand's flange -> TCP (FACTS.md): 0.1034 m along z, turned -π/4 about z.
   Eigen::Isometry3d f_t_ee = Eigen::Isometry3d::Identity();
   f_t_ee.linear() = Eigen::AngleAxisd(-M_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   f_t_ee.translation() = Eigen::Vector3d(0, 0, 0.1034);
-  WriteAt(w.data(), offsetof(R, F_T_EE), ColumnMajor(f_t_ee));
-  WriteAt(w.data(), offsetof(R, F_T_NE), ColumnMajor(f_t_ee));
-  WriteAt(w.data(), offsetof(R, NE_T_EE), ColumnMajor(Eigen::Isometry3d::Identity()));
-  WriteAt(w.data(), offsetof(R, EE_T_K), ColumnMajor(Eigen::Isometry3d::Identity()));
-  WriteAt(w.data(), offsetof(R, m_ee), 0.73);
-  WriteAt(w.data(), offsetof(R, q), ToArray7(measured.q));
-  WriteAt(w.data(), offsetof(R, theta), ToArray7(measured.q));
-  WriteAt(w.data(), offsetof(R, dq), ToArray7(measured.dq));
-  WriteAt(w.data(), offsetof(R, dtheta), ToArray7(measured.dq));
+  TTS_PUT(w, F_T_EE, ColumnMajor(f_t_ee));
+  TTS_PUT(w, F_T_NE, ColumnMajor(f_t_ee));
+  TTS_PUT(w, NE_T_EE, ColumnMajor(Eigen::Isometry3d::Identity()));
+  TTS_PUT(w, EE_T_K, ColumnMajor(Eigen::Isometry3d::Identity()));
+  TTS_PUT(w, m_ee, 0.73);
+  TTS_PUT(w, q, ToArray7(measured.q));
+  TTS_PUT(w, theta, ToArray7(measured.q));
+  TTS_PUT(w, dq, ToArray7(measured.dq));
+  TTS_PUT(w, dtheta, ToArray7(measured.dq));
   {
     std::lock_guard<std::mutex> lock(s->mutex);
-    WriteAt(w.data(), offsetof(R, q_d), ToArray7(s->q_d));
-    WriteAt(w.data(), offsetof(R, dq_d), ToArray7(s->dq_d));
-    WriteAt(w.data(), offsetof(R, ddq_d), ToArray7(s->ddq_d));
-    WriteAt(w.data(), offsetof(R, motion_generator_mode),
+    TTS_PUT(w, q_d, ToArray7(s->q_d));
+    TTS_PUT(w, dq_d, ToArray7(s->dq_d));
+    TTS_PUT(w, ddq_d, ToArray7(s->ddq_d));
+    TTS_PUT(w, motion_generator_mode,
             s->moving ? ri::MotionGeneratorMode::kJointPosition : ri::MotionGeneratorMode::kIdle);
-    WriteAt(w.data(), offsetof(R, controller_mode),
-            s->moving ? s->controller_mode : ri::ControllerMode::kJointImpedance);
-    WriteAt(w.data(), offsetof(R, robot_mode),
+    TTS_PUT(w, controller_mode, s->moving ? s->controller_mode : ri::ControllerMode::kJointImpedance);
+    TTS_PUT(w, robot_mode,
             s->reflex   ? ri::RobotMode::kReflex
             : s->moving ? ri::RobotMode::kMove
                         : ri::RobotMode::kIdle);
-    WriteAt(w.data(), offsetof(R, reflex_reason), s->last_motion_errors);
-    WriteAt(w.data(), offsetof(R, control_command_success_rate), s->SuccessRate());
+    TTS_PUT(w, reflex_reason, s->last_motion_errors);
+    TTS_PUT(w, control_command_success_rate, s->SuccessRate());
   }
   sendto(s->udp_fd, w.data(), w.size(), 0, reinterpret_cast<sockaddr*>(&s->client_udp), sizeof(s->client_udp));
   std::lock_guard<std::mutex> stats_lock(stats_mutex_);
