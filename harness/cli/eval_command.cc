@@ -51,6 +51,7 @@ struct RunArgs {
   bool realtime = true;
   std::string safety;
   std::string instruction;
+  std::string cameras;
   double duration_s = 0;
   std::string scenario;
   std::string controller;
@@ -226,7 +227,9 @@ void RunOnHardware(const RunArgs& a) {
         "--backend franka: this tts was built without libfranka (scripts/install_libfranka.sh; "
         "docs/hardware.md)");
   if (a.robot_ip.empty()) throw UsageError("--backend franka needs --robot-ip");
-  if (!a.video.empty()) throw UsageError("--video: there are no cameras with --backend franka yet (docs/hardware.md)");
+  if (!a.video.empty() && a.cameras.empty())
+    throw UsageError("--video with --backend franka records the real cameras: give --cameras FILE");
+  if (!a.cameras.empty()) RequireFile(a.cameras, "--cameras");
   std::string instruction = a.instruction;
   double duration = a.duration_s;
   if (!a.scenario.empty()) {  // only its instruction and time limit: the scene is not simulated
@@ -246,10 +249,12 @@ void RunOnHardware(const RunArgs& a) {
     throw UsageError("--backend franka: controller '" + a.controller +
                      "' needs the renderer's instance masks (the perception stand-in); on a robot that is the "
                      "learned segmenter, not done yet (docs/hardware.md)");
-  if (specs.needs_cameras)
+  if (specs.needs_cameras && a.cameras.empty())
     throw UsageError("--backend franka: controller '" + a.controller +
-                     "' needs cameras, and the hardware path has none yet (docs/hardware.md)");
-  if (!a.trace.empty()) RequireOutputFile(a.trace, "--trace", {{a.config, "--config"}});
+                     "' needs cameras: give --cameras FILE (docs/hardware.md)");
+  const std::vector<NamedInput> inputs = {{a.config, "--config"}, {a.cameras, "--cameras"}};
+  if (!a.trace.empty()) RequireOutputFile(a.trace, "--trace", inputs);
+  if (!a.video.empty()) RequireOutputFile(a.video, "--video", inputs);
   HardwareRunRequest request;
   request.robot_ip = a.robot_ip;
   request.realtime = a.realtime;
@@ -258,6 +263,8 @@ void RunOnHardware(const RunArgs& a) {
   request.duration_s = duration;
   request.seed = a.seed;
   request.trace = a.trace;
+  request.cameras = a.cameras;
+  request.video = a.video;
   request.controller = made.controller.get();
   TheHardwareRunner()(request);
 }
@@ -276,6 +283,8 @@ void AddRun(CLI::App& app) {
                 "with --backend franka: let libfranka run without a real-time kernel (the emulator)");
   cmd->add_option("--safety", a->safety, "with --backend franka: safety limits YAML (default: panda_safety.yaml)");
   cmd->add_option("--instruction", a->instruction, "with --backend franka: the instruction (default: the scenario's)");
+  cmd->add_option("--cameras", a->cameras,
+                  "with --backend franka: camera file (the rig and a device, pipeline or video file per camera)");
   cmd->add_option("--duration", a->duration_s,
                   "with --backend franka: seconds to run (default: the scenario's "
                   "time limit, or 60)")
@@ -291,8 +300,9 @@ void AddRun(CLI::App& app) {
   cmd->callback([a] {
     a->config = ConfigPath(a->config);
     if (a->backend == "franka") return RunOnHardware(*a);
-    if (!a->robot_ip.empty() || !a->instruction.empty() || a->duration_s > 0 || !a->safety.empty())
-      throw UsageError("--robot-ip, --instruction, --duration and --safety go with --backend franka");
+    if (!a->robot_ip.empty() || !a->instruction.empty() || a->duration_s > 0 || !a->safety.empty() ||
+        !a->cameras.empty())
+      throw UsageError("--robot-ip, --instruction, --duration, --safety and --cameras go with --backend franka");
     if (a->scenario.empty()) throw UsageError("--scenario is required (with --backend sim)");
     const std::string path = eval::ScenarioPath(a->scenario);
     RequireFile(path, "--scenario");

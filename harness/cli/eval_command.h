@@ -12,7 +12,8 @@ namespace tts::cli {
 void AddEvalCommands(CLI::App& app);
 
 // `tts run --backend franka`: what the run asks of the hardware path. The controller has been
-// made and checked (not privileged, no cameras needed); the runner connects and runs it.
+// made and checked (not privileged, no masks, cameras only if given); the runner connects and
+// runs it.
 struct HardwareRunRequest {
   std::string robot_ip;
   bool realtime = true;
@@ -21,6 +22,8 @@ struct HardwareRunRequest {
   double duration_s = 60.0;
   uint64_t seed = 0;
   std::string trace;
+  std::string cameras;  // camera file (harness/sensors/video_cameras.h), "" for none
+  std::string video;    // with cameras: a video of the views
   controllers::Controller* controller = nullptr;
 };
 using HardwareRunner = std::function<void(const HardwareRunRequest&)>;

@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <thread>
 
@@ -13,8 +14,10 @@
 #include "harness/cli/cli_support.h"
 #include "harness/cli/cli_validators.h"
 #include "harness/cli/eval_command.h"
+#include "harness/episode/video_recorder.h"
 #include "harness/episode/wall_clock_runner.h"
 #include "harness/franka/emulated_rig_arm.h"
+#include "harness/sensors/video_cameras.h"
 #include "harness/world/scene_config.h"
 #include "robots/franka/fci_emulator_server.h"
 #include "robots/franka/franka_backend.h"
@@ -110,6 +113,31 @@ void RunOnFranka(const HardwareRunRequest& r) {
   o.trace_path = r.trace;
   o.backend_error = [&franka] { return franka.error(); };
   o.interrupted = [] { return g_interrupted.load(); };
+  // Cameras on the hand (or a link) are posed by the forward kinematics of the measured joints.
+  std::unique_ptr<sensors::VideoCameras> cameras;
+  std::unique_ptr<episode::VideoRecorder> video;
+  std::map<std::string, robots::KinematicChain> chains;
+  if (!r.cameras.empty()) {
+    const robots::RobotDescription panda =
+        robots::LoadUrdfFile(config::ResolveDataPath("robots/franka_panda/panda.urdf"));
+    cameras = std::make_unique<sensors::VideoCameras>(
+        sensors::LoadVideoCameraRig(r.cameras), [&franka, &chains, panda](const std::string& mount) {
+          const std::string link = mount == robots::kHandMount ? "panda_hand" : mount;
+          auto it = chains.find(link);
+          if (it == chains.end()) it = chains.emplace(link, robots::KinematicChain(panda, "panda_link0", link)).first;
+          return it->second.FK(franka.ReadState().q);
+        });
+    o.cameras = cameras.get();
+    if (!r.video.empty()) {
+      video = std::make_unique<episode::VideoRecorder>(r.video, r.controller->specs().control_rate_hz);
+      o.on_step = [&video](const controllers::Observation& obs, const controllers::StepReport& report) {
+        episode::FrameOverlay overlay;
+        overlay.t_s = obs.t_s;
+        overlay.events = report.events;
+        video->Add(obs.views, overlay);
+      };
+    }
+  }
   std::signal(SIGINT, [](int) { g_interrupted = true; });
   std::signal(SIGTERM, [](int) { g_interrupted = true; });
   const episode::WallClockRunResult result = episode::RunOnWallClock(r.controller, &safe, o);
@@ -119,6 +147,7 @@ void RunOnFranka(const HardwareRunRequest& r) {
       r.robot_ip.c_str(), result.ended_by.c_str(), result.steps, result.wall_time_s, result.late_steps,
       result.max_tracking_error_m * 1e3, result.gripper_commands, result.ik_failures, result.safety_events);
   PrintLinkStats(franka);
+  if (video) std::printf("video: %s (%d frames)\n", r.video.c_str(), video->frames());
   std::printf("libfranka exceptions: %d%s%s\n", franka.error().empty() ? 0 : 1, franka.error().empty() ? "" : ": ",
               franka.error().c_str());
   if (!franka.gripper_error().empty()) std::printf("gripper: %s\n", franka.gripper_error().c_str());

@@ -60,6 +60,7 @@ WallClockRunResult RunOnWallClock(controllers::Controller* controller, robots::S
     obs.t_s = t;
     obs.robot = backend->ReadState();
     obs.instruction = options.instruction;
+    if (options.cameras) obs.views = options.cameras->Capture();
     if (has_target)
       result.max_tracking_error_m =
           std::max(result.max_tracking_error_m, (obs.robot.base_T_tcp.translation() - last_target).norm());
@@ -76,6 +77,7 @@ WallClockRunResult RunOnWallClock(controllers::Controller* controller, robots::S
     has_target = true;
     backend->Watchdog();
     ++result.steps;
+    if (options.on_step) options.on_step(obs, report);
     if (trace) {
       nlohmann::json line = {{"type", "step"},
                              {"t", t},

@@ -7,14 +7,16 @@
 // after `duration_s`, when the controller declares failure, or when `backend_error` reports an
 // error (a libfranka exception).
 //
-// Cameras: none yet (real cameras are issue 14's item 6); observations carry no views, and
-// controllers whose specs need cameras are refused by the caller (tts run).
+// Cameras: `cameras` (real ones, harness/sensors/video_cameras.h) fill the observations' views
+// every step, RGB only; without them observations carry no views, and the caller (tts run)
+// refuses controllers whose specs need cameras.
 
 #include <cstdint>
 #include <functional>
 #include <string>
 
 #include "controllers/controller.h"
+#include "robots/camera_source.h"
 #include "robots/safety/safe_backend.h"
 
 namespace tts::episode {
@@ -28,6 +30,9 @@ struct WallClockRunOptions {
   std::function<std::string()> backend_error;
   // True: the user asked to stop (Ctrl-C); the run ends.
   std::function<bool()> interrupted;
+  robots::CameraSource* cameras = nullptr;  // none: no views
+  // Called after every control step (videos).
+  std::function<void(const controllers::Observation&, const controllers::StepReport&)> on_step;
 };
 
 struct WallClockRunResult {

@@ -4,7 +4,8 @@ add_dependencies(tts_cli_test tts)
 
 if(TARGET tts_franka_backend)
   # libfranka always connects to port 1337 (a resource lock with tests/robots/franka).
-  tts_test(franka_cli_test SRCS franka_cli_test.cc DEPS tts_config PROPERTIES RESOURCE_LOCK franka_port_1337)
+  tts_test(franka_cli_test SRCS franka_cli_test.cc DEPS tts_config opencv_core opencv_videoio
+    PROPERTIES RESOURCE_LOCK franka_port_1337)
   target_compile_definitions(franka_cli_test PRIVATE TTS_BINARY="$<TARGET_FILE:tts>")
   add_dependencies(franka_cli_test tts)
 endif()

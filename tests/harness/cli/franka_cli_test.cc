@@ -2,7 +2,8 @@
 // `tts franka-emulator` as its own process (the simulated Panda and Franka Hand of the default
 // scene), and through real libfranka against it:
 // - `tts run --backend franka` of a controller plug-in (tcp_square: proprioception only) for
-//   60 s with zero libfranka exceptions;
+//   60 s with zero libfranka exceptions, its views from two "cameras" fed by a video file
+//   (--cameras) and recorded (--video);
 // - `tts robot move --backend franka` to three poses (over the red cube, at it, lifted), each
 //   reached within 1 mm (the command checks it and exits 1 otherwise), with
 //   `tts robot gripper` grasping the cube in between: it ends 20 cm up, held by friction;
@@ -23,6 +24,7 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <opencv2/videoio.hpp>
 
 #include "tests/support/cli_run.h"
 
@@ -91,6 +93,18 @@ double ObjectZ(const std::string& report, const std::string& name) {
   return std::nan("");
 }
 
+// A camera file whose two cameras play a small grey video.
+std::string CameraFile() {
+  const std::string video = ::testing::TempDir() + "franka_cli_cameras.avi";
+  cv::VideoWriter writer(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15, cv::Size(160, 120));
+  for (int k = 0; k < 10; ++k) writer.write(cv::Mat(120, 160, CV_8UC3, cv::Scalar(20 * k, 128, 128)));
+  writer.release();
+  const std::string file = ::testing::TempDir() + "franka_cli_cameras.yaml";
+  std::ofstream(file) << "cameras: {width: 64, height: 64}\nsources: {third_person: " << video
+                      << ", eye_in_hand: " << video << "}\n";
+  return file;
+}
+
 testing::CliRun Cli(const std::string& args) {
   testing::CliRun r = testing::Tts(args);
   std::cout << "$ tts " << args << "\n" << r.out;
@@ -102,8 +116,11 @@ TEST(FrankaCli, ARunOfAControllerThreePosesAndAGraspOfACubeOnTheEmulator) {
   ASSERT_TRUE(emulator.listening()) << emulator.Stop();
   const std::string link = " --backend franka --robot-ip 127.0.0.1 --no-realtime";
 
-  testing::CliRun run = Cli("run" + link + " --controller tcp_square --duration 60 --instruction 'trace a square'");
+  const std::string video = ::testing::TempDir() + "franka_cli_run.mp4";
+  testing::CliRun run = Cli("run" + link + " --controller tcp_square --duration 60 --instruction 'trace a square'" +
+                            " --cameras " + CameraFile() + " --video " + video);
   EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.out.find("video: " + video), std::string::npos);
   EXPECT_NE(run.out.find("duration after"), std::string::npos);
   EXPECT_NE(run.out.find("libfranka exceptions: 0"), std::string::npos);
 
@@ -125,6 +142,7 @@ TEST(FrankaCli, ARunOfAControllerThreePosesAndAGraspOfACubeOnTheEmulator) {
 
   // Refused: a privileged controller, bad input.
   EXPECT_EQ(Cli("run" + link + " --controller expert --duration 1").exit_code, 2);
+  EXPECT_EQ(Cli("run" + link + " --controller tcp_square --duration 1 --video " + video).exit_code, 2);  // no cameras
   EXPECT_EQ(Cli("robot move --backend sim --robot-ip 127.0.0.1 --to 0.4,0,0.3,0,1,0,0").exit_code, 2);
   EXPECT_EQ(Cli("robot move" + link + " --to 0.4,0,0.3,1,1,0,0").exit_code, 2);
 
