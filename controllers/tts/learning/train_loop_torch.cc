@@ -205,7 +205,8 @@ TrainSummary RunTraining(TrainTask& task, const TrainOptions& o, CheckpointMeta 
       std::cerr << "\n";
       curves << step << "," << epoch + 1 << "," << mean_loss << "," << sps << ",";
       if (epoch_end)
-        curves << val["val_loss"] << "," << val["val_accuracy"];
+        // A model without an accuracy leaves the column empty (not 0: an empty plot, not a wrong one).
+        curves << val["val_loss"] << "," << (val.count("val_accuracy") ? std::to_string(val["val_accuracy"]) : "");
       else
         curves << ",";
       curves << "\n";

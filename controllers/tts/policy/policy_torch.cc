@@ -359,6 +359,7 @@ class PolicyTask final : public learning::TrainTask {
             {"val_yaw_error_deg", yaw / N},
             {"val_opening_error_m", grip / N},
             {"val_anchor_accuracy", hits / N},
+            {"val_accuracy", hits / N},  // the curve's accuracy column: the anchor's
             {"val_at_x_position_error_m", pos_x / NX},
             {"val_at_x_yaw_error_deg", yaw_x / NX}};
   }
