@@ -284,13 +284,8 @@ class PolicyTask final : public learning::TrainTask {
     int64_t n = 0, batches = 0;
     const size_t bs = static_cast<size_t>(config_.training.batch_size);
     for (size_t b0 = 0; b0 < val_.size(); b0 += bs) {
-      std::vector<const PolicyExample*> ex;
-      std::vector<const PolicyInput*> in;
-      for (size_t i = b0; i < std::min(val_.size(), b0 + bs); ++i) {
-        ex.push_back(&val_[i]);
-        in.push_back(&val_[i].input);
-      }
-      const Batch b = MakeBatch(in, &ex, config_.network);
+      const Batch b = ValidationBatch(b0, bs);
+      const int64_t B = b.proprio.size(0);
       const auto out = net_->forward(b);
       loss += torch::mse_loss(out, b.target).item<double>();
       ++batches;
@@ -298,7 +293,7 @@ class PolicyTask final : public learning::TrainTask {
       const auto diff = (out - b.target).slice(1, 0, kActionSize);
       pos += (diff.slice(1, 0, 3).norm(2, 1) / kPositionScale).sum().item<double>();
       grip += (diff.select(1, 9).abs() / kPositionScale).sum().item<double>();
-      n += static_cast<int64_t>(ex.size());
+      n += B;
     }
     return {{"val_loss", loss / std::max<int64_t>(batches, 1)},
             {"val_position_error_m", pos / std::max<int64_t>(n, 1)},
@@ -306,6 +301,17 @@ class PolicyTask final : public learning::TrainTask {
   }
 
  private:
+  // The validation examples [b0, b0 + bs) as a batch.
+  Batch ValidationBatch(size_t b0, size_t bs) const {
+    std::vector<const PolicyExample*> ex;
+    std::vector<const PolicyInput*> in;
+    for (size_t i = b0; i < std::min(val_.size(), b0 + bs); ++i) {
+      ex.push_back(&val_[i]);
+      in.push_back(&val_[i].input);
+    }
+    return MakeBatch(in, &ex, config_.network);
+  }
+
   // output: anchored: the first step's position error (m: the chosen anchor plus its offset
   // against the labelled one's), yaw error (degrees, modulo a half turn), opening error (m) and
   // how often the anchor is the labelled one; for the position and the yaw also over the
@@ -315,14 +321,8 @@ class PolicyTask final : public learning::TrainTask {
     int64_t n = 0, n_x = 0, batches = 0;
     const size_t bs = static_cast<size_t>(config_.training.batch_size);
     for (size_t b0 = 0; b0 < val_.size(); b0 += bs) {
-      std::vector<const PolicyExample*> ex;
-      std::vector<const PolicyInput*> in;
-      for (size_t i = b0; i < std::min(val_.size(), b0 + bs); ++i) {
-        ex.push_back(&val_[i]);
-        in.push_back(&val_[i].input);
-      }
-      const Batch b = MakeBatch(in, &ex, config_.network);
-      const int64_t B = static_cast<int64_t>(ex.size());
+      const Batch b = ValidationBatch(b0, bs);
+      const int64_t B = b.proprio.size(0);
       const auto out = net_->forward(b);
       loss += AnchoredLoss(out, b).item<double>();
       ++batches;
