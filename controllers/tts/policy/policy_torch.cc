@@ -326,31 +326,29 @@ class PolicyTask final : public learning::TrainTask {
       const auto out = net_->forward(b);
       loss += AnchoredLoss(out, b).item<double>();
       ++batches;
-      const auto pred = AnchoredPrediction(out, b).select(1, 0);                   // [B,7]
-      const auto target = b.target.view({B, -1, kAnchoredSize}).select(1, 0);       // [B,7]
-      const int64_t F = kObjectFeatures;
-      const auto refs = torch::stack({torch::zeros({B, 3}), b.objects.slice(1, 1, 4), b.objects.slice(1, F + 1, F + 4)},
-                                     1) / kPositionScale;                            // [B,3,3], m from the TCP
-      const auto ref_yaw = torch::stack({torch::zeros({B}), b.objects.select(1, 6), torch::zeros({B})}, 1);  // [B,3]
-      auto where = [&](const torch::Tensor& p) {  // m from the TCP
-        const auto a = p.select(1, 0).round().to(torch::kLong);
-        return refs.gather(1, a.view({B, 1, 1}).expand({B, 1, 3})).squeeze(1) + p.slice(1, 1, 4) / kAnchorOffsetScale;
-      };
-      auto turn = [&](const torch::Tensor& p) {  // rad from the TCP's yaw
-        const auto a = p.select(1, 0).round().to(torch::kLong);
-        return ref_yaw.gather(1, a.view({B, 1})).squeeze(1) + 0.5 * torch::atan2(p.select(1, 5), p.select(1, 4));
-      };
-      const auto e_pos = (where(pred) - where(target)).norm(2, 1);
-      auto e_yaw = torch::remainder(turn(pred) - turn(target) + M_PI / 2, M_PI) - M_PI / 2;
-      e_yaw = e_yaw.abs() * (180.0 / M_PI);
-      const auto at_x = target.select(1, 0).round() == kAnchorX;
-      pos += e_pos.sum().item<double>();
-      yaw += e_yaw.sum().item<double>();
-      pos_x += e_pos.masked_select(at_x).sum().item<double>();
-      yaw_x += e_yaw.masked_select(at_x).sum().item<double>();
-      n_x += at_x.sum().item<int64_t>();
-      grip += ((pred.select(1, 6) - target.select(1, 6)).abs() / kPositionScale).sum().item<double>();
-      hits += (pred.select(1, 0) == target.select(1, 0).round()).sum().item<double>();
+      const auto pred = AnchoredPrediction(out, b).select(1, 0).contiguous();              // [B,7]
+      const auto target = b.target.view({B, -1, kAnchoredSize}).select(1, 0).contiguous();  // [B,7]
+      for (int64_t e = 0; e < B; ++e) {
+        // Both decoded against the anchors as perceived, relative to the TCP (the errors do not
+        // depend on where the TCP is).
+        const Anchors anchors = AnchorsOf(Eigen::Isometry3d::Identity(), val_[b0 + static_cast<size_t>(e)].input.objects);
+        const float* p = pred.data_ptr<float>() + e * kAnchoredSize;
+        const float* t = target.data_ptr<float>() + e * kAnchoredSize;
+        const PolicyAction wp = DecodeAnchored(anchors, p), wt = DecodeAnchored(anchors, t);
+        const double e_pos = (wp.base_T_tcp_target.translation() - wt.base_T_tcp_target.translation()).norm();
+        const double e_yaw = std::abs(std::remainder(TcpYaw(wp.base_T_tcp_target.rotation()) -
+                                                         TcpYaw(wt.base_T_tcp_target.rotation()),
+                                                     M_PI)) * (180.0 / M_PI);
+        pos += e_pos;
+        yaw += e_yaw;
+        if (std::lround(t[0]) == kAnchorX) {
+          pos_x += e_pos;
+          yaw_x += e_yaw;
+          ++n_x;
+        }
+        grip += std::abs(p[6] - t[6]) / kPositionScale;
+        hits += std::lround(p[0]) == std::lround(t[0]);
+      }
       n += B;
     }
     const double N = static_cast<double>(std::max<int64_t>(n, 1)), NX = static_cast<double>(std::max<int64_t>(n_x, 1));
