@@ -1,8 +1,10 @@
 #include "metrics/stage_taxonomy.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <stdexcept>
@@ -16,6 +18,10 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 constexpr double kMissedChangeS = 2.0;  // a subgoal held this long without the controller moving on
+// A grasp that closed with the TCP this far from the subject's centre (above it, or beside it
+// in the hand's plane) or turned this far against its sides missed it.
+constexpr double kClosedOffMm = 15.0;
+constexpr double kClosedTurnedDeg = 20.0;
 
 std::string TripletString(const json& t) {
   return "(" + t.at(0).get<std::string>() + ", " + t.at(1).get<std::string>() + ", " + t.at(2).get<std::string>() +
@@ -43,6 +49,19 @@ struct Issued {
   std::string triplet;
 };
 
+// Where the hand closed against the subject, from a grasp_start line (harness/episode/grasp_probe.h:
+// the TCP's offset from the subject's centre in the TCP frame, z towards the fingertips).
+std::string HowItClosed(const std::optional<json>& grasp) {
+  if (!grasp) return " (never closed on it)";
+  const json& o = grasp->value("offset_mm", json::array());
+  if (o.size() != 3) return "";
+  const double x = o[0].get<double>(), y = o[1].get<double>(), z = o[2].get<double>();
+  if (z < -kClosedOffMm) return " (closed above it)";
+  if (std::hypot(x, y) > kClosedOffMm) return " (closed beside it)";
+  if (std::abs(grasp->value("yaw_deg", 0.0)) > kClosedTurnedDeg) return " (closed turned against its sides)";
+  return " (closed on it, lost it)";
+}
+
 }  // namespace
 
 EpisodeStages AttributeStages(const std::string& path) {
@@ -54,6 +73,8 @@ EpisodeStages AttributeStages(const std::string& path) {
   std::vector<bool> achieved;
   double holds_since = -1;
   bool grasped = false, grasped_ever = false, over_ever = false;
+  // The last grasp the harness saw start on the last subgoal's subject (its "grasp_start" line).
+  std::optional<json> last_grasp;
   double unseen_since = -1, unseen_total = 0;
   std::string planner_failure;
   EpisodeStages e;
@@ -100,9 +121,12 @@ EpisodeStages AttributeStages(const std::string& path) {
       achieved.push_back(false);
       holds_since = -1;
       grasped_ever = over_ever = false;
+      last_grasp.reset();
       unseen_total = 0;  // counted for the last subgoal only
       if (unseen_since >= 0) unseen_since = t;
       on_truth_changed(t);
+    } else if (type == "grasp_start") {
+      if (!issued.empty() && j.value("object", "") == subject()) last_grasp = j;
     } else if (type == "controller_event") {
       const std::string ev = j.value("event", "");
       if (ev.rfind("perception:", 0) == 0) {
@@ -146,7 +170,7 @@ EpisodeStages AttributeStages(const std::string& path) {
   if (k + 1 < issued.size()) return fault("relation", "moved on from a subgoal that did not hold");
   const double active = t_end - issued.back().t;
   if (active > 0 && unseen_total > 0.5 * active) return fault("perception", "subgoal's instances not perceived");
-  if (!grasped_ever) return over_ever ? fault("grasp", "over the subject, never grasped it")
+  if (!grasped_ever) return over_ever ? fault("grasp", "over the subject, never grasped it" + HowItClosed(last_grasp))
                                       : fault("policy", "the subject not reached");
   if (grasped) return fault("time-out", "still carrying the subject");
   return fault("policy", "the subject released off target");

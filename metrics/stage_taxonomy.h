@@ -12,7 +12,9 @@
 //   perception   the controller reported its subgoal's instances unseen in both views
 //                ("perception: ... not perceived") for most of the last subgoal's time
 //   policy       the last subgoal's subject was never grasped: "policy: not reached" if the
-//                gripper never came over it, else "grasp: over it, never grasped"
+//                gripper never came over it, else "grasp: over it, never grasped", with how the
+//                hand last closed on it (the harness's grasp_start line): never, above it,
+//                beside it, turned against its sides, or on it and lost it
 //   policy       grasped, then released without the triplet holding ("policy: released off
 //                target"), or still held at the time limit ("time-out: carrying")
 // The track prior is an input of the policy: from a trace the two are not told apart.

@@ -15,6 +15,7 @@ ApplyResult ActionApplier::Apply(const controllers::Action& action) {
     last_ = Gripper::kClosed;
     last_width_ = wanted;
     result.gripper_command = true;
+    result.grasp_started = true;
   } else if (wanted > s.gripper_width_m + options_.hysteresis_m &&
              (last_ != Gripper::kOpen || std::abs(wanted - last_width_) > options_.hysteresis_m)) {
     backend_->GripperMove(wanted, options_.gripper_speed_mps);

@@ -21,6 +21,7 @@ struct ActionApplierOptions {
 struct ApplyResult {
   bool ik_ok = true;             // false: the TCP target was unreachable, the arm kept its target
   bool gripper_command = false;  // a gripper command was started
+  bool grasp_started = false;    // that command was a grasp (closing)
 };
 
 class ActionApplier {

@@ -8,6 +8,7 @@
 #include "common/config/text_hash.h"
 #include "harness/episode/action_applier.h"
 #include "harness/episode/event_queue.h"
+#include "harness/episode/grasp_probe.h"
 #include "harness/episode/provenance.h"
 #include "harness/episode/resolved_config.h"
 #include "harness/episode/segmentation_labels.h"
@@ -193,6 +194,8 @@ void Episode::ApplyPending() {
   const ApplyResult r = applier_->Apply(pending_action_);
   TraceSafetyEvents();
   if (!r.ik_ok) trace_.Write(t(), "ik_failure", {{"note", "TCP target unreachable; the arm kept its previous target"}});
+  if (r.grasp_started && trace_.enabled())
+    trace_.Write(t(), "grasp_start", GraspStartFields(rig_->world(), pending_action_.gripper_width_m));
 }
 
 void Episode::TraceSafetyEvents() {

@@ -47,12 +47,32 @@ class StageTaxonomy : public ::testing::Test {
   fs::path dir_;
 };
 
+// How the hand closed on the subject that it never grasped, from the harness's grasp_start lines
+// (the TCP's offset from its centre in the TCP frame, z towards the fingertips).
+TEST_F(StageTaxonomy, AGraspThatMissedSaysHow) {
+  const std::string sg = Subgoal(0, "a", "on", "b") + Change(5, "(gripper, not_grasped, a)", "(gripper, over, a)");
+  auto closed = [&](const std::string& object, const std::string& offset, double yaw) {
+    std::ostringstream s;
+    s << R"({"t":6,"type":"grasp_start","object":")" << object << R"(","offset_mm":)" << offset
+      << R"(,"yaw_deg":)" << yaw << R"(,"width_mm":0})" << "\n";
+    return s.str();
+  };
+  auto detail = [&](const std::string& body) { return AttributeStages(Write("g", sg + body)).detail; };
+  EXPECT_EQ(detail(closed("a", "[-3.4,0.6,-37.1]", 1.9)), "over the subject, never grasped it (closed above it)");
+  EXPECT_EQ(detail(closed("a", "[12,14,-2]", 0)), "over the subject, never grasped it (closed beside it)");
+  EXPECT_EQ(detail(closed("a", "[1,1,0]", 30)), "over the subject, never grasped it (closed turned against its sides)");
+  EXPECT_EQ(detail(closed("a", "[1,1,0]", 5)), "over the subject, never grasped it (closed on it, lost it)");
+  // A grasp of another object is not one of the subject.
+  EXPECT_EQ(detail(closed("b", "[1,1,0]", 5)), "over the subject, never grasped it (never closed on it)");
+}
+
 TEST_F(StageTaxonomy, EachRule) {
   const std::string sg = Subgoal(0, "a", "on", "b");
   EXPECT_EQ(AttributeStages(Write("none", "")).stage, "planner");
   EXPECT_EQ(AttributeStages(Write("notreached", sg)).detail, "the subject not reached");
   const auto over = Change(5, "(gripper, not_grasped, a)", "(gripper, over, a)");
   EXPECT_EQ(AttributeStages(Write("over", sg + over)).stage, "grasp");
+  EXPECT_EQ(AttributeStages(Write("over", sg + over)).detail, "over the subject, never grasped it (never closed on it)");
   const auto grasp = Change(6, "(gripper, over, a)", "(gripper, grasped, a)");
   EXPECT_EQ(AttributeStages(Write("carry", sg + over + grasp)).stage, "time-out");
   const auto drop = Change(9, "(gripper, grasped, a)", "(gripper, not_grasped, a)");

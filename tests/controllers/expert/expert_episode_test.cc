@@ -3,11 +3,13 @@
 // the same seed must give the same trace. The same with the human hand and the human style
 // on ss_seen and dpp_seen.
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "common/config/data_path.h"
 #include "controllers/expert/expert_controller.h"
@@ -56,9 +58,23 @@ TEST(ExpertEpisodeTest, DeclaresItselfPrivileged) {
 }
 
 TEST(ExpertEpisodeTest, StacksTheBlocks) {
-  const metrics::ResultRecord r = RunExpert("ss_seen", 0);
+  const std::string trace = (std::filesystem::temp_directory_path() / "expert_ss_seen.jsonl").string();
+  const metrics::ResultRecord r = RunExpert("ss_seen", 0, trace);
   EXPECT_TRUE(r.success) << r.failure_reason;
   EXPECT_TRUE(r.privileged);
+  // The harness's grasp_start lines (harness/episode/grasp_probe.h): the expert closes with the
+  // TCP at each block's centre, the hand square to its sides.
+  std::istringstream lines(Slurp(trace));
+  int grasps = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const auto j = nlohmann::json::parse(line);
+    if (j.value("type", "") != "grasp_start" || j.value("object", "").find("block") == std::string::npos) continue;
+    ++grasps;
+    const auto& o = j.at("offset_mm");
+    EXPECT_LT(std::hypot(o[0].get<double>(), o[1].get<double>(), o[2].get<double>()), 5.0) << line;
+    EXPECT_LT(std::abs(j.at("yaw_deg").get<double>()), 5.0) << line;
+  }
+  EXPECT_EQ(grasps, 2);  // the two blocks stacked
 }
 
 TEST(ExpertEpisodeTest, PutsObjectsIntoBoxes) {
