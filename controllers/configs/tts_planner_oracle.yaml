@@ -19,6 +19,9 @@ cascade_reject_backoff_checks: 3   # cascade: a change the verifier rejected is 
 lookahead: 3                   # graph steps through nodes the planner does not issue (over, scale states)
 settle_s: 3.0                  # balancing: the scale state must stay this long before a decision
 timer_s: 15.0                  # variant timer: seconds per subgoal
+placed_after_release: false    # a placement (x on/in y) counts, and the goal holds, only once the hand is open
+open_hand_m: 0.07              # ... open: the measured opening above this (m)
+guard_confirm_checks: 1        # a guard is violated once this many checks in a row perceive its pair otherwise
 torch_threads: 1
 perception:                    # the stand-in's degradations (none by default), drawn from the episode seed
   mask_grow_px: 0

@@ -11,7 +11,15 @@
 namespace tts::controllers::tts_loop {
 
 struct TtsOptions {
-  loop::PlanningOptions planning;
+  // The planning side. Here a placement waits for the release (the policy's hand may hover
+  // closed over y while the relation predictor already reads the placement), and a guard for 2 s
+  // of checks (the arm over a box makes the predictor read a cube in it "apart" for a second).
+  loop::PlanningOptions planning = [] {
+    loop::PlanningOptions p;
+    p.placed_after_release = true;
+    p.guard_confirm_checks = 6;
+    return p;
+  }();
   std::string policy_checkpoint = "controllers/checkpoints/policy_anchored.pt";
   std::string track_checkpoint = "controllers/checkpoints/track.pt";
   // Temporal ensembling of the overlapping chunks (ACT): the action of a step is the weighted

@@ -19,6 +19,8 @@ void CheckPlanningOptions(const PlanningOptions& o, const config::ConfigNode& no
   require(o.lookahead >= 1, "lookahead", "at least 1");
   require(o.settle_s >= 0, "settle_s", "a number >= 0");
   require(o.timer_s > 0, "timer_s", "a positive number");
+  require(o.open_hand_m >= 0 && o.open_hand_m <= 0.08, "open_hand_m", "a number in [0, 0.08] (m; the hand opens to 0.08)");
+  require(o.guard_confirm_checks >= 1, "guard_confirm_checks", "a whole number >= 1");
   require(o.torch_threads >= 1, "torch_threads", "at least 1");
   require(!o.checkpoint.empty(), "checkpoint", "the LTP checkpoint's path");
 }

@@ -36,6 +36,12 @@ struct PlanningOptions {
   int lookahead = 3;                      // graph steps through non-issued nodes
   double settle_s = 3.0;                  // balancing: the scale state must stay this long before a decision
   double timer_s = 15.0;                  // variant timer: seconds per subgoal
+  // A placement (x on/in y) is reached, and the goal holds, only at a check with the hand open:
+  // the measured opening above open_hand_m (planner/task_planner.h).
+  bool placed_after_release = false;
+  double open_hand_m = 0.07;
+  // A guard is violated only once this many checks in a row perceive its pair otherwise.
+  int guard_confirm_checks = 1;
   int torch_threads = 1;
   perception::PerceptionOptions perception;
 };
@@ -65,6 +71,9 @@ void DescribePlanningFields(PlanningOptions& o, V& v) {
   v("lookahead", o.lookahead);
   v("settle_s", o.settle_s);
   v("timer_s", o.timer_s);
+  v("placed_after_release", o.placed_after_release);
+  v("open_hand_m", o.open_hand_m);
+  v("guard_confirm_checks", o.guard_confirm_checks);
   v("torch_threads", o.torch_threads);
   v.Section("perception", o.perception);
 }

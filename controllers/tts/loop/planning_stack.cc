@@ -81,6 +81,8 @@ void PlanningStack::Start(const Observation& obs, StepReport* report) {
     po.use_graph = options_.variant == "full";
     po.lookahead = options_.lookahead;
     po.settle_s = options_.settle_s;
+    po.placed_after_release = options_.placed_after_release;
+    po.guard_confirm_checks = options_.guard_confirm_checks;
     const std::string family = FamilyOf(parsed.form);
     const planner::TemporalGraph* graph = po.use_graph ? &graphs_.at(family) : nullptr;
     planner_ = std::make_unique<planner::TaskPlanner>(po, planner::MakeEmbeddedGenerator(), graph);
@@ -117,7 +119,8 @@ void PlanningStack::Check(const Observation& obs, StepReport* report) {
     table.Set(p.subject, p.object, rel::Name(p.code));
     relations_[{p.subject, p.object}] = p.code;
   }
-  for (std::string& e : planner_->Update(table, obs.t_s)) report->events.push_back("planner: " + std::move(e));
+  const bool hand_open = obs.robot.gripper_width_m > options_.open_hand_m;
+  for (std::string& e : planner_->Update(table, obs.t_s, hand_open)) report->events.push_back("planner: " + std::move(e));
   subgoal_ = planner_->subgoal();
 }
 

@@ -19,6 +19,8 @@ TaskPlanner::TaskPlanner(const PlannerOptions& options, std::unique_ptr<TripletG
 }
 
 void TaskPlanner::Reset(const std::string& instruction, const std::vector<std::string>& nouns) {
+  awaiting_release_ = false;
+  violated_checks_.clear();
   instruction_ = ParseInstruction(instruction, nouns);
   nouns_ = nouns;
   actionable_ = ActionableTriplets(instruction_, nouns_);
@@ -109,12 +111,13 @@ void TaskPlanner::AddGuard(const Triplet& t, const RelationTable& table) {
 }
 
 void TaskPlanner::DropGuardOn(const std::string& subject, const std::string& object) {
+  violated_checks_.erase({subject, object});
   guards_.erase(std::remove_if(guards_.begin(), guards_.end(),
                                [&](const Triplet& g) { return g.subject == subject && g.object == object; }),
                 guards_.end());
 }
 
-std::vector<std::string> TaskPlanner::Update(const RelationTable& table, double t_s) {
+std::vector<std::string> TaskPlanner::Update(const RelationTable& table, double t_s, bool hand_open) {
   std::vector<std::string> events;
   const bool balance = instruction_.form == TaskForm::kBalance;
   if (!started_) {
@@ -132,7 +135,10 @@ std::vector<std::string> TaskPlanner::Update(const RelationTable& table, double 
   std::vector<Triplet> violated;
   for (const Triplet& g : guards_) {
     const std::string now = table.Get(g.subject, g.object);
-    if (!now.empty() && now != g.relation) violated.push_back(g);
+    if (now.empty()) continue;
+    int& checks = violated_checks_[{g.subject, g.object}];
+    checks = now != g.relation ? checks + 1 : 0;
+    if (checks >= options_.guard_confirm_checks) violated.push_back(g);
   }
   if (!violated.empty()) {
     for (const Triplet& g : violated) {
@@ -150,7 +156,16 @@ std::vector<std::string> TaskPlanner::Update(const RelationTable& table, double 
     events.push_back("replan");
   }
 
-  if (subgoal_ && table.Holds(*subgoal_)) {
+  const bool released = hand_open || !options_.placed_after_release;
+  const auto placement = [](const Triplet& t) {
+    return t.subject != rel::kGripper && (t.relation == rel::kOn || t.relation == rel::kIn);
+  };
+  if (subgoal_ && table.Holds(*subgoal_) && !released && placement(*subgoal_)) {
+    if (!awaiting_release_) events.push_back("subgoal " + subgoal_->ToString() + " perceived; waiting for the release");
+    awaiting_release_ = true;
+  }
+  if (subgoal_ && table.Holds(*subgoal_) && (released || !placement(*subgoal_))) {
+    awaiting_release_ = false;
     events.push_back("subgoal reached: " + subgoal_->ToString());
     AddGuard(*subgoal_, table);
     const int n = graph_ && options_.use_graph ? graph_->FindNode(*subgoal_) : -1;
@@ -163,7 +178,7 @@ std::vector<std::string> TaskPlanner::Update(const RelationTable& table, double 
   }
 
   // A goal pair not perceived at this check keeps what was perceived before (as guards do).
-  const bool goal_holds = std::all_of(instruction_.goal.begin(), instruction_.goal.end(), [&](const Triplet& g) {
+  const bool goal_holds = released && std::all_of(instruction_.goal.begin(), instruction_.goal.end(), [&](const Triplet& g) {
     return table.Holds(g) || (goal_perceived_ && !table.Perceived(g.subject, g.object));
   });
   if (goal_holds) {

@@ -22,6 +22,7 @@
 
 #include <memory>
 #include <optional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,15 @@ struct PlannerOptions {
   bool use_graph = true;
   int lookahead = 3;      // graph steps through non-issued nodes to reach candidates
   double settle_s = 3.0;  // balancing: the scale state must stay for this long before a decision
+  // A placement (x on or in y, x not the gripper) counts as reached, and the goal as holding,
+  // only at a check where the hand is open (Update's hand_open): while the hand still holds x
+  // over y, a relation predictor reads "on" or "in" that the release may not give.
+  bool placed_after_release = false;
+  // A guard is violated only after this many checks in a row perceive its pair otherwise (a
+  // check that does not perceive the pair neither confirms nor clears it): the relation
+  // predictor's false "apart" while the arm passes over a box lasts a check or two, a knocked-over
+  // stack stays.
+  int guard_confirm_checks = 1;
 };
 
 class TaskPlanner {
@@ -47,8 +57,9 @@ class TaskPlanner {
   // A new episode. Throws std::invalid_argument (ParseInstruction) if the instruction cannot be
   // read against the nouns.
   void Reset(const std::string& instruction, const std::vector<std::string>& nouns);
-  // One check: the perceived table at time t_s. Returns the events of this check.
-  std::vector<std::string> Update(const RelationTable& table, double t_s);
+  // One check: the perceived table at time t_s and whether the hand is open (proprioception: the
+  // measured opening; read only with placed_after_release). Returns the events of this check.
+  std::vector<std::string> Update(const RelationTable& table, double t_s, bool hand_open = true);
 
   const std::optional<Triplet>& subgoal() const { return subgoal_; }
   bool goal_perceived() const { return goal_perceived_; }
@@ -73,6 +84,8 @@ class TaskPlanner {
   std::vector<std::string> nouns_;
   std::vector<Triplet> actionable_;
   bool started_ = false;
+  bool awaiting_release_ = false;
+  std::map<std::pair<std::string, std::string>, int> violated_checks_;  // per guarded pair, checks in a row  // placed_after_release: the subgoal perceived, the hand not yet open
   int node_ = -1;
   std::optional<Triplet> subgoal_;
   std::vector<Triplet> guards_;

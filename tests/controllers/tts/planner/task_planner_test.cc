@@ -159,6 +159,63 @@ TEST(TaskPlanner, FollowsTheGraphAndGuardsWhatItReached) {
   EXPECT_TRUE(p.Update(without, 3.3).empty());
 }
 
+TEST(TaskPlanner, WithPlacedAfterReleaseAPlacementWaitsForTheOpenHand) {
+  const TemporalGraph graph = StackGraph();
+  PlannerOptions o;
+  o.placed_after_release = true;
+  TaskPlanner p(o, MakeEmbeddedGenerator(), &graph);
+  p.Reset(kStack, kBlocks);
+  p.Update(Blocks({}), 0.0);
+  ASSERT_TRUE(p.subgoal());
+  // Yellow perceived on red while the hand is still closed on it: not reached yet, said once.
+  const RelationTable on = Blocks({{"yellow_block", "on", "red_block"}});
+  std::vector<std::string> ev = p.Update(on, 0.3, /*hand_open=*/false);
+  EXPECT_EQ(ev, (std::vector<std::string>{"subgoal (yellow_block, on, red_block) perceived; waiting for the release"}));
+  EXPECT_TRUE(p.Update(on, 0.6, false).empty());
+  EXPECT_EQ(*p.subgoal(), (Triplet{"yellow_block", "on", "red_block"}));
+  // Released: reached, the next subgoal issued.
+  ev = p.Update(on, 0.9, true);
+  EXPECT_EQ(ev.front(), "subgoal reached: (yellow_block, on, red_block)");
+  EXPECT_EQ(*p.subgoal(), (Triplet{"blue_block", "on", "yellow_block"}));
+  // The whole goal perceived with the hand closed: it does not hold yet.
+  const RelationTable done = Blocks({{"yellow_block", "on", "red_block"}, {"blue_block", "on", "yellow_block"}});
+  p.Update(done, 1.2, false);
+  EXPECT_FALSE(p.goal_perceived());
+  p.Update(done, 1.5, true);
+  EXPECT_TRUE(p.goal_perceived());
+  // Without the option the hand is not read.
+  TaskPlanner q({}, MakeEmbeddedGenerator(), &graph);
+  q.Reset(kStack, kBlocks);
+  q.Update(Blocks({}), 0.0);
+  EXPECT_EQ(q.Update(on, 0.3, false).front(), "subgoal reached: (yellow_block, on, red_block)");
+}
+
+TEST(TaskPlanner, AGuardWithConfirmChecksIgnoresAShortFalseReading) {
+  const TemporalGraph graph = StackGraph();
+  PlannerOptions o;
+  o.guard_confirm_checks = 3;
+  TaskPlanner p(o, MakeEmbeddedGenerator(), &graph);
+  p.Reset(kStack, kBlocks);
+  p.Update(Blocks({}), 0.0);
+  const RelationTable on = Blocks({{"yellow_block", "on", "red_block"}});
+  p.Update(on, 0.3);
+  ASSERT_EQ(p.guards(), (std::vector<Triplet>{{"yellow_block", "on", "red_block"}}));
+  // Two checks read it apart, then on again: no violation.
+  EXPECT_TRUE(p.Update(Blocks({}), 0.6).empty());
+  EXPECT_TRUE(p.Update(Blocks({}), 0.9).empty());
+  EXPECT_TRUE(p.Update(on, 1.2).empty());
+  EXPECT_EQ(p.replans(), 0);
+  // Three in a row (a check not perceiving the pair in between counts neither way): violated.
+  p.Update(Blocks({}), 1.5);
+  p.Update(Blocks({}), 1.8);
+  p.Update(RelationTable(), 2.1);
+  EXPECT_EQ(p.replans(), 0);
+  const std::vector<std::string> ev = p.Update(Blocks({}), 2.4);
+  ASSERT_FALSE(ev.empty());
+  EXPECT_EQ(ev.front(), "guard violated: (yellow_block, on, red_block) now (yellow_block, apart, red_block)");
+  EXPECT_EQ(p.replans(), 1);
+}
+
 TEST(TaskPlanner, WidensWhenTheGraphRowHasNoWayForward) {
   // The unseen order blue, red, yellow: the graph (red, yellow, blue) never put red on blue.
   const TemporalGraph graph = StackGraph();
