@@ -97,11 +97,12 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
     const float* o = &out[static_cast<size_t>(k) * step];
     if (net.output == "anchored") {
       chunk.push_back(policy::DecodeAnchored(policy::AnchorsOf(obs.robot.base_T_tcp, in.objects), o));
-      const int anchor = static_cast<int>(std::lround(o[0]));  // 0..2: DecodeAnchored checked
-      if (anchor != anchor_) {
+      const int cls = static_cast<int>(std::lround(o[0]));  // DecodeAnchored checked it
+      if (cls != anchor_) {
         static const char* kNames[] = {"the TCP", "x", "y"};
-        report->events.push_back(std::string("policy: the waypoint against ") + kNames[anchor]);
-        anchor_ = anchor;
+        report->events.push_back(std::string("policy: the waypoint against ") + kNames[policy::AnchorOfClass(cls)] +
+                                 (cls >= policy::kNumAnchors ? " (the gripper acts there)" : ""));
+        anchor_ = cls;
       }
     } else {
       chunk.push_back(policy::DecodeAction(obs.robot.base_T_tcp, o, waypoints_));
@@ -220,7 +221,7 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
   }
   if (waypoints_) {
     policy::PolicyAction next = PredictChunk(obs, *pursue, report).front();
-    if (anchor_ == policy::kAnchorTcp && options_.latch_tcp_waypoints) {
+    if (anchor_ >= 0 && policy::AnchorOfClass(anchor_) == policy::kAnchorTcp && options_.latch_tcp_waypoints) {
       next = tcp_latch_.Follow(next, obs.robot.base_T_tcp.translation());
     } else {
       tcp_latch_.Reset();

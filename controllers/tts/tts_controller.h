@@ -66,7 +66,7 @@ class TtsController final : public Controller {
   Eigen::Vector3d stall_anchor_ = Eigen::Vector3d::Zero();
   long steps_ = 0, stall_since_ = 0, last_follow_ = -2;
   bool recovering_ = false;
-  int anchor_ = -1;  // output: anchored: the anchor of the last waypoint (an event when it changes)
+  int anchor_ = -1;  // output: anchored: the class of the last waypoint (an event when it changes)
   policy::WaypointLatch tcp_latch_;  // waypoints against the TCP (latch_tcp_waypoints)
   std::optional<Triplet> pursued_;  // what the policy is conditioned on: the planner's, or its last one
   int relation_from_ = 0;

@@ -87,7 +87,7 @@ PolicyTrainingData LoadPolicyTrainingData(const policy::PolicyConfig& config, co
   for (const std::string& file : files) {
     const dataset::DatasetReader reader(file);
     int used = 0, n_train = 0, n_val = 0, n_ltp = 0, skipped = 0;
-    int anchors[policy::kNumAnchors] = {0, 0, 0};  // output: anchored: the labels' anchors
+    int anchors[2 * policy::kNumAnchors] = {};  // output: anchored: the labels' classes
     size_t examples_before = data.train.size() + data.val.size();
     std::vector<const dataset::DemoInfo*> demos;
     for (const auto& d : reader.demos()) {
@@ -167,11 +167,17 @@ PolicyTrainingData LoadPolicyTrainingData(const policy::PolicyConfig& config, co
         }
       }
       // output: waypoint: each frame's target is the action at its next waypoint.
+      // With grip classes, also whether the gripper acts at that waypoint.
       std::vector<int> next_waypoint;
+      std::vector<bool> grip_at_frame;  // per waypoint frame
       if (net.output != "chunk") {
         std::vector<dataset::Action> actions;
         for (const auto& sample : frames.samples) actions.push_back(*sample.action);
-        next_waypoint = NextWaypointPerFrame(WaypointFrames(actions), demo.num_samples);
+        const std::vector<int> waypoints = WaypointFrames(actions);
+        next_waypoint = NextWaypointPerFrame(waypoints, demo.num_samples);
+        const std::vector<bool> grip = GripWaypoints(actions, waypoints);
+        grip_at_frame.assign(static_cast<size_t>(demo.num_samples), false);
+        for (size_t w = 0; w < waypoints.size(); ++w) grip_at_frame[static_cast<size_t>(waypoints[w])] = grip[w];
       }
       if (at.empty()) ++skipped;
       for (size_t i = 0; i < at.size(); ++i) {
@@ -199,7 +205,8 @@ PolicyTrainingData LoadPolicyTrainingData(const policy::PolicyConfig& config, co
             // x is held while the commanded opening is closed (the expert grasps with 0).
             const bool x_held = s.action->gripper_width_m < 1e-3;
             policy::EncodeAnchored(policy::AnchorsOf(s.base_T_tcp, ex.input.objects), target, x_held,
-                                   config.data.anchor_radius_m, out);
+                                   config.data.anchor_radius_m, out, net.grip_classes,
+                                   grip_at_frame[static_cast<size_t>(target_frame)]);
             ++anchors[static_cast<int>(out[0])];
           } else {
             policy::EncodeAction(s.base_T_tcp, target, out, net.output == "waypoint");
@@ -235,7 +242,11 @@ PolicyTrainingData LoadPolicyTrainingData(const policy::PolicyConfig& config, co
                            (skipped ? ", " + std::to_string(skipped) + " demos without an actionable change" : "") +
                            (net.output == "anchored" ? "; labelled against the TCP " + std::to_string(anchors[0]) +
                                                            ", x " + std::to_string(anchors[1]) + ", y " +
-                                                           std::to_string(anchors[2])
+                                                           std::to_string(anchors[2]) +
+                                                           (net.grip_classes ? "; where the gripper acts: x " +
+                                                                                   std::to_string(anchors[3]) + ", y " +
+                                                                                   std::to_string(anchors[4])
+                                                                             : std::string())
                                                      : std::string()));
   }
   return data;

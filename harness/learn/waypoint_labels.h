@@ -25,6 +25,11 @@ struct WaypointThresholds {
 // The waypoint frames of a demo's commanded actions, ascending.
 std::vector<int> WaypointFrames(const std::vector<dataset::Action>& actions, const WaypointThresholds& t = {});
 
+// Per waypoint frame, whether the gripper acts there: the opening changes at it, or it is the
+// pose held right before such a change (the bottom of a descent, before the grasp).
+std::vector<bool> GripWaypoints(const std::vector<dataset::Action>& actions, const std::vector<int>& waypoint_frames,
+                                const WaypointThresholds& t = {});
+
 // Per frame, the first waypoint frame after it; the last frame for frames after the last
 // waypoint (the final hold).
 std::vector<int> NextWaypointPerFrame(const std::vector<int>& waypoint_frames, int num_frames);

@@ -26,7 +26,8 @@ Anchors AnchorsOf(const Eigen::Isometry3d& tcp_now, const std::vector<float>& ob
   return a;
 }
 
-void EncodeAnchored(const Anchors& anchors, const PolicyAction& target, bool x_held, double radius_m, float* out) {
+void EncodeAnchored(const Anchors& anchors, const PolicyAction& target, bool x_held, double radius_m, float* out,
+                    bool grip_classes, bool grip) {
   const Eigen::Vector3d p = target.base_T_tcp_target.translation();
   int anchor = kAnchorTcp;
   double nearest = radius_m;
@@ -38,7 +39,7 @@ void EncodeAnchored(const Anchors& anchors, const PolicyAction& target, bool x_h
       anchor = k;
     }
   }
-  out[0] = static_cast<float>(anchor);
+  out[0] = static_cast<float>(anchor + (grip_classes && grip && anchor != kAnchorTcp ? 2 : 0));
   const Eigen::Vector3d offset = p - anchors.position[anchor];
   for (int i = 0; i < 3; ++i) out[1 + i] = static_cast<float>(kAnchorOffsetScale * offset[i]);
   const double d = TcpYaw(target.base_T_tcp_target.rotation()) - anchors.yaw[anchor];
@@ -48,9 +49,11 @@ void EncodeAnchored(const Anchors& anchors, const PolicyAction& target, bool x_h
 }
 
 PolicyAction DecodeAnchored(const Anchors& anchors, const float* out) {
-  const int anchor = static_cast<int>(std::lround(out[0]));
-  if (anchor < 0 || anchor >= kNumAnchors)
-    throw std::invalid_argument("anchored waypoint: anchor " + std::to_string(out[0]) + ", expected 0, 1 or 2");
+  const int c = static_cast<int>(std::lround(out[0]));
+  if (c < 0 || c >= NumAnchorClasses(true))
+    throw std::invalid_argument("anchored waypoint: class " + std::to_string(out[0]) + ", expected 0 to " +
+                                std::to_string(NumAnchorClasses(true) - 1));
+  const int anchor = AnchorOfClass(c);
   PolicyAction a;
   a.base_T_tcp_target.translation() =
       anchors.position[anchor] + Eigen::Vector3d(out[1], out[2], out[3]) / kAnchorOffsetScale;

@@ -14,6 +14,11 @@
 // Labels: the anchor is the perceived top nearest to the waypoint in xy within radius_m, x left
 // out while it is held (the commanded opening closed: x moves with the hand, so a waypoint
 // against it would move with it), else the TCP.
+// With grip classes (network.grip_classes) x and y are two classes each: a waypoint where the
+// gripper acts (a grasp or a release follows at that pose) and one on the way (over x before
+// the descent, over y before setting down). Against one anchor those two lie centimetres apart
+// in height; a single offset regressed over both came out between them (dsb_seen seed 1000: the
+// gripper closed 3.7 cm above the weight's centre, the predicted waypoint sinking with the TCP).
 
 #include <vector>
 
@@ -23,10 +28,16 @@
 
 namespace tts::policy {
 
-// Per step: anchor (0 TCP, 1 x, 2 y), offset (3, kAnchorOffsetScale), cos 2d, sin 2d, opening
+// Per step: class (its anchor: 0 TCP, 1 x, 2 y; see NumAnchorClasses), offset (3, kAnchorOffsetScale), cos 2d, sin 2d, opening
 // (kPositionScale).
 inline constexpr int kAnchoredSize = 7;
 inline constexpr int kNumAnchors = 3;
+// A class is an anchor (0 TCP, 1 x, 2 y); with grip classes also 3 (x, where the gripper acts)
+// and 4 (y, where it acts). The TCP has one class: a waypoint against it where the gripper acts
+// is a release away from y's top, which a class of its own let the policy pick over x before a
+// grasp (tried: dsb_seen seed 1000 slid along beside the weight).
+inline int NumAnchorClasses(bool grip_classes) { return grip_classes ? kNumAnchors + 2 : kNumAnchors; }
+inline int AnchorOfClass(int c) { return c < kNumAnchors ? c : c - 2; }
 // Scale of the offsets from an anchor (1 = 5 cm): finer than kPositionScale, the grasp's offset
 // being the number that matters most.
 inline constexpr double kAnchorOffsetScale = 20.0;
@@ -43,9 +54,11 @@ struct Anchors {
 // Throws std::invalid_argument on an object token of another size.
 Anchors AnchorsOf(const Eigen::Isometry3d& tcp_now, const std::vector<float>& objects);
 
-// The label of one step (kAnchoredSize numbers into `out`).
-void EncodeAnchored(const Anchors& anchors, const PolicyAction& target, bool x_held, double radius_m, float* out);
-// And back: a prediction (kAnchoredSize numbers, the anchor as its index) as a top-down pose.
+// The label of one step (kAnchoredSize numbers into `out`); `grip` (a waypoint where the gripper
+// acts) picks x's or y's second class when `grip_classes`.
+void EncodeAnchored(const Anchors& anchors, const PolicyAction& target, bool x_held, double radius_m, float* out,
+                    bool grip_classes = false, bool grip = false);
+// And back: a prediction (kAnchoredSize numbers, the class as its index) as a top-down pose.
 PolicyAction DecodeAnchored(const Anchors& anchors, const float* out);
 
 }  // namespace tts::policy

@@ -14,7 +14,7 @@ PolicyConfig PolicyConfigFromYaml(const std::string& text, const std::string& so
   if (root.Has("network")) {
     const auto n = root["network"];
     n.RequireOnlyKeys({"image_px", "width", "layers", "heads", "feedforward", "dropout", "chunk", "track_prior",
-                       "track_points", "track_horizon", "reference_frames", "image_pool", "output", "object_estimates"});
+                       "track_points", "track_horizon", "reference_frames", "image_pool", "output", "object_estimates", "grip_classes"});
     auto& w = c.network;
     w.image_px = n.Get("image_px", w.image_px);
     w.width = n.Get("width", w.width);
@@ -30,6 +30,7 @@ PolicyConfig PolicyConfigFromYaml(const std::string& text, const std::string& so
     w.image_pool = n.Get("image_pool", w.image_pool);
     w.output = n.Get("output", w.output);
     w.object_estimates = n.Get("object_estimates", w.object_estimates);
+    w.grip_classes = n.Get("grip_classes", w.grip_classes);
     if (w.image_pool != "flatten" && w.image_pool != "mean") n["image_pool"].Fail("'flatten' or 'mean'");
     if (w.output != "chunk" && w.output != "waypoint" && w.output != "anchored")
       n["output"].Fail("'chunk', 'waypoint' or 'anchored'");
@@ -41,6 +42,7 @@ PolicyConfig PolicyConfigFromYaml(const std::string& text, const std::string& so
       n["output"].Fail("'chunk' or 'waypoint' without object_estimates (output: anchored is relative to their tops)");
     if (w.output == "anchored" && w.reference_frames)
       n["reference_frames"].Fail("false or left out with output: anchored (its anchors are the reference frames)");
+    if (w.grip_classes && w.output != "anchored") n["grip_classes"].Fail("false or left out (only output: anchored has classes)");
     if (w.image_px < 32 || w.image_px % 16 != 0) n["image_px"].Fail("a multiple of 16, >= 32 (the encoder's stride)");
     if (w.width < 8) n["width"].Fail("an integer >= 8");
     if (w.layers < 1) n["layers"].Fail("an integer >= 1");
@@ -92,6 +94,7 @@ std::vector<int64_t> PolicyInputShape(const PolicyNetworkConfig& n) {
   if (n.output == "waypoint") shape.push_back(3);  // the same weights, another meaning
   if (n.object_estimates) shape.push_back(4);  // one more token
   if (n.output == "anchored") shape.push_back(5);  // a head of another size
+  if (n.grip_classes) shape.push_back(6);  // and another
   return shape;
 }
 

@@ -38,6 +38,9 @@ struct PolicyNetworkConfig {
   // the TCP, x's top or y's top, a hard choice (policy/anchored_waypoint.h; needs
   // object_estimates, replaces reference_frames).
   std::string output = "chunk";
+  // output: anchored: x and y are two classes each, a waypoint where the gripper acts and one on
+  // the way (policy/anchored_waypoint.h), each with its own offset.
+  bool grip_classes = false;
   // An object token from perception/object_estimate.h (where x's and y's tops are and how they
   // are turned, relative to the TCP); with reference_frames the references are those tops'
   // centres instead of the mean of the masks' pixels.

@@ -17,9 +17,9 @@ constexpr int kEncoderChannels = 64;
 // Per chunk step with reference frames: 3 offsets of 3 (from the TCP, x, y), 3 weights' logits,
 // rotation (6), opening (1).
 constexpr int kReferenceHeadSize = 9 + 3 + 6 + 1;
-// Per step with output: anchored (anchored_waypoint.h): 3 offsets of 3 (from the TCP, x, y), 3
-// anchor logits, cos 2d and sin 2d, opening.
-constexpr int kAnchoredHeadSize = 9 + kNumAnchors + 2 + 1;
+// Per step with output: anchored (anchored_waypoint.h), for C classes (NumAnchorClasses): C
+// offsets of 3, C class logits, cos 2d and sin 2d, opening.
+int AnchoredHeadSize(int classes) { return 4 * classes + 3; }
 
 // A batch of B examples; the two views are rows 2e and 2e+1 of the per-view tensors.
 struct Batch {
@@ -133,7 +133,9 @@ struct PolicyNetImpl : torch::nn::Module {
         register_module("transformer", nn::TransformerEncoder(nn::TransformerEncoderOptions(layer, c.layers)));
     const int64_t head_in = c.track_prior ? 3 * d : d;
     const int64_t per_step =
-        c.output == "anchored" ? kAnchoredHeadSize : c.reference_frames ? kReferenceHeadSize : kActionSize;
+        c.output == "anchored" ? AnchoredHeadSize(NumAnchorClasses(c.grip_classes))
+        : c.reference_frames   ? kReferenceHeadSize
+                               : kActionSize;
     head = register_module("head", Mlp(head_in, 2 * d, static_cast<int64_t>(c.chunk) * per_step));
   }
 
@@ -157,7 +159,7 @@ struct PolicyNetImpl : torch::nn::Module {
     // The action token fused with the track prior again.
     if (cfg.track_prior) act = torch::cat({act, track.flatten(1)}, 1);
     auto out = head->forward(act);  // [B,K*per_step]
-    if (!cfg.reference_frames) return out;  // [B,K*10] or, anchored, [B,K*kAnchoredHeadSize]
+    if (!cfg.reference_frames) return out;  // [B,K*10] or, anchored, [B,K*AnchoredHeadSize]
     // Each step's position: the weighted sum of (TCP + d0), (x + d1), (y + d2), all relative to
     // the TCP; x and y from the subgoal numbers (or the object estimates), left out where not
     // perceived.
@@ -192,44 +194,47 @@ struct PolicyNetImpl : torch::nn::Module {
 };
 TORCH_MODULE(PolicyNet);
 
-// output: anchored. The head's numbers per step, [B,K,kAnchoredHeadSize], and the anchors' logits
-// with the anchors not perceived left out.
-torch::Tensor AnchorLogits(const torch::Tensor& head, const Batch& b) {
+// output: anchored. The head's numbers per step are [B,K,AnchoredHeadSize(C)]; the classes'
+// logits, with the classes of anchors not perceived left out: [B,K,C].
+torch::Tensor AnchorLogits(const torch::Tensor& head, const Batch& b, int classes) {
   const int64_t B = head.size(0), F = kObjectFeatures;
   auto seen = torch::stack({torch::ones({B}, torch::kBool), b.objects.select(1, 0) > 0.5, b.objects.select(1, F) > 0.5},
-                           1).unsqueeze(1);  // [B,1,3]
-  return head.slice(2, 9, 9 + kNumAnchors).masked_fill(seen.logical_not(), -1e9);
+                           1);  // [B,3], the anchors
+  if (classes > kNumAnchors) seen = torch::cat({seen, seen.slice(1, 1, 3)}, 1);  // classes 3, 4: x, y
+  seen = seen.unsqueeze(1);                                                       // [B,1,C]
+  return head.slice(2, 3 * classes, 4 * classes).masked_fill(seen.logical_not(), -1e9);
 }
 
-// The offset of the given anchor per step: [B,K,3].
-torch::Tensor AnchorOffset(const torch::Tensor& head, const torch::Tensor& anchor) {
+// The offset of the given class per step: [B,K,3].
+torch::Tensor AnchorOffset(const torch::Tensor& head, const torch::Tensor& cls, int classes) {
   const int64_t B = head.size(0), K = head.size(1);
-  const auto offsets = head.slice(2, 0, 9).view({B, K, kNumAnchors, 3});
-  return offsets.gather(2, anchor.view({B, K, 1, 1}).expand({B, K, 1, 3})).squeeze(2);
+  const auto offsets = head.slice(2, 0, 3 * classes).view({B, K, classes, 3});
+  return offsets.gather(2, cls.view({B, K, 1, 1}).expand({B, K, 1, 3})).squeeze(2);
 }
 
-// Cross-entropy of the anchor plus the L2 losses of the labelled anchor's offset, the yaw's
+// Cross-entropy of the class plus the L2 losses of the labelled class's offset, the yaw's
 // (cos, sin) and the opening.
-torch::Tensor AnchoredLoss(const torch::Tensor& out, const Batch& b) {
-  const int64_t B = out.size(0);
-  const auto head = out.view({B, -1, kAnchoredHeadSize});
+torch::Tensor AnchoredLoss(const torch::Tensor& out, const Batch& b, int classes) {
+  const int64_t B = out.size(0), C = classes;
+  const auto head = out.view({B, -1, AnchoredHeadSize(classes)});
   const int64_t K = head.size(1);
   const auto target = b.target.view({B, K, kAnchoredSize});
-  const auto anchor = target.select(2, 0).round().to(torch::kLong);  // [B,K]
-  const auto ce = torch::nn::functional::cross_entropy(AnchorLogits(head, b).reshape({B * K, kNumAnchors}),
-                                                       anchor.reshape({B * K}));
-  return ce + torch::mse_loss(AnchorOffset(head, anchor), target.slice(2, 1, 4)) +
-         torch::mse_loss(head.slice(2, 12, 14), target.slice(2, 4, 6)) +
-         torch::mse_loss(head.select(2, 14), target.select(2, 6));
+  const auto cls = target.select(2, 0).round().to(torch::kLong);  // [B,K]
+  const auto ce =
+      torch::nn::functional::cross_entropy(AnchorLogits(head, b, classes).reshape({B * K, C}), cls.reshape({B * K}));
+  return ce + torch::mse_loss(AnchorOffset(head, cls, classes), target.slice(2, 1, 4)) +
+         torch::mse_loss(head.slice(2, 4 * C, 4 * C + 2), target.slice(2, 4, 6)) +
+         torch::mse_loss(head.select(2, 4 * C + 2), target.select(2, 6));
 }
 
-// The prediction per step (anchored_waypoint.h's kAnchoredSize numbers): the most likely anchor
+// The prediction per step (anchored_waypoint.h's kAnchoredSize numbers): the most likely class
 // and its offset, the yaw's (cos, sin), the opening. [B,K,kAnchoredSize].
-torch::Tensor AnchoredPrediction(const torch::Tensor& out, const Batch& b) {
-  const int64_t B = out.size(0);
-  const auto head = out.view({B, -1, kAnchoredHeadSize});
-  const auto anchor = AnchorLogits(head, b).argmax(2);  // [B,K]
-  return torch::cat({anchor.to(torch::kFloat).unsqueeze(2), AnchorOffset(head, anchor), head.slice(2, 12, 15)}, 2);
+torch::Tensor AnchoredPrediction(const torch::Tensor& out, const Batch& b, int classes) {
+  const int64_t B = out.size(0), C = classes;
+  const auto head = out.view({B, -1, AnchoredHeadSize(classes)});
+  const auto cls = AnchorLogits(head, b, classes).argmax(2);  // [B,K]
+  return torch::cat({cls.to(torch::kFloat).unsqueeze(2), AnchorOffset(head, cls, classes), head.slice(2, 4 * C, 4 * C + 3)},
+                    2);
 }
 
 void Augment(Batch& b, const PolicyAugmentConfig& a) {
@@ -273,7 +278,7 @@ class PolicyTask final : public learning::TrainTask {
     }
     Batch b = MakeBatch(in, &ex, config_.network);
     Augment(b, config_.augment);
-    if (config_.network.output == "anchored") return AnchoredLoss(net_->forward(b), b);
+    if (config_.network.output == "anchored") return AnchoredLoss(net_->forward(b), b, classes());
     return torch::mse_loss(net_->forward(b), b.target);
   }
 
@@ -301,6 +306,7 @@ class PolicyTask final : public learning::TrainTask {
   }
 
  private:
+  int classes() const { return NumAnchorClasses(config_.network.grip_classes); }
   // The validation examples [b0, b0 + bs) as a batch.
   Batch ValidationBatch(size_t b0, size_t bs) const {
     std::vector<const PolicyExample*> ex;
@@ -324,9 +330,9 @@ class PolicyTask final : public learning::TrainTask {
       const Batch b = ValidationBatch(b0, bs);
       const int64_t B = b.proprio.size(0);
       const auto out = net_->forward(b);
-      loss += AnchoredLoss(out, b).item<double>();
+      loss += AnchoredLoss(out, b, classes()).item<double>();
       ++batches;
-      const auto pred = AnchoredPrediction(out, b).select(1, 0).contiguous();              // [B,7]
+      const auto pred = AnchoredPrediction(out, b, classes()).select(1, 0).contiguous();              // [B,7]
       const auto target = b.target.view({B, -1, kAnchoredSize}).select(1, 0).contiguous();  // [B,7]
       for (int64_t e = 0; e < B; ++e) {
         // Both decoded against the anchors as perceived, relative to the TCP (the errors do not
@@ -341,7 +347,7 @@ class PolicyTask final : public learning::TrainTask {
                                                      M_PI)) * (180.0 / M_PI);
         pos += e_pos;
         yaw += e_yaw;
-        if (std::lround(t[0]) == kAnchorX) {
+        if (AnchorOfClass(static_cast<int>(std::lround(t[0]))) == kAnchorX) {
           pos_x += e_pos;
           yaw_x += e_yaw;
           ++n_x;
@@ -378,7 +384,8 @@ class TorchActionPolicy final : public ActionPolicy {
     c10::InferenceMode inference;
     const Batch b = MakeBatch({&input}, nullptr, config_.network);
     auto out = net_->forward(b);
-    if (config_.network.output == "anchored") out = AnchoredPrediction(out, b);
+    if (config_.network.output == "anchored")
+      out = AnchoredPrediction(out, b, NumAnchorClasses(config_.network.grip_classes));
     out = out.contiguous();
     return std::vector<float>(out.data_ptr<float>(), out.data_ptr<float>() + out.numel());
   }

@@ -38,6 +38,16 @@ TEST(WaypointLabels, EachFrameHeadsForTheNextWaypoint) {
   EXPECT_EQ(next, (std::vector<int>{5, 5, 5, 5, 5, 6, 12, 12, 12, 12, 12, 12, 13, 13}));
 }
 
+TEST(WaypointLabels, TheGripperActsAtTheBottomAndAtTheGraspNotAtTheTop) {
+  EXPECT_EQ(GripWaypoints(Pick(), WaypointFrames(Pick())), (std::vector<bool>{true, true, false}));
+  // A pause over the object before the descent is a waypoint on the way.
+  std::vector<dataset::Action> a = {At(0.5, 0.30, 0.08), At(0.5, 0.25, 0.08), At(0.5, 0.25, 0.08)};
+  for (const auto& p : Pick()) a.push_back(p);
+  const auto frames = WaypointFrames(a);
+  ASSERT_EQ(frames, (std::vector<int>{2, 8, 9, 15}));
+  EXPECT_EQ(GripWaypoints(a, frames), (std::vector<bool>{false, true, true, false}));
+}
+
 TEST(WaypointLabels, SlowMovesAndSmallRotationsStillMove) {
   auto a = Pick();
   // A rotation of 0.01 rad at frame 13 is a move (the hold at 12 ends; 13 is no hold start yet).

@@ -98,8 +98,36 @@ TEST(AnchoredWaypoint, AnUnseenTopIsNoAnchor) {
 TEST(AnchoredWaypoint, BadInputIsRefused) {
   const Scene s({0.4, 0, 0.3}, 0.2, kX, 0.5, kY);
   EXPECT_THROW(AnchorsOf(s.tcp, std::vector<float>(3, 0.0f)), std::invalid_argument);
-  float out[kAnchoredSize] = {3, 0, 0, 0, 1, 0, 0};
+  float out[kAnchoredSize] = {5, 0, 0, 0, 1, 0, 0};  // classes 0-4
   EXPECT_THROW(DecodeAnchored(AnchorsOf(s.tcp, s.objects), out), std::invalid_argument);
+  out[0] = -1;
+  EXPECT_THROW(DecodeAnchored(AnchorsOf(s.tcp, s.objects), out), std::invalid_argument);
+}
+
+TEST(AnchoredWaypoint, WithGripClassesWhereTheGripperActsIsAClassOfItsOwn) {
+  const Scene s({0.4, 0, 0.3}, 0.2, kX, 0.5, kY);
+  const Anchors anchors = AnchorsOf(s.tcp, s.objects);
+  const PolicyAction over = TopDown(kX + Eigen::Vector3d(0, 0, 0.08), 0.5, 0.08);
+  const PolicyAction at = TopDown(kX + Eigen::Vector3d(0, 0, -0.02), 0.5, 0.08);
+  float a[kAnchoredSize], b[kAnchoredSize], c[kAnchoredSize];
+  EncodeAnchored(anchors, over, false, 0.04, a, /*grip_classes=*/true, /*grip=*/false);
+  EncodeAnchored(anchors, at, false, 0.04, b, true, true);
+  EncodeAnchored(anchors, at, false, 0.04, c, /*grip_classes=*/false, /*grip=*/true);
+  EXPECT_EQ(a[0], kAnchorX);
+  EXPECT_EQ(b[0], 3);  // x where the gripper acts
+  EXPECT_EQ(c[0], kAnchorX);  // no grip classes: the anchor alone
+  EXPECT_EQ(AnchorOfClass(static_cast<int>(b[0])), kAnchorX);
+  // Both decode against x.
+  EXPECT_LT((DecodeAnchored(anchors, b).base_T_tcp_target.translation() - at.base_T_tcp_target.translation()).norm(), 1e-5);
+  EXPECT_LT((DecodeAnchored(anchors, a).base_T_tcp_target.translation() - over.base_T_tcp_target.translation()).norm(),
+            1e-5);
+  EXPECT_EQ(NumAnchorClasses(false), 3);
+  EXPECT_EQ(NumAnchorClasses(true), 5);
+  EXPECT_EQ(AnchorOfClass(4), kAnchorY);
+  // The TCP keeps one class.
+  float d[kAnchoredSize];
+  EncodeAnchored(anchors, TopDown(Eigen::Vector3d(0.2, 0.3, 0.2), 0.5, 0.08), false, 0.04, d, true, true);
+  EXPECT_EQ(d[0], kAnchorTcp);
 }
 
 }  // namespace

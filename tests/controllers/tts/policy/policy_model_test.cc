@@ -65,31 +65,38 @@ TEST(PolicyModel, TrainingFitsASmallSetInBothNetworkVariants) {
   }
 }
 
-// output: anchored: the anchor comes out as the index it was trained on, the rest as its label.
+// output: anchored: the class comes out as the index it was trained on, the rest as its label;
+// with grip classes too (classes 0-4).
 TEST(PolicyModel, TrainingFitsAnchoredLabels) {
-  const PolicyConfig cfg = PolicyConfigFromYaml(
-      "network: {image_px: 32, width: 16, layers: 1, heads: 2, feedforward: 32, dropout: 0, track_prior: false,\n"
-      "          output: anchored, object_estimates: true, image_pool: mean}\n"
-      "training: {epochs: 60, batch_size: 3, learning_rate: 0.003, threads: 1, checkpoint_every: 1000, log_every: 1000}\n",
-      "tiny anchored policy");
-  auto examples = SyntheticPolicyExamples(cfg, 3, 5);
-  ASSERT_EQ(examples[0].target.size(), static_cast<size_t>(kAnchoredSize));
-  for (int e = 0; e < 3; ++e) examples[e].target[0] = static_cast<float>(e);  // one of each anchor
-  const fs::path dir = fs::temp_directory_path() / ("tts_policy_anchored_test_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  TrainPolicy(cfg, examples, {examples[0]}, "h", "test", dir.string());
-  auto trained = ActionPolicy::Load((dir / "policy.pt").string());
-  for (const auto& ex : examples) {
-    const auto out = trained->Predict(ex.input);
-    ASSERT_EQ(out.size(), static_cast<size_t>(kAnchoredSize));
-    EXPECT_EQ(out[0], ex.target[0]);
-    for (int i = 1; i < kAnchoredSize; ++i) EXPECT_NEAR(out[i], ex.target[i], 0.15) << i;
+  for (const bool grip : {false, true}) {
+    const PolicyConfig cfg = PolicyConfigFromYaml(
+        "network: {image_px: 32, width: 16, layers: 1, heads: 2, feedforward: 32, dropout: 0, track_prior: false,\n"
+        "          output: anchored, object_estimates: true, image_pool: mean, grip_classes: " +
+            std::string(grip ? "true" : "false") +
+            "}\n"
+            "training: {epochs: 60, batch_size: 3, learning_rate: 0.003, threads: 1, checkpoint_every: 1000, log_every: "
+            "1000}\n",
+        "tiny anchored policy");
+    auto examples = SyntheticPolicyExamples(cfg, 3, 5);
+    ASSERT_EQ(examples[0].target.size(), static_cast<size_t>(kAnchoredSize));
+    const int classes[2][3] = {{0, 1, 2}, {1, 3, 4}};  // one of each anchor; x on the way, x and y acting
+    for (int e = 0; e < 3; ++e) examples[e].target[0] = static_cast<float>(classes[grip][e]);
+    const fs::path dir = fs::temp_directory_path() / ("tts_policy_anchored_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    TrainPolicy(cfg, examples, {examples[0]}, "h", "test", dir.string());
+    auto trained = ActionPolicy::Load((dir / "policy.pt").string());
+    for (const auto& ex : examples) {
+      const auto out = trained->Predict(ex.input);
+      ASSERT_EQ(out.size(), static_cast<size_t>(kAnchoredSize));
+      EXPECT_EQ(out[0], ex.target[0]) << "grip classes " << grip;
+      for (int i = 1; i < kAnchoredSize; ++i) EXPECT_NEAR(out[i], ex.target[i], 0.15) << i;
+    }
+    // x not perceived: never a class of its anchor.
+    PolicyInput unseen = examples[1].input;
+    unseen.objects[0] = 0;
+    EXPECT_NE(AnchorOfClass(static_cast<int>(trained->Predict(unseen)[0])), kAnchorX);
+    fs::remove_all(dir);
   }
-  // x not perceived: never its anchor.
-  PolicyInput unseen = examples[1].input;
-  unseen.objects[0] = 0;
-  EXPECT_NE(trained->Predict(unseen)[0], kAnchorX);
-  fs::remove_all(dir);
 }
 
 TEST(PolicyConfig, RefusesWhatDoesNotFit) {
@@ -112,6 +119,7 @@ TEST(PolicyConfig, RefusesWhatDoesNotFit) {
   EXPECT_NE(error("network: {output: anchored}").find("object_estimates"), std::string::npos);
   EXPECT_NE(error("network: {output: anchored, object_estimates: true, reference_frames: true}").find("reference_frames"),
             std::string::npos);
+  EXPECT_NE(error("network: {grip_classes: true}").find("grip_classes"), std::string::npos);
   EXPECT_NE(error("data: {anchor_radius_m: 0}").find("anchor_radius_m"), std::string::npos);
   EXPECT_NE(error("network: {colour: 1}").find("colour"), std::string::npos);
   EXPECT_NE(error("model: track").find("'policy'"), std::string::npos);
