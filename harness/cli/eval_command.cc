@@ -15,6 +15,7 @@
 #include "harness/cli/output_path.h"
 #include "harness/episode/episode_runner.h"
 #include "harness/episode/video_recorder.h"
+#include "harness/eval/output_lock.h"
 #include "harness/eval/sweep.h"
 #include "metrics/config_mix.h"
 #include "metrics/csv_writer.h"
@@ -131,6 +132,8 @@ void AddEval(CLI::App& app) {
     try {
       s = eval::RunSweep(o);
     } catch (const eval::MixedResultsError& e) {
+      throw UsageError(e.what());
+    } catch (const eval::OutputBusyError& e) {
       throw UsageError(e.what());
     }
     std::printf(

@@ -9,6 +9,7 @@
 #include "harness/episode/episode_runner.h"
 #include "harness/episode/provenance.h"
 #include "harness/episode/resolved_config.h"
+#include "harness/eval/output_lock.h"
 #include "harness/process/progress.h"
 #include "harness/process/worker_pool.h"
 #include "metrics/result_record.h"
@@ -123,6 +124,9 @@ SweepSummary RunSweep(const SweepOptions& options) {
   const controllers::ConfiguredController made = controllers::MakeConfiguredController(
       options.controller, {options.controller_config, options.controller_overrides});
   const controllers::ControllerSpecs specs = made.controller->specs();
+  // Held until the sweep returns: a second sweep of this controller and shard into the folder is
+  // refused before it looks at what is done.
+  const OutputLock lock(options.out_dir, options.controller, options.shard_index, options.shard_count);
   std::vector<Job> todo;
   SweepSummary summary;
   std::vector<std::string> other_config;  // stored results of another resolved config

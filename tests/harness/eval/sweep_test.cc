@@ -90,5 +90,29 @@ TEST(Sweep, KilledMidRunAndRerunCompletesEveryEpisodeOnce) {
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
 }
 
+// A second tts eval into a folder the first is still writing is refused (harness/eval/output_lock.h)
+// and changes nothing; the first completes every episode.
+TEST(Sweep, ASecondEvalIntoTheSameFolderIsRefusedWhileTheFirstRuns) {
+  const std::string dir = ::testing::TempDir() + "/sweep_twice";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string scenario = ShortScenarioFile(dir);
+  const std::string out = dir + "/results";
+  const pid_t first = StartEval(scenario, out);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(out + "/.lock-idle-shard-0-of-1") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const pid_t second = StartEval(scenario, out);
+  int status = 0;
+  waitpid(second, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_NE(WEXITSTATUS(status), 0) << "the second eval ran";
+  int first_status = 0;
+  waitpid(first, &first_status, 0);
+  ASSERT_TRUE(WIFEXITED(first_status));
+  EXPECT_EQ(WEXITSTATUS(first_status), 0);
+  EXPECT_EQ(Files(out, ".json").size(), 6u);
+}
+
 }  // namespace
 }  // namespace tts
