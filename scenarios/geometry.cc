@@ -40,20 +40,16 @@ Aabb ShapeAabb(const robots::Geometry& g, const Eigen::Isometry3d& frame_T_shape
   return {c - half, c + half};
 }
 
-Aabb ObjectAabb(const world::World& world, int object, const Eigen::Isometry3d& frame_T_world) {
-  const world::ObjectSpec& spec = world.object_spec(object);
-  const Eigen::Isometry3d frame_T_object = frame_T_world * world.ObjectPose(object);
+Aabb CompoundAabb(const robots::Geometry& geometry, const std::vector<robots::Shape>& parts,
+                  const Eigen::Isometry3d& frame_T_object) {
+  if (parts.empty()) return ShapeAabb(geometry, frame_T_object);
   Aabb box;
-  if (spec.parts.empty()) return ShapeAabb(spec.geometry, frame_T_object);
-  for (const robots::Shape& part : spec.parts) box.Extend(ShapeAabb(part.geometry, frame_T_object * part.link_T_shape));
+  for (const robots::Shape& part : parts) box.Extend(ShapeAabb(part.geometry, frame_T_object * part.link_T_shape));
   return box;
 }
 
-Aabb SpecAabb(const world::ObjectSpec& spec) {
-  Aabb box;
-  if (spec.parts.empty()) return ShapeAabb(spec.geometry, spec.pose);
-  for (const robots::Shape& part : spec.parts) box.Extend(ShapeAabb(part.geometry, spec.pose * part.link_T_shape));
-  return box;
+Aabb ObjectAabb(const ObjectState& object, const Eigen::Isometry3d& frame_T_world) {
+  return CompoundAabb(object.geometry, object.parts, frame_T_world * object.world_T_object);
 }
 
 double FootprintOverlap(const Aabb& a, const Aabb& b) {

@@ -1,11 +1,13 @@
 #pragma once
 // Axis-aligned boxes of objects, in the world or in any frame: what relations are computed
-// from (World gives poses and shapes, not contacts).
+// from (a scene snapshot gives poses and shapes, not contacts).
+
+#include <vector>
 
 #include <Eigen/Geometry>
 
-#include "harness/world/world.h"
 #include "robots/robot_description.h"
+#include "scenarios/scene_state.h"
 
 namespace tts::scenarios {
 
@@ -23,12 +25,13 @@ Aabb ShapeAabb(const robots::Geometry& geometry, const Eigen::Isometry3d& frame_
 
 // A box part of a compound object: edge lengths `size`, centred at `at` in the object frame.
 robots::Shape BoxPart(const Eigen::Vector3d& size, const Eigen::Vector3d& at, const Eigen::Vector4d& rgba);
-// Box of a whole object (every part of a compound) at its current pose, in the frame
+// Box of an object made of one primitive `geometry` centred on its frame or, when `parts` is
+// not empty, of those parts (in the object frame), at frame_T_object.
+Aabb CompoundAabb(const robots::Geometry& geometry, const std::vector<robots::Shape>& parts,
+                  const Eigen::Isometry3d& frame_T_object);
+// Box of a whole object (every part of a compound) at its pose in the snapshot, in the frame
 // frame_T_world (identity: the world frame).
-Aabb ObjectAabb(const world::World& world, int object,
-                const Eigen::Isometry3d& frame_T_world = Eigen::Isometry3d::Identity());
-// Box of an object spec at spec.pose (before it is in a world).
-Aabb SpecAabb(const world::ObjectSpec& spec);
+Aabb ObjectAabb(const ObjectState& object, const Eigen::Isometry3d& frame_T_world = Eigen::Isometry3d::Identity());
 
 // Area (m²) where the xy projections of two boxes overlap.
 double FootprintOverlap(const Aabb& a, const Aabb& b);

@@ -72,4 +72,6 @@ std::optional<Eigen::Isometry3d> Placer::Place(const PlacementArea& area, const 
   return std::nullopt;
 }
 
+Aabb SpecAabb(const world::ObjectSpec& spec) { return CompoundAabb(spec.geometry, spec.parts, spec.pose); }
+
 }  // namespace tts::scenarios

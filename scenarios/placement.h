@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include "harness/world/world.h"
 #include "robots/robot_description.h"
 #include "scenarios/geometry.h"
 
@@ -49,5 +50,7 @@ class Placer {
 
 // The shapes of an object spec (its parts, or its one geometry at the object frame).
 std::vector<robots::Shape> SpecShapes(const world::ObjectSpec& spec);
+// Box of an object spec at spec.pose (before it is in a world).
+Aabb SpecAabb(const world::ObjectSpec& spec);
 
 }  // namespace tts::scenarios

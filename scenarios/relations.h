@@ -1,7 +1,8 @@
 #pragma once
-// Ground truth of triplets: hold(o, c) for c = (x, r, y), computed from the world's true
-// state by geometry (boxes, heights, the finger pads' poses), over the vocabulary of
-// ARCHITECTURE.md §5. docs/scenarios.md, "Relations", gives the same definitions.
+// Ground truth of triplets: hold(o, c) for c = (x, r, y), computed by geometry (boxes,
+// heights, the finger pads' poses) from a snapshot of the scene (scenarios/scene_state.h: the
+// simulated world's true state, or poses from a dataset or from perception), over the
+// vocabulary of ARCHITECTURE.md §5. docs/scenarios.md, "Relations", gives the same definitions.
 //
 // Object–object (x, r, y), with A(o) the world box of o (geometry.h), bottom/top its z range,
 // F(o) its xy footprint, and eps = RelationTolerances:
@@ -18,8 +19,8 @@
 // apart. Holds() tests exactly the named relation.
 //
 // Gripper–object (gripper, r, x), from the poses of the hand and its two finger links
-// (WorldConfig::hand_links: panda_hand, panda_leftfinger and panda_rightfinger on the Panda; a
-// finger link's origin lies on its pad's inner face):
+// (GripperState; in the simulator WorldConfig::hand_links: panda_hand, panda_leftfinger and
+// panda_rightfinger on the Panda; a finger link's origin lies on its pad's inner face):
 //   grasped      x is between the pads and both pads touch it: in the hand frame, A(x)
 //                overlaps the pads' x–z rectangle, and spans the gap between the pad faces
 //                to within grasp_gap_m on each side.
@@ -29,9 +30,9 @@
 //   not_grasped  not grasped (it also holds while the gripper is over x).
 // The current relation is the first that holds of grasped, over, not_grasped.
 //
-// Scale (left_pan, r, right_pan), from the beam's hinge angle a (rad, about the hinge axis;
-// a > 0 raises the left pan): lower if a < -tol, higher if a > tol, level otherwise, with tol
-// the scenario's level_tolerance_rad.
+// Scale (left_pan, r, right_pan), from the beam's hinge angle a (ObjectState::hinge_angle_rad,
+// rad, about the hinge axis; a > 0 raises the left pan): lower if a < -tol, higher if a > tol,
+// level otherwise, with tol the scenario's level_tolerance_rad.
 
 #include <optional>
 #include <string>
@@ -41,8 +42,8 @@
 
 #include "common/relations/triplet.h"
 #include "common/relations/vocabulary.h"
-#include "harness/world/world.h"
 #include "scenarios/geometry.h"
+#include "scenarios/scene_state.h"
 
 namespace tts::scenarios {
 
@@ -62,7 +63,7 @@ struct RelationTolerances {
 // Something relations are about: a world object, or a container inside one (a scale's pan).
 struct RelationEntity {
   std::string name;
-  int object = -1;  // world object index
+  int object = -1;  // object index (SceneState::objects, the world's)
   // A container's interior: a box whose frame sits at the centre of the floor's top surface
   // (z up, in object_T_interior), of size x, y inside the walls and z from floor to rim top.
   bool container = false;
@@ -88,24 +89,26 @@ struct RelationScene {
   const RelationEntity& Get(const std::string& name) const;   // throws std::out_of_range
 };
 
+// Every function below reads the scene at one instant from `state`.
+
 // hold(o, c). Throws std::invalid_argument for a relation outside the vocabulary or one that
 // does not apply to the pair (e.g. (gripper, on, x)), std::out_of_range for an unknown name.
 // A removed object holds nothing but apart / not_grasped.
-bool Holds(const world::World& world, const RelationScene& scene, const relations::Triplet& c);
+bool Holds(const SceneState& state, const RelationScene& scene, const relations::Triplet& c);
 // The relation of the pair now, as defined above (first that holds).
-std::string CurrentRelation(const world::World& world, const RelationScene& scene, const std::string& x,
+std::string CurrentRelation(const SceneState& state, const RelationScene& scene, const std::string& x,
                             const std::string& y);
 
 // The parts of the definitions, for triggers and the expert.
-Aabb EntityAabb(const world::World& world, const RelationEntity& e,
+Aabb EntityAabb(const SceneState& state, const RelationEntity& e,
                 const Eigen::Isometry3d& frame_T_world = Eigen::Isometry3d::Identity());
-Eigen::Isometry3d InteriorPose(const world::World& world, const RelationEntity& container);  // world_T_interior
-bool ObjectGrasped(const world::World& world, int object, const RelationTolerances& tol = {});
+Eigen::Isometry3d InteriorPose(const SceneState& state, const RelationEntity& container);  // world_T_interior
+bool ObjectGrasped(const SceneState& state, int object, const RelationTolerances& tol = {});
 // Grasped and off every support: its bottom is more than on_gap_m above the table and it is
 // on no other entity of the scene.
-bool ObjectLifted(const world::World& world, const RelationScene& scene, int object);
+bool ObjectLifted(const SceneState& state, const RelationScene& scene, int object);
 // The TCP point midway between the pads' centres and the gap between the pad faces (m).
-Eigen::Vector3d GripperTcp(const world::World& world);
-double GripperGap(const world::World& world);
+Eigen::Vector3d GripperTcp(const GripperState& gripper);
+double GripperGap(const GripperState& gripper);
 
 }  // namespace tts::scenarios

@@ -439,27 +439,27 @@ void Task::Build(world::World* world) {
   world_ = world;
 }
 
-std::vector<relations::Triplet> Task::TrueRelations(const world::World& world) const {
+std::vector<relations::Triplet> Task::TrueRelations(const SceneState& state) const {
   std::vector<relations::Triplet> out;
   out.reserve(pairs_.size());
-  for (const auto& [x, y] : pairs_) out.push_back({x, CurrentRelation(world, relation_scene_, x, y), y});
+  for (const auto& [x, y] : pairs_) out.push_back({x, CurrentRelation(state, relation_scene_, x, y), y});
   return out;
 }
 
-bool Task::GoalHolds(const world::World& world) const {
+bool Task::GoalHolds(const SceneState& state) const {
   for (const relations::Triplet& c : goal_)
-    if (!Holds(world, relation_scene_, c)) return false;
+    if (!Holds(state, relation_scene_, c)) return false;
   // "Balance the scale by placing weights in the right tray": a level scale with no weight in
   // the right pan is not the task done (an arm pressing the pan level is not a balance).
   if (balance_) {
     for (const auto& [name, mass] : balance_->weights)
-      if (Holds(world, relation_scene_, {name, rel::kIn, rel::kRightPan})) return true;
+      if (Holds(state, relation_scene_, {name, rel::kIn, rel::kRightPan})) return true;
     return false;
   }
   return true;
 }
 
-Task::Trigger Task::EvaluateTrigger(const PerturbationSpec& p, const world::World& world, double t_s) const {
+Task::Trigger Task::EvaluateTrigger(const PerturbationSpec& p, const SceneState& state, double t_s) const {
   Trigger t;
   switch (p.trigger) {
     case TriggerType::kTime:
@@ -468,8 +468,8 @@ Task::Trigger Task::EvaluateTrigger(const PerturbationSpec& p, const world::Worl
       break;
     case TriggerType::kTargetGrasped:
       for (const std::string& name : targets_) {
-        const int o = world.ObjectIndex(name);
-        if (ObjectLifted(world, relation_scene_, o)) {
+        const int o = relation_scene_.Get(name).object;
+        if (ObjectLifted(state, relation_scene_, o)) {
           t.on = true;
           t.object = o;
           t.text = "target_grasped (" + name + ")";
@@ -479,19 +479,19 @@ Task::Trigger Task::EvaluateTrigger(const PerturbationSpec& p, const world::Worl
       break;
     case TriggerType::kWeightPlaced: {
       int placed = 0;
-      for (const std::string& w : targets_) placed += Holds(world, relation_scene_, {w, rel::kIn, "right_pan"});
+      for (const std::string& w : targets_) placed += Holds(state, relation_scene_, {w, rel::kIn, "right_pan"});
       t.on = placed >= p.k;
       t.text = "weight_placed k=" + std::to_string(p.k) + " (" + std::to_string(placed) + " in right_pan)";
       break;
     }
     case TriggerType::kGoalHolds:
-      t.on = GoalHolds(world);
+      t.on = GoalHolds(state);
       t.text = "goal_holds";
       break;
     case TriggerType::kPlaced: {
       int placed = 0;
       for (const relations::Triplet& c : goal_)
-        if (c.relation == rel::kOn || c.relation == rel::kIn) placed += Holds(world, relation_scene_, c);
+        if (c.relation == rel::kOn || c.relation == rel::kIn) placed += Holds(state, relation_scene_, c);
       t.on = placed >= p.k;
       t.text = "placed k=" + std::to_string(p.k) + " (" + std::to_string(placed) + " goal relations hold)";
       break;
@@ -509,10 +509,12 @@ int Task::FrogsPresent(const world::World& world) const {
 
 void Task::AddFrogs(world::World* world, int count, PerturbationEvent* e) {
   const ObjectTemplate& frog = spec_.Object(spec_.balance.frogs);
-  const PlacementArea area{InteriorPose(*world, relation_scene_.Get("left_pan")), TaskBuilder::FrogStrip(spec_)};
+  const SceneState state = world->SceneSnapshot();
+  const PlacementArea area{InteriorPose(state, relation_scene_.Get("left_pan")), TaskBuilder::FrogStrip(spec_)};
   Placer tray(kTrayGap);
-  for (int o = 0; o < world->num_objects(); ++o)
-    if (!world->ObjectRemoved(o) && objects_[o].role != TaskObject::Role::kFixture) tray.Occupy(ObjectAabb(*world, o));
+  for (int o = 0; o < state.num_objects(); ++o)
+    if (!state.object(o).removed && objects_[o].role != TaskObject::Role::kFixture)
+      tray.Occupy(ObjectAabb(state.object(o)));
   // Free slots in a random order; a slot is free when a frog there clears everything in the pan.
   std::vector<int> slots;
   for (int i = 0; i < TaskBuilder::FrogCapacity(spec_); ++i) slots.push_back(i);
@@ -554,10 +556,11 @@ void Task::RemoveFrogs(world::World* world, int count, PerturbationEvent* e) {
 }
 
 void Task::TakeFromGripper(world::World* world, const PerturbationSpec& p, int grasped, PerturbationEvent* e) {
+  const SceneState state = world->SceneSnapshot();
   int target = grasped;
   for (size_t k = 0; k < targets_.size() && target < 0; ++k) {
     const int o = world->ObjectIndex(targets_[k]);
-    if (ObjectGrasped(*world, o, relation_scene_.tolerances)) target = o;
+    if (ObjectGrasped(state, o, relation_scene_.tolerances)) target = o;
   }
   if (target < 0) {
     e->description = "nothing of the task's was in the gripper; nothing taken";
@@ -566,9 +569,9 @@ void Task::TakeFromGripper(world::World* world, const PerturbationSpec& p, int g
   const TaskObject& obj = objects_[target];
   const ObjectTemplate& tmpl = spec_.Object(obj.kind);
   Placer table(kTableGap);
-  for (int o = 0; o < world->num_objects(); ++o) {
-    if (o == target || world->ObjectRemoved(o)) continue;
-    Aabb box = ObjectAabb(*world, o);
+  for (int o = 0; o < state.num_objects(); ++o) {
+    if (o == target || state.object(o).removed) continue;
+    Aabb box = ObjectAabb(state.object(o));
     if (objects_[o].spec.name == "scale_beam") box.min.z() = 0;
     table.Occupy(box);
   }
@@ -618,7 +621,7 @@ std::vector<PerturbationEvent> Task::Perturb(world::World* world, double t_s) {
     // placed, goal holds) that is already on at the first check was not brought about by the
     // controller — dsb's scale reads level for a moment before the frogs tip it — so the first
     // check only records it; a time trigger fires at its time.
-    const Trigger trigger = EvaluateTrigger(p, *world, t_s);
+    const Trigger trigger = EvaluateTrigger(p, world->SceneSnapshot(), t_s);
     const bool first_check = !state.checked;
     state.checked = true;
     const bool rising = trigger.on && !state.was_triggered && !(first_check && p.trigger != TriggerType::kTime);

@@ -26,6 +26,7 @@
 #include "harness/world/world.h"
 #include "scenarios/relations.h"
 #include "scenarios/scenario_spec.h"
+#include "scenarios/scene_state.h"
 
 namespace tts::scenarios {
 
@@ -99,9 +100,10 @@ class Task {
   const std::vector<relations::Triplet>& goal() const { return goal_; }
   // Ordered pairs (x, y) whose relation TrueRelations reports, in a fixed order.
   const std::vector<std::pair<std::string, std::string>>& relevant_pairs() const { return pairs_; }
-  // (x, CurrentRelation(x, y), y) for every relevant pair, in that order.
-  std::vector<relations::Triplet> TrueRelations(const world::World& world) const;
-  bool GoalHolds(const world::World& world) const;
+  // (x, CurrentRelation(x, y), y) for every relevant pair, in that order, in the scene `state`
+  // (world::World::SceneSnapshot of the world Build filled, or the same from recorded poses).
+  std::vector<relations::Triplet> TrueRelations(const SceneState& state) const;
+  bool GoalHolds(const SceneState& state) const;
   double time_limit_s() const { return spec_.time_limit_s; }
 
   // Called by the runner every control step with the episode time. Checks each perturbation's
@@ -156,7 +158,7 @@ class Task {
     std::string text;  // for the trace, e.g. "time 6.0 s"
     int object = -1;   // kTargetGrasped: the grasped target
   };
-  Trigger EvaluateTrigger(const PerturbationSpec& p, const world::World& world, double t_s) const;
+  Trigger EvaluateTrigger(const PerturbationSpec& p, const SceneState& state, double t_s) const;
   void AddFrogs(world::World* world, int count, PerturbationEvent* e);
   void RemoveFrogs(world::World* world, int count, PerturbationEvent* e);
   void TakeFromGripper(world::World* world, const PerturbationSpec& p, int grasped, PerturbationEvent* e);

@@ -96,7 +96,8 @@ void EpisodeRecorder::OnStep(const episode::StepView& step, const controllers::A
   s.base_T_tcp = obs.robot.base_T_tcp;
   s.gripper_width_m = obs.robot.gripper_width_m;
   for (int o = 0; o < world.num_objects(); ++o) s.world_T_objects.push_back(world.ObjectPose(o));
-  for (const relations::Triplet& t : step.task.TrueRelations(world)) s.relations.push_back(relations::Code(t.relation));
+  for (const relations::Triplet& t : step.task.TrueRelations(world.SceneSnapshot()))
+    s.relations.push_back(relations::Code(t.relation));
   std::vector<Eigen::Isometry3d> poses;
   const Eigen::Isometry3d world_T_tcp = world.config().world_T_robot_base * obs.robot.base_T_tcp;
   for (int object : instance_object_) poses.push_back(object < 0 ? world_T_tcp : world.ObjectPose(object));

@@ -121,7 +121,7 @@ void Episode::Setup() {
   info.time_limit_s = task_.time_limit_s();
   controller_->Reset(info, ground_truth_.get());
 
-  relations_ = task_.TrueRelations(rig_->world());
+  relations_ = task_.TrueRelations(rig_->world().SceneSnapshot());
   ordered_json start;
   start["scenario"] = spec_.name;
   start["seed"] = seed_;
@@ -230,7 +230,8 @@ void Episode::ProgressCheck() {
     Finish(metrics::kOutcomeError, "error: physics: " + problem, "physics: " + problem);
     return;
   }
-  const std::vector<Triplet> now = task_.TrueRelations(world);
+  const scenarios::SceneState scene = world.SceneSnapshot();
+  const std::vector<Triplet> now = task_.TrueRelations(scene);
   if (now != relations_) {
     ordered_json changes = ordered_json::array();
     for (size_t i = 0; i < now.size() && i < relations_.size(); ++i)
@@ -238,7 +239,7 @@ void Episode::ProgressCheck() {
     trace_.Write(t(), "relations", {{"changes", changes}});
     relations_ = now;
   }
-  if (task_.GoalHolds(world)) {
+  if (task_.GoalHolds(scene)) {
     if (goal_since_s_ < 0) goal_since_s_ = t();
     if (t() - goal_since_s_ >= spec_.success_hold_s - 1e-9) {
       Finish(metrics::kOutcomeSuccess, "");
@@ -251,7 +252,7 @@ void Episode::ProgressCheck() {
     std::string missing;
     const std::vector<Triplet> goal = task_.goal();
     for (const Triplet& g : goal)
-      if (!scenarios::Holds(world, task_.relation_scene(), g)) missing += (missing.empty() ? "" : ", ") + g.ToString();
+      if (!scenarios::Holds(scene, task_.relation_scene(), g)) missing += (missing.empty() ? "" : ", ") + g.ToString();
     Finish(metrics::kOutcomeTimeLimit,
            "time limit: not holding " + (missing.empty() ? std::string("for 1 s") : missing));
     return;
@@ -310,8 +311,8 @@ metrics::ResultRecord Episode::Run() {
   const std::vector<Triplet> goal = task_.goal();
   record_.subgoals_total = static_cast<int>(goal.size());
   if (rig_) {
-    for (const Triplet& g : goal)
-      record_.subgoals_reached += scenarios::Holds(rig_->world(), task_.relation_scene(), g);
+    const scenarios::SceneState scene = rig_->world().SceneSnapshot();
+    for (const Triplet& g : goal) record_.subgoals_reached += scenarios::Holds(scene, task_.relation_scene(), g);
     record_.sim_time_s = t();
   }
   record_.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

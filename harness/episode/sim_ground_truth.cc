@@ -329,7 +329,7 @@ std::vector<relations::Triplet> SimGroundTruth::Goal() const {
 }
 
 std::vector<relations::Triplet> SimGroundTruth::Relations() const {
-  return task_ ? task_->TrueRelations(*world_) : std::vector<relations::Triplet>{};
+  return task_ ? task_->TrueRelations(world_->SceneSnapshot()) : std::vector<relations::Triplet>{};
 }
 
 bool SimGroundTruth::ArmCollisionFree(const Eigen::Matrix<double, 7, 1>& q,

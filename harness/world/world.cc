@@ -224,6 +224,27 @@ void World::AddHinge(int object, const Eigen::Vector3d& pivot_world, const Eigen
   impl_->hinge_frames[object] = {axis_world.normalized(), ObjectPose(object).linear()};
 }
 
+scenarios::SceneState World::SceneSnapshot() const {
+  scenarios::SceneState state;
+  state.objects.reserve(objects_.size());
+  for (size_t o = 0; o < objects_.size(); ++o) {
+    const int i = static_cast<int>(o);
+    scenarios::ObjectState s;
+    s.name = objects_[o].name;
+    s.geometry = objects_[o].geometry;
+    s.parts = objects_[o].parts;
+    s.world_T_object = ObjectPose(i);
+    s.removed = removed_[o];
+    if (impl_->hinges[o]) s.hinge_angle_rad = HingeAngle(i);
+    state.objects.push_back(std::move(s));
+  }
+  const robots::RobotDescription& d = robot_->description();
+  state.gripper.world_T_hand = robot_->LinkPose(d.LinkIndex(config_.hand_links.hand));
+  state.gripper.world_T_left_finger = robot_->LinkPose(d.LinkIndex(config_.hand_links.left_finger));
+  state.gripper.world_T_right_finger = robot_->LinkPose(d.LinkIndex(config_.hand_links.right_finger));
+  return state;
+}
+
 double World::HingeAngle(int object) const {
   if (!impl_->hinges.at(object)) throw std::invalid_argument("object '" + objects_.at(object).name + "' has no hinge");
   const Impl::HingeFrame& f = impl_->hinge_frames[object];

@@ -15,6 +15,7 @@
 
 #include "harness/world/physics_config.h"
 #include "robots/robot_description.h"
+#include "scenarios/scene_state.h"
 
 namespace tts::robots {
 class BulletRobot;
@@ -141,6 +142,10 @@ class World {
   void AddHinge(int object, const Eigen::Vector3d& pivot_world, const Eigen::Vector3d& axis_world);
   // Angle of that hinge from its pose when it was added (rad, right-handed about the axis).
   double HingeAngle(int object) const;
+
+  // The scene now as plain data (poses, shapes, removed objects, hinge angles and the gripper's
+  // hand_links poses): what relations and task conditions are computed from.
+  scenarios::SceneState SceneSnapshot() const;
 
   // Every visual shape at the current state.
   std::vector<VisualShape> VisualShapes() const;

@@ -48,7 +48,7 @@ void PutBetweenFingers(EpisodeWorld* ew, int object) {
       width = 2 * spec.geometry.radius_m;
   }
   ew->backend.Reset(ew->backend.ReadState().q, width);
-  pose.translation() = GripperTcp(ew->world);
+  pose.translation() = GripperTcp(ew->world.SceneSnapshot().gripper);
   ew->world.SetObjectPose(object, pose);
 }
 
@@ -76,7 +76,7 @@ TEST(Perturbation, DsbAddsFrogsAtItsTimeOnce) {
   EXPECT_TRUE(task.Perturb(&ew.world, 7.0).empty()) << "fires once";
   ew.Simulate(2.0);
   for (const std::string& frog : e.added)
-    EXPECT_EQ(CurrentRelation(ew.world, task.relation_scene(), frog, "left_pan"), "in") << frog;
+    EXPECT_EQ(CurrentRelation(ew.world.SceneSnapshot(), task.relation_scene(), frog, "left_pan"), "in") << frog;
   EXPECT_EQ(ew.world.HealthProblem(), "");
 }
 
@@ -96,8 +96,8 @@ TEST(Perturbation, ALevelScaleWithoutAWeightInTheRightPanIsNotTheGoal) {
     ew.world.SetObjectPose(o, pose);
   }
   ew.Simulate(3.0);
-  ASSERT_EQ(CurrentRelation(ew.world, task.relation_scene(), "left_pan", "right_pan"), "level");
-  EXPECT_FALSE(task.GoalHolds(ew.world));
+  ASSERT_EQ(CurrentRelation(ew.world.SceneSnapshot(), task.relation_scene(), "left_pan", "right_pan"), "level");
+  EXPECT_FALSE(task.GoalHolds(ew.world.SceneSnapshot()));
 }
 
 // dsb_perturbed: two frogs are added at 6 s (the tray always has the slots for them) and two
@@ -126,13 +126,13 @@ TEST(Perturbation, DsbAddsFrogsOnTimeAndRemovesThemWhenTheScaleFirstBalances) {
     ASSERT_TRUE(subset.has_value()) << "seed " << task.seed();
     for (size_t k = 0; k < subset->size(); ++k) {
       const std::string weight = task.balance()->weights[(*subset)[k]].first;
-      Eigen::Isometry3d pose = InteriorPose(ew.world, task.relation_scene().Get("right_pan"));
+      Eigen::Isometry3d pose = InteriorPose(ew.world.SceneSnapshot(), task.relation_scene().Get("right_pan"));
       pose.translation() += pose.linear() * Eigen::Vector3d(-0.05 + 0.05 * k, 0, 0.022);
       ew.world.SetObjectPose(ew.world.ObjectIndex(weight), pose);
     }
     EXPECT_TRUE(task.Perturb(&ew.world, 7.5).empty()) << "not balanced yet: the weights have not settled";
     ew.Simulate(3.0);
-    ASSERT_TRUE(task.GoalHolds(ew.world)) << "seed " << task.seed();
+    ASSERT_TRUE(task.GoalHolds(ew.world.SceneSnapshot())) << "seed " << task.seed();
     events = task.Perturb(&ew.world, 10.5);
     ASSERT_EQ(events.size(), 1u);
     EXPECT_EQ(events[0].name, "fewer_frogs");
@@ -185,7 +185,7 @@ TEST(Perturbation, DppTakesTheGraspedTargetOutOfTheGripper) {
     const std::string target = task.targets()[0];
     const int o = ew.world.ObjectIndex(target);
     PutBetweenFingers(&ew, o);
-    ASSERT_EQ(CurrentRelation(ew.world, task.relation_scene(), kGripper, target), "grasped") << target;
+    ASSERT_EQ(CurrentRelation(ew.world.SceneSnapshot(), task.relation_scene(), kGripper, target), "grasped") << target;
     const std::vector<PerturbationEvent> events = task.Perturb(&ew.world, 4.0);
     ASSERT_EQ(events.size(), 1u);
     const PerturbationEvent& e = events[0];
@@ -194,15 +194,15 @@ TEST(Perturbation, DppTakesTheGraspedTargetOutOfTheGripper) {
     EXPECT_EQ(e.moved, std::vector<std::string>{target});
     EXPECT_NE(e.description.find("took " + target + " out of the gripper"), std::string::npos) << e.description;
     // Back on the table in the perturbation's region, out of the hand, and the episode goes on.
-    EXPECT_EQ(CurrentRelation(ew.world, task.relation_scene(), kGripper, target), "not_grasped");
-    EXPECT_NEAR(ObjectAabb(ew.world, o).min.z(), 0.0, 0.002);
+    EXPECT_EQ(CurrentRelation(ew.world.SceneSnapshot(), task.relation_scene(), kGripper, target), "not_grasped");
+    EXPECT_NEAR(ObjectAabb(ew.world.SceneSnapshot().object(o)).min.z(), 0.0, 0.002);
     const RegionSpec* region = spec.Region("snatch_area");
     const Eigen::Vector3d at = ew.world.ObjectPose(o).translation();
     EXPECT_LE(std::abs(at.x() - region->centre_m.x()), region->size_m.x() / 2);
     EXPECT_LE(std::abs(at.y() - region->centre_m.y()), region->size_m.y() / 2);
     // Clear of the hand and the fingers by 2.5 cm: it may lie under the raised palm, not under
     // the fingertips.
-    const Aabb placed = ObjectAabb(ew.world, o);
+    const Aabb placed = ObjectAabb(ew.world.SceneSnapshot().object(o));
     const robots::RobotDescription& d = ew.world.robot().description();
     const world::HandLinks& links = ew.world.config().hand_links;
     for (const std::string& link : {links.hand, links.left_finger, links.right_finger}) {
@@ -232,7 +232,7 @@ TEST(Perturbation, AGraspOnTheTableIsNotATrigger) {
   EXPECT_TRUE(task.Perturb(&ew.world, 0.0).empty());  // the episode's first check: nothing grasped
   PutBetweenFingers(&ew, o);
   Eigen::Isometry3d pose = ew.world.ObjectPose(o);
-  pose.translation().z() = pose.translation().z() - ObjectAabb(ew.world, o).min.z();
+  pose.translation().z() = pose.translation().z() - ObjectAabb(ew.world.SceneSnapshot().object(o)).min.z();
   ew.world.SetObjectPose(o, pose);
   EXPECT_TRUE(task.Perturb(&ew.world, 1.0).empty());
 }

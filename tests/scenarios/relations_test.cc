@@ -54,9 +54,11 @@ struct HandBuilt {
     const double end = world.time_s() + seconds;
     while (world.time_s() < end - 1e-9) world.Step();
   }
-  std::string Rel(const std::string& x, const std::string& y) const { return CurrentRelation(world, relations, x, y); }
+  std::string Rel(const std::string& x, const std::string& y) const {
+    return CurrentRelation(world.SceneSnapshot(), relations, x, y);
+  }
   bool Hold(const std::string& x, const std::string& r, const std::string& y) const {
-    return Holds(world, relations, Triplet{x, r, y});
+    return Holds(world.SceneSnapshot(), relations, Triplet{x, r, y});
   }
   void Put(int object, const Eigen::Vector3d& at, const Eigen::Matrix3d& rotation = Eigen::Matrix3d::Identity()) {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -156,29 +158,29 @@ TEST(Relations, AGraspedObjectInTheAirByARealPick) {
   EXPECT_EQ(h.Rel(kGripper, "cube"), "grasped");
   EXPECT_TRUE(h.Hold(kGripper, "grasped", "cube"));
   EXPECT_FALSE(h.Hold(kGripper, "not_grasped", "cube"));
-  EXPECT_TRUE(ObjectLifted(h.world, h.relations, cube));
+  EXPECT_TRUE(ObjectLifted(h.world.SceneSnapshot(), h.relations, cube));
   EXPECT_EQ(h.Rel(kGripper, "other"), "not_grasped");
   // Put the other block under it: the grasped cube is over it, not on it.
   const Eigen::Vector3d at = h.world.ObjectPose(cube).translation();
   h.Put(1, {at.x(), at.y(), 0.02});
   EXPECT_EQ(h.Rel("cube", "other"), "over");
-  EXPECT_LT(GripperGap(h.world), 0.045);
+  EXPECT_LT(GripperGap(h.world.SceneSnapshot().gripper), 0.045);
 }
 
 TEST(Relations, GraspedNeedsBothPadsOnTheObject) {
   HandBuilt h;
   const int cube = h.Box("cube", {0.04, 0.04, 0.04}, {0.5, 0.2, 0.02});
   const Eigen::Isometry3d hand = h.Hand();
-  const Eigen::Vector3d tcp = GripperTcp(h.world);
+  const Eigen::Vector3d tcp = GripperTcp(h.world.SceneSnapshot().gripper);
   // Open hand around it, in the air: between the pads but touching neither.
   h.Put(cube, tcp, hand.linear());
   EXPECT_EQ(h.Rel(kGripper, "cube"), "not_grasped");
-  EXPECT_FALSE(ObjectGrasped(h.world, cube));
+  EXPECT_FALSE(ObjectGrasped(h.world.SceneSnapshot(), cube));
   // Fingers closed on it.
   h.backend.Reset(h.scene.initial_joints, 0.04);
-  EXPECT_NEAR(GripperGap(h.world), 0.04, 1e-6);
+  EXPECT_NEAR(GripperGap(h.world.SceneSnapshot().gripper), 0.04, 1e-6);
   EXPECT_EQ(h.Rel(kGripper, "cube"), "grasped");
-  EXPECT_TRUE(ObjectLifted(h.world, h.relations, cube));
+  EXPECT_TRUE(ObjectLifted(h.world.SceneSnapshot(), h.relations, cube));
   // Beside the pads (5 cm along the hand's x): not grasped.
   h.Put(cube, tcp + hand.linear() * Eigen::Vector3d(0.05, 0, 0), hand.linear());
   EXPECT_FALSE(h.Hold(kGripper, "grasped", "cube"));
@@ -187,7 +189,7 @@ TEST(Relations, GraspedNeedsBothPadsOnTheObject) {
 TEST(Relations, TheGripperIsOverAnObjectBelowIt) {
   HandBuilt h;
   const int cube = h.Box("cube", {0.04, 0.04, 0.04}, {0.5, 0.2, 0.02});
-  const Eigen::Vector3d tcp = GripperTcp(h.world);
+  const Eigen::Vector3d tcp = GripperTcp(h.world.SceneSnapshot().gripper);
   h.Put(cube, tcp - Eigen::Vector3d(0.005, -0.01, 0.15));
   EXPECT_EQ(h.Rel(kGripper, "cube"), "over");
   EXPECT_TRUE(h.Hold(kGripper, "not_grasped", "cube")) << "over is also not grasped";
@@ -216,6 +218,62 @@ TEST(Relations, RelationsOutsideTheVocabularyOrPairAreRefused) {
   EXPECT_THROW(h.Hold("a", "grasped", "b"), std::invalid_argument);
   EXPECT_THROW(h.Hold("a", "on", kGripper), std::invalid_argument);
   EXPECT_THROW(h.Hold("a", "on", "nothing"), std::out_of_range);
+}
+
+// Relations are functions of a plain snapshot: recomputed here from poses alone (as from a
+// dataset's object_poses or perceived poses), no simulator in the loop.
+TEST(Relations, AreComputedFromAPlainSnapshotWithoutAWorld) {
+  auto box = [](const std::string& name, const Eigen::Vector3d& at) {
+    ObjectState o;
+    o.name = name;
+    o.geometry.type = robots::Geometry::Type::kBox;
+    o.geometry.box_size_m = Eigen::Vector3d::Constant(0.04);
+    o.world_T_object.translation() = at;
+    return o;
+  };
+  SceneState state;
+  state.objects = {box("a", {0.5, 0.0, 0.02}), box("b", {0.5, 0.0, 0.0605}), box("beam", {0.6, 0.3, 0.2})};
+  state.objects[2].hinge_angle_rad = 0.1;
+  state.gripper.world_T_hand.translation() << 0.0, 0.0, 1.0;  // far above everything
+  state.gripper.world_T_left_finger = state.gripper.world_T_hand;
+  state.gripper.world_T_right_finger = state.gripper.world_T_hand;
+  RelationScene scene;
+  for (int o = 0; o < 3; ++o) {
+    RelationEntity e;
+    e.name = state.objects[o].name;
+    e.object = o;
+    scene.entities.push_back(e);
+  }
+  scene.scale = ScaleBinding{};
+  scene.scale->beam_object = 2;
+  EXPECT_EQ(CurrentRelation(state, scene, "b", "a"), "on");
+  EXPECT_EQ(CurrentRelation(state, scene, "a", "b"), "apart");
+  EXPECT_EQ(CurrentRelation(state, scene, kGripper, "b"), "not_grasped");
+  EXPECT_EQ(CurrentRelation(state, scene, "left_pan", "right_pan"), "higher");
+  EXPECT_EQ(CurrentRelation(state, scene, "right_pan", "left_pan"), "lower");
+  state.objects[1].world_T_object.translation().z() = 0.1;
+  EXPECT_TRUE(Holds(state, scene, Triplet{"b", "over", "a"}));
+  state.objects[1].removed = true;
+  EXPECT_EQ(CurrentRelation(state, scene, "b", "a"), "apart");
+  state.objects[2].hinge_angle_rad.reset();
+  EXPECT_THROW(CurrentRelation(state, scene, "left_pan", "right_pan"), std::invalid_argument);
+}
+
+// The world's snapshot is the world's state: poses, removal, the hinge and the hand links.
+TEST(Relations, TheWorldsSnapshotHoldsItsState) {
+  HandBuilt h;
+  const int a = h.Box("a", {0.04, 0.04, 0.04}, {0.5, 0.0, 0.02});
+  const int b = h.Box("b", {0.04, 0.04, 0.04}, {0.5, 0.2, 0.02});
+  h.world.RemoveObject(b);
+  const SceneState state = h.world.SceneSnapshot();
+  ASSERT_EQ(state.num_objects(), 2);
+  EXPECT_EQ(state.object(a).name, "a");
+  EXPECT_TRUE(state.object(a).world_T_object.isApprox(h.world.ObjectPose(a)));
+  EXPECT_FALSE(state.object(a).removed);
+  EXPECT_TRUE(state.object(b).removed);
+  EXPECT_FALSE(state.object(a).hinge_angle_rad.has_value());
+  const robots::RobotDescription& d = h.world.robot().description();
+  EXPECT_TRUE(state.gripper.world_T_hand.isApprox(h.world.robot().LinkPose(d.LinkIndex("panda_hand"))));
 }
 
 }  // namespace

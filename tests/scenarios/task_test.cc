@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "scenarios/balance.h"
+#include "scenarios/placement.h"
 #include "tests/scenarios/episode_world.h"
 
 namespace tts::scenarios {
@@ -34,7 +35,7 @@ TEST(Task, EverySettingSettlesStillAndStartsUnsolved) {
         EXPECT_LT((ew.world.ObjectPose(o).translation() - start[o]).norm(), 0.005)
             << name << " seed " << task.seed() << ": " << task.objects()[o].spec.name << " moved";
       }
-      EXPECT_FALSE(task.GoalHolds(ew.world)) << name << " seed " << task.seed();
+      EXPECT_FALSE(task.GoalHolds(ew.world.SceneSnapshot())) << name << " seed " << task.seed();
     }
   }
 }
@@ -139,7 +140,7 @@ TEST(Task, StackedInTheDrawnOrderTheGoalHolds) {
     ew.world.SetObjectPose(ew.world.ObjectIndex(order[i]), pose);
   }
   ew.Simulate(1.5);
-  EXPECT_TRUE(task.GoalHolds(ew.world));
+  EXPECT_TRUE(task.GoalHolds(ew.world.SceneSnapshot()));
   // In the reverse order it does not.
   for (size_t i = 0; i < order.size(); ++i) {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -147,7 +148,7 @@ TEST(Task, StackedInTheDrawnOrderTheGoalHolds) {
     ew.world.SetObjectPose(ew.world.ObjectIndex(order[i]), pose);
   }
   ew.Simulate(1.5);
-  EXPECT_FALSE(task.GoalHolds(ew.world));
+  EXPECT_FALSE(task.GoalHolds(ew.world.SceneSnapshot()));
 }
 
 TEST(Task, PickAndPlaceSpecificationsAndSubstitutes) {
@@ -192,17 +193,17 @@ TEST(Task, PlacedInTheirBoxesTheGoalHolds) {
     int k = 0;
     for (const relations::Triplet& c : task.goal()) {
       if (c.relation != "in") continue;
-      const Eigen::Isometry3d interior = InteriorPose(ew.world, task.relation_scene().Get(c.object));
+      const Eigen::Isometry3d interior = InteriorPose(ew.world.SceneSnapshot(), task.relation_scene().Get(c.object));
       const int o = ew.world.ObjectIndex(c.subject);
       Eigen::Isometry3d pose = ew.world.ObjectPose(o);
-      const double lift = -ObjectAabb(ew.world, o).min.z() + pose.translation().z();
+      const double lift = -ObjectAabb(ew.world.SceneSnapshot().object(o)).min.z() + pose.translation().z();
       pose.translation() =
           interior.translation() + Eigen::Vector3d(0.05 * (k % 2) - 0.025, 0.05 * (k / 2) - 0.025, lift + 0.005);
       ew.world.SetObjectPose(o, pose);
       ++k;
     }
     ew.Simulate(2.0);
-    EXPECT_TRUE(task.GoalHolds(ew.world)) << "seed " << seed << " " << task.specification();
+    EXPECT_TRUE(task.GoalHolds(ew.world.SceneSnapshot())) << "seed " << seed << " " << task.specification();
   }
 }
 
@@ -232,10 +233,10 @@ TEST(Task, TheBalancingWeightsLevelTheScaleInTheSimulation) {
     Task task(spec, spec.EpisodeSeed(episode));
     EpisodeWorld ew(&task);
     ew.Simulate(3.0);
-    EXPECT_EQ(CurrentRelation(ew.world, task.relation_scene(), "left_pan", "right_pan"), "lower");
-    EXPECT_EQ(CurrentRelation(ew.world, task.relation_scene(), "right_pan", "left_pan"), "higher");
+    EXPECT_EQ(CurrentRelation(ew.world.SceneSnapshot(), task.relation_scene(), "left_pan", "right_pan"), "lower");
+    EXPECT_EQ(CurrentRelation(ew.world.SceneSnapshot(), task.relation_scene(), "right_pan", "left_pan"), "higher");
     // The balancing weights side by side across the right tray's middle.
-    const Eigen::Isometry3d pan = InteriorPose(ew.world, task.relation_scene().Get("right_pan"));
+    const Eigen::Isometry3d pan = InteriorPose(ew.world.SceneSnapshot(), task.relation_scene().Get("right_pan"));
     const std::vector<std::string>& subset = task.balance()->balancing_subset;
     for (size_t k = 0; k < subset.size(); ++k) {
       Eigen::Isometry3d pose = pan;
@@ -243,20 +244,21 @@ TEST(Task, TheBalancingWeightsLevelTheScaleInTheSimulation) {
       ew.world.SetObjectPose(ew.world.ObjectIndex(subset[k]), pose);
     }
     ew.Simulate(3.5);
-    EXPECT_TRUE(task.GoalHolds(ew.world))
+    EXPECT_TRUE(task.GoalHolds(ew.world.SceneSnapshot()))
         << "seed " << task.seed() << " angle " << ew.world.HingeAngle(ew.world.ObjectIndex("scale_beam"));
-    for (const std::string& w : subset) EXPECT_TRUE(Holds(ew.world, task.relation_scene(), {w, "in", "right_pan"}));
+    for (const std::string& w : subset)
+      EXPECT_TRUE(Holds(ew.world.SceneSnapshot(), task.relation_scene(), {w, "in", "right_pan"}));
     // Every weight in the right tray: too heavy, unless that is the balancing set.
     if (subset.size() < 3) {
       std::vector<std::string> all;
       for (const auto& w : task.balance()->weights) all.push_back(w.first);
       for (size_t k = 0; k < all.size(); ++k) {
-        Eigen::Isometry3d pose = InteriorPose(ew.world, task.relation_scene().Get("right_pan"));
+        Eigen::Isometry3d pose = InteriorPose(ew.world.SceneSnapshot(), task.relation_scene().Get("right_pan"));
         pose.translation() += pose.linear() * Eigen::Vector3d((k - 1.0) * 0.05, 0, 0.021);
         ew.world.SetObjectPose(ew.world.ObjectIndex(all[k]), pose);
       }
       ew.Simulate(3.5);
-      EXPECT_EQ(CurrentRelation(ew.world, task.relation_scene(), "left_pan", "right_pan"), "higher");
+      EXPECT_EQ(CurrentRelation(ew.world.SceneSnapshot(), task.relation_scene(), "left_pan", "right_pan"), "higher");
     }
   }
 }
