@@ -5,15 +5,8 @@
 #include <stdexcept>
 #include <unordered_set>
 
-#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
-#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
-#include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
-#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
-#include <BulletCollision/CollisionShapes/btCompoundShape.h>
-
+#include "harness/world/collision_checker.h"
 #include "robots/bullet/bullet_robot.h"
-#include "robots/bullet/collision_shapes.h"
-#include "robots/bullet/eigen_bullet.h"
 #include "robots/urdf_parser.h"
 #include "scenarios/task.h"
 
@@ -24,7 +17,8 @@
 // - Objects() also lists the task's containers that are parts of another object (the scale's
 //   left_pan / right_pan), named as in triplets, with their interior (floor top to rim top,
 //   inside the walls) as the box and mass 0. Removed objects are listed with present = false.
-// - ArmCollisionFree runs in a collision world of its own (never the dynamics world): robot
+// - ArmCollisionFree runs in a collision world of its own (world::CollisionChecker, never the
+//   dynamics world): robot
 //   links posed by forward kinematics at q with the fingers at their current opening, the
 //   table and every present object at its current pose. An object now held between the pads
 //   moves with the hand and is checked against the scene (not against the fingers). Contacts
@@ -41,14 +35,11 @@ namespace tts::episode {
 namespace {
 
 using controllers::ObjectTruth;
-using robots::ToBt;
-using robots::ToEigen;
 
 // Contacts closer than this count as collisions: robot links, and (larger, since a held
 // object swings a little in the pads and the arm tracks its targets with a lag) held objects.
 constexpr double kClearanceM = 0.005;
 constexpr double kHeldClearanceM = 0.015;
-constexpr int kTableIndex = -1;
 
 // Box of a primitive at frame_T_shape, in the frame.
 void ExtendAabb(const robots::Geometry& g, const Eigen::Isometry3d& frame_T_shape, Eigen::Vector3d* lo,
@@ -85,68 +76,17 @@ Eigen::Isometry3d JointMotion(const robots::Joint& j, double q) {
   return m;
 }
 
-struct HitCallback final : btCollisionWorld::ContactResultCallback {
-  bool hit = false;
-  double clearance = kClearanceM;
-  explicit HitCallback(double clearance_m = kClearanceM) : clearance(clearance_m) {
-    m_closestDistanceThreshold = clearance_m;
-  }
-  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int,
-                           const btCollisionObjectWrapper*, int, int) override {
-    if (cp.getDistance() < clearance) hit = true;
-    return 0;
-  }
-};
-
-struct Candidates final : btBroadphaseAabbCallback {
-  std::vector<btCollisionObject*> objects;
-  bool process(const btBroadphaseProxy* proxy) override {
-    objects.push_back(static_cast<btCollisionObject*>(proxy->m_clientObject));
-    return true;
-  }
-};
-
-// Whether `object` (posed, not necessarily in `world`) comes closer than `clearance_m` to an
-// object of `world` whose user index is not in `skip`. (btCollisionWorld::contactTest queries
-// the broadphase with the object's tight box, so it misses boxes a few mm apart; pair tests
-// on an enlarged query box do not.)
-bool Touches(btCollisionWorld* world, btCollisionObject* object, double clearance_m,
-             const std::unordered_set<int>& skip) {
-  btVector3 lo, hi;
-  object->getCollisionShape()->getAabb(object->getWorldTransform(), lo, hi);
-  const btVector3 grow(clearance_m, clearance_m, clearance_m);
-  Candidates candidates;
-  world->getBroadphase()->aabbTest(lo - grow, hi + grow, candidates);
-  for (btCollisionObject* other : candidates.objects) {
-    if (other == object || skip.count(other->getUserIndex())) continue;
-    HitCallback hit(clearance_m);
-    world->contactPairTest(object, other, hit);
-    if (hit.hit) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 struct SimGroundTruth::Impl {
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher{&config};
-  btDbvtBroadphase broadphase;
-  btCollisionWorld collision{&dispatcher, &broadphase, &config};
-  robots::ShapeStore shapes;
+  std::unique_ptr<world::CollisionChecker> collision;               // the scene and the checked arm's links
+  std::vector<Eigen::Vector3d> object_box_centre, object_box_size;  // per world object, object frame
 
-  std::unique_ptr<btCollisionObject> table;
-  std::vector<std::unique_ptr<btCollisionObject>> objects;  // per world object
-  std::vector<bool> in_world;
-  std::vector<Eigen::Vector3d> object_box_centre, object_box_size;  // object frame
-
-  // The arm checked: the world's robot, or the ghost arm (then loaded here). One collision
-  // object per link with collision geometry (link frame = object frame).
+  // The arm checked: the world's robot, or the ghost arm (then loaded here).
   bool ghost = false;
   robots::RobotDescription ghost_arm;
   const robots::RobotDescription* robot = nullptr;
-  std::vector<std::unique_ptr<btCollisionObject>> links;  // per link, may be null
-  std::vector<int> arm_joint;                             // description joint index of arm joint i
+  std::vector<int> arm_joint;    // description joint index of arm joint i
   std::vector<int> world_joint;  // per joint of *robot: the world robot's joint it reads now, or -1
   int hand_link = -1;
   std::vector<int> hand_side;  // hand + finger links
@@ -155,12 +95,6 @@ struct SimGroundTruth::Impl {
   int world_hand_link = -1, world_tcp_link = -1;
   int world_left_joint = -1, world_right_joint = -1;
   Eigen::Isometry3d tcp_T_hand = Eigen::Isometry3d::Identity();
-
-  ~Impl() {
-    for (size_t i = 0; i < objects.size(); ++i)
-      if (in_world[i]) collision.removeCollisionObject(objects[i].get());
-    if (table) collision.removeCollisionObject(table.get());
-  }
 
   // Link frames in the world at arm joints q, the other joints as they are now.
   std::vector<Eigen::Isometry3d> LinkPoses(const world::World& w, const Eigen::Matrix<double, 7, 1>& q) const {
@@ -178,29 +112,18 @@ struct SimGroundTruth::Impl {
     return pose;
   }
 
+  // The scene up to date in the checker, and the boxes of objects added since the last call.
   void Sync(const world::World& w) {
-    for (int i = static_cast<int>(objects.size()); i < w.num_objects(); ++i) {
+    for (int i = static_cast<int>(object_box_centre.size()); i < w.num_objects(); ++i) {
       const world::ObjectSpec& spec = w.object_spec(i);
-      auto object = std::make_unique<btCollisionObject>();
       std::vector<robots::Shape> parts = spec.parts;
       if (parts.empty()) parts.push_back({spec.geometry, Eigen::Isometry3d::Identity(), spec.rgba});
-      object->setCollisionShape(shapes.MakeCompound(parts, Eigen::Isometry3d::Identity()));
-      object->setUserIndex(i);
       Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
       for (const robots::Shape& p : parts) ExtendAabb(p.geometry, p.link_T_shape, &lo, &hi);
       object_box_centre.push_back((lo + hi) / 2);
       object_box_size.push_back(hi - lo);
-      objects.push_back(std::move(object));
-      in_world.push_back(false);
     }
-    for (int i = 0; i < w.num_objects(); ++i) {
-      const bool present = !w.ObjectRemoved(i);
-      if (present && !in_world[i]) collision.addCollisionObject(objects[i].get());
-      if (!present && in_world[i]) collision.removeCollisionObject(objects[i].get());
-      in_world[i] = present;
-      if (present) objects[i]->setWorldTransform(ToBt(w.ObjectPose(i)));
-    }
-    collision.updateAabbs();
+    collision->Sync();
   }
 
   // Objects now between the finger pads (held), by world object index.
@@ -250,14 +173,7 @@ SimGroundTruth::SimGroundTruth(const world::World* world, const scenarios::Task*
   } else {
     for (size_t j = 0; j < d.joints.size(); ++j) m.world_joint[j] = static_cast<int>(j);
   }
-  m.links.resize(d.links.size());
-  for (size_t l = 0; l < d.links.size(); ++l) {
-    if (d.links[l].collisions.empty()) continue;
-    auto object = std::make_unique<btCollisionObject>();
-    object->setCollisionShape(m.shapes.MakeCompound(d.links[l].collisions, Eigen::Isometry3d::Identity()));
-    object->setUserIndex(-100 - static_cast<int>(l));
-    m.links[l] = std::move(object);
-  }
+  m.collision = std::make_unique<world::CollisionChecker>(world_, d);
   for (const std::string* name : {&arm_links.hand, &arm_links.left_finger, &arm_links.right_finger})
     m.hand_side.push_back(d.LinkIndex(*name));
   for (const char* name : {"panda_link0", "panda_link1", "panda_link2"}) m.base_side.push_back(d.LinkIndex(name));
@@ -265,16 +181,6 @@ SimGroundTruth::SimGroundTruth(const world::World* world, const scenarios::Task*
     const std::vector<Eigen::Isometry3d> pose = m.LinkPoses(*world_, Eigen::Matrix<double, 7, 1>::Zero());
     m.tcp_T_hand = pose[d.LinkIndex(arm_links.tcp)].inverse() * pose[m.hand_link];
   }
-
-  robots::Geometry table;
-  table.box_size_m << c.table_size_m, c.table_thickness_m;
-  m.table = std::make_unique<btCollisionObject>();
-  m.table->setCollisionShape(m.shapes.Make(table));
-  Eigen::Isometry3d world_T_table = Eigen::Isometry3d::Identity();
-  world_T_table.translation() << c.table_centre_m, -c.table_thickness_m / 2;
-  m.table->setWorldTransform(ToBt(world_T_table));
-  m.table->setUserIndex(kTableIndex);
-  m.collision.addCollisionObject(m.table.get());
 }
 
 SimGroundTruth::~SimGroundTruth() = default;
@@ -356,31 +262,16 @@ bool SimGroundTruth::ArmCollisionFree(const Eigen::Matrix<double, 7, 1>& q,
     if (!ignored.count(i)) movers.push_back({i, pose[m.hand_link] * hand_now.inverse() * world_->ObjectPose(i)});
   }
 
-  for (size_t l = 1; l < m.links.size(); ++l) {  // link 0 stands on the table
-    if (!m.links[l]) continue;
-    m.links[l]->setWorldTransform(ToBt(pose[l]));
-    if (Touches(&m.collision, m.links[l].get(), kClearanceM, skip)) return false;
-  }
-  for (const auto& [i, world_T_object] : movers) {
-    btCollisionObject* object = m.objects[i].get();
-    const btTransform saved = object->getWorldTransform();
-    object->setWorldTransform(ToBt(world_T_object));
-    // Not an obstacle to itself or the hand: skip holds it.
-    const bool touches = Touches(&m.collision, object, kHeldClearanceM, skip);
-    object->setWorldTransform(saved);
-    if (touches) return false;
-  }
+  for (size_t l = 1; l < pose.size(); ++l)  // link 0 stands on the table
+    if (m.collision->LinkTouchesScene(static_cast<int>(l), pose[l], kClearanceM, skip)) return false;
+  // Not an obstacle to itself or the hand: skip holds it.
+  for (const auto& [i, world_T_object] : movers)
+    if (m.collision->ObjectTouchesScene(i, world_T_object, kHeldClearanceM, skip)) return false;
 
   // Hand against the base links.
-  if (m.links[0]) m.links[0]->setWorldTransform(ToBt(pose[0]));
-  for (int a : m.hand_side) {
-    for (int b : m.base_side) {
-      if (!m.links[a] || !m.links[b]) continue;
-      HitCallback self;
-      m.collision.contactPairTest(m.links[a].get(), m.links[b].get(), self);
-      if (self.hit) return false;
-    }
-  }
+  for (int a : m.hand_side)
+    for (int b : m.base_side)
+      if (m.collision->LinksTouch(a, pose[a], b, pose[b], kClearanceM)) return false;
   return true;
 }
 

@@ -236,6 +236,5 @@ Eigen::Isometry3d BulletRobot::LinkPose(int link) const {
 
 btMultiBodyLinkCollider* BulletRobot::Collider(int link) const { return impl_->colliders.at(link).get(); }
 
-btMultiBody* BulletRobot::multibody() const { return impl_->body.get(); }
 
 }  // namespace tts::robots

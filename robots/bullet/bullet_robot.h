@@ -11,7 +11,6 @@
 
 #include "robots/robot_description.h"
 
-class btMultiBody;
 class btMultiBodyDynamicsWorld;
 class btMultiBodyLinkCollider;
 
@@ -59,9 +58,9 @@ class BulletRobot {
   void RefreshPoses();
 
   // The collision object of a link (nullptr if the link has no collision geometry and does not
-  // move: a moving link without geometry has an empty one, so that its motor is solved).
+  // move: a moving link without geometry has an empty one, so that its motor is solved). For
+  // the world that holds the robot (harness/world); nothing else sees Bullet's objects.
   btMultiBodyLinkCollider* Collider(int link) const;
-  btMultiBody* multibody() const;
 
  private:
   struct Impl;
