@@ -367,6 +367,275 @@ ScenarioSpec LoadScenario(const std::string& path) {
   return ParseScenario(config::ReadTextFile(resolved), resolved);
 }
 
+namespace {
+
+Family ReadFamily(const ConfigNode& fam) {
+  const std::string family = fam.AsString();
+  if (family == "dsb") return Family::kDsb;
+  if (family == "ss") return Family::kSs;
+  if (family == "dpp") return Family::kDpp;
+  fam.Fail("one of dsb, ss, dpp");
+  return Family::kDsb;
+}
+
+Setting ReadSetting(const ConfigNode& set) {
+  const std::string setting = set.AsString();
+  if (setting == "seen") return Setting::kSeen;
+  if (setting == "unseen") return Setting::kUnseen;
+  if (setting == "perturbed") return Setting::kPerturbed;
+  if (setting == "human") return Setting::kHuman;
+  set.Fail("one of seen, unseen, perturbed, human");
+  return Setting::kSeen;
+}
+
+// The scene: read now so that a bad scene file is refused before anything runs.
+world::SceneConfig ReadScene(const ConfigNode& root, const std::string& source, ScenarioSpec* spec) {
+  if (root.Has("scene")) spec->scene = root["scene"].AsString();
+  try {
+    return world::LoadSceneConfig(config::ResolveDataPath(spec->scene));
+  } catch (const ConfigError& e) {
+    throw ConfigError(source + ": key 'scene': the scene file is not valid: " + e.what());
+  }
+}
+
+// time_limit_s, success_hold_s, cameras (the scene's rig at 128×128 unless the scenario's
+// `cameras:` says otherwise) and seeds.
+void ReadEpisodeKeys(const ConfigNode& root, const world::SceneConfig& scene, ScenarioSpec* spec) {
+  spec->time_limit_s = Positive(root["time_limit_s"], "a positive time limit (s)");
+  if (spec->time_limit_s > kScenarioLimits.max_time_limit_s)
+    root["time_limit_s"].Fail("a time limit of at most " + Text(kScenarioLimits.max_time_limit_s) + " s");
+  if (root.Has("success_hold_s")) spec->success_hold_s = NonNegative(root["success_hold_s"], "a time >= 0 s");
+  spec->cameras = scene.cameras;
+  robots::SetOutputSize(&spec->cameras, 128, 128);
+  if (root.Has("cameras")) spec->cameras = robots::ReadCameraRig(root["cameras"], spec->cameras);
+  if (root.Has("seeds")) {
+    const ConfigNode s = root["seeds"];
+    if (s.IsSequence()) {
+      if (s.size() == 0) s.Fail("a non-empty list of seeds, or {base: N}");
+      for (size_t i = 0; i < s.size(); ++i) spec->seeds.push_back(ReadSeed(s[i]));
+    } else if (s.IsMap()) {
+      s.RequireOnlyKeys({"base"});
+      spec->base_seed = ReadSeed(s["base"]);
+    } else {
+      s.Fail("a list of seeds, or {base: N} (episode i uses N + i)");
+    }
+  }
+}
+
+// Regions: rectangles on the table, within the arm's reach.
+void ReadRegions(const ConfigNode& root, const world::SceneConfig& scene, ScenarioSpec* spec) {
+  if (!root.Has("regions")) return;
+  const Eigen::Vector2d base_xy = scene.world.world_T_robot_base.translation().head<2>();
+  const Eigen::Vector2d table_lo = scene.world.table_centre_m - scene.world.table_size_m / 2;
+  const Eigen::Vector2d table_hi = scene.world.table_centre_m + scene.world.table_size_m / 2;
+  const ConfigNode regions = root["regions"];
+  if (!regions.IsSequence()) regions.Fail("a list of regions {name, centre, size}");
+  for (size_t i = 0; i < regions.size(); ++i) {
+    const ConfigNode r = regions[i];
+    r.RequireOnlyKeys({"name", "centre", "size"});
+    RegionSpec region;
+    region.name = ReadName(r["name"]);
+    if (spec->Region(region.name) || kReserved.count(region.name)) r["name"].Fail("a region name not used before");
+    region.centre_m = r["centre"].AsVector<2>();
+    region.size_m = ReadPositive2(r["size"], "two positive lengths (m)");
+    const Eigen::Vector2d lo = region.centre_m - region.size_m / 2, hi = region.centre_m + region.size_m / 2;
+    if ((lo.array() < table_lo.array()).any() || (hi.array() > table_hi.array()).any())
+      r["size"].Fail("a region on the table");
+    for (const Eigen::Vector2d& corner : {lo, hi, Eigen::Vector2d(lo.x(), hi.y()), Eigen::Vector2d(hi.x(), lo.y())}) {
+      const double reach = (corner - base_xy).norm();
+      if (reach < 0.25 || reach > 0.8)
+        r["size"].Fail("a region within the arm's reach (every corner 0.25-0.8 m from the robot base)");
+    }
+    spec->regions.push_back(region);
+  }
+}
+
+// Objects; their names (and their instances' names) go into `names`.
+void ReadObjects(const ConfigNode& root, ScenarioSpec* spec, std::set<std::string>* names) {
+  const ConfigNode objects = root["objects"];
+  if (!objects.IsSequence() || objects.size() == 0) objects.Fail("a non-empty list of objects");
+  for (size_t i = 0; i < objects.size(); ++i) {
+    const ConfigNode o = objects[i];
+    ObjectTemplate t = ReadObject(o);
+    if (kReserved.count(t.name) || names->count(t.name))
+      o["name"].Fail(
+          "a name not used by another object or by the scene (gripper, table, left_pan, right_pan, scale_beam, "
+          "scale_stand)");
+    names->insert(t.name);
+    // Several instances are named name_1, name_2, ...: those names must be free as well, and stay so.
+    if (t.count.max > 1)
+      for (int k = 1; k <= t.count.max; ++k)
+        if (!names->insert(t.name + "_" + std::to_string(k)).second)
+          o["count"].Fail("a count whose instance names (" + t.name + "_1 ... " + t.name + "_" +
+                          std::to_string(t.count.max) + ") no other object uses");
+    const bool dsb_frogs = spec->family == Family::kDsb && root.Has("balance") && root["balance"].Has("frogs") &&
+                           root["balance"]["frogs"].AsString() == t.name;
+    if (t.region.empty()) {
+      if (!dsb_frogs) o["region"].AsString();  // "missing" error
+      t.region = "left_pan";
+    }
+    const bool pan = spec->family == Family::kDsb && (t.region == "left_pan" || t.region == "right_pan");
+    if (!pan && !spec->Region(t.region))
+      o["region"].Fail("the name of a region under 'regions'" +
+                       std::string(spec->family == Family::kDsb ? " (or left_pan, right_pan)" : ""));
+    spec->objects.push_back(t);
+  }
+}
+
+// A family's section may only be in that family's scenarios.
+void RequireFamilySections(const ConfigNode& root, Family family) {
+  auto only_for = [&](const std::string& key, Family f) {
+    if (root.Has(key) && family != f)
+      root[key].Fail("no '" + key + "' for family " + ToString(family) + " (it belongs to " + ToString(f) + ")");
+  };
+  only_for("balance", Family::kDsb);
+  only_for("stacking", Family::kSs);
+  only_for("containers", Family::kDpp);
+  only_for("specifications", Family::kDpp);
+}
+
+// `name` (at `node`) names an object of `spec` with count 1.
+void RequireSingleObject(const ScenarioSpec& spec, const ConfigNode& node, const std::string& name) {
+  const ObjectTemplate* t = nullptr;
+  for (const ObjectTemplate& o : spec.objects)
+    if (o.name == name) t = &o;
+  if (!t) node.Fail("the name of an object under 'objects'");
+  if (t->count.max != 1) node.Fail("an object with count 1 ('" + name + "' has several instances)");
+}
+
+// dsb's `balance`.
+void ReadDsbSection(const ConfigNode& root, ScenarioSpec* spec) {
+  const ConfigNode b = root["balance"];
+  spec->balance = ReadBalance(b);
+  const ObjectTemplate* frogs = nullptr;
+  for (const ObjectTemplate& o : spec->objects)
+    if (o.name == spec->balance.frogs) frogs = &o;
+  if (!frogs) b["frogs"].Fail("the name of an object under 'objects'");
+  if (frogs->region != "left_pan") b["frogs"].Fail("frogs whose region is left_pan (or absent)");
+  std::set<std::string> seen;
+  for (size_t i = 0; i < spec->balance.weights.size(); ++i) {
+    const std::string& w = spec->balance.weights[i];
+    RequireSingleObject(*spec, b["weights"][i], w);
+    if (w == spec->balance.frogs || !seen.insert(w).second) b["weights"][i].Fail("a weight named once, not the frogs");
+  }
+  for (const ObjectTemplate& o : spec->objects)
+    if (o.region == "right_pan") root["objects"].Fail("no object starting in right_pan (the robot fills it)");
+}
+
+// ss's `stacking`.
+void ReadSsSection(const ConfigNode& root, ScenarioSpec* spec) {
+  const ConfigNode s = root["stacking"];
+  s.RequireOnlyKeys({"orders"});
+  const ConfigNode orders = s["orders"];
+  if (!orders.IsSequence() || orders.size() == 0)
+    orders.Fail("a non-empty list of stacking orders (each a list of block names, bottom to top)");
+  for (size_t i = 0; i < orders.size(); ++i) {
+    const ConfigNode order = orders[i];
+    if (!order.IsSequence() || order.size() < 2)
+      order.Fail("a stacking order of at least two block names, bottom to top");
+    std::vector<std::string> blocks;
+    for (size_t j = 0; j < order.size(); ++j) {
+      const std::string name = ReadName(order[j]);
+      RequireSingleObject(*spec, order[j], name);
+      if (std::find(blocks.begin(), blocks.end(), name) != blocks.end())
+        order[j].Fail("a block not already in this order");
+      blocks.push_back(name);
+    }
+    spec->stacking.orders.push_back(blocks);
+  }
+}
+
+// dpp's `containers` (their names join `names`) and `specifications`.
+void ReadDppSections(const ConfigNode& root, ScenarioSpec* spec, std::set<std::string>* names) {
+  const ConfigNode containers = root["containers"];
+  if (!containers.IsSequence() || containers.size() == 0) containers.Fail("a non-empty list of containers");
+  for (size_t i = 0; i < containers.size(); ++i) {
+    ContainerSpec c = ReadContainer(containers[i]);
+    if (kReserved.count(c.name) || names->count(c.name))
+      containers[i]["name"].Fail("a name not used by another object or container");
+    names->insert(c.name);
+    spec->containers.push_back(c);
+  }
+  const ConfigNode specs = root["specifications"];
+  if (!specs.IsSequence() || specs.size() == 0) specs.Fail("a non-empty list of specifications {name, place}");
+  for (size_t i = 0; i < specs.size(); ++i) {
+    const ConfigNode sp = specs[i];
+    sp.RequireOnlyKeys({"name", "place"});
+    PickPlaceSpec pp;
+    pp.name = sp.Has("name") ? sp["name"].AsString() : "specification_" + std::to_string(i);
+    const ConfigNode place = sp["place"];
+    if (!place.IsSequence() || place.size() == 0) place.Fail("a non-empty list of {object, into}");
+    std::set<std::string> used;
+    for (size_t j = 0; j < place.size(); ++j) {
+      const ConfigNode pl = place[j];
+      pl.RequireOnlyKeys({"object", "into"});
+      PlacementSpec placement;
+      placement.alternatives = ReadNames(pl["object"], "an object name or a list of alternatives");
+      for (size_t k = 0; k < placement.alternatives.size(); ++k) {
+        const ConfigNode which = pl["object"].IsSequence() ? pl["object"][k] : pl["object"];
+        RequireSingleObject(*spec, which, placement.alternatives[k]);
+        if (!used.insert(placement.alternatives[k]).second) which.Fail("an object placed only once per specification");
+      }
+      placement.into = ReadName(pl["into"]);
+      if (std::none_of(spec->containers.begin(), spec->containers.end(),
+                       [&](const ContainerSpec& c) { return c.name == placement.into; }))
+        pl["into"].Fail("the name of a container under 'containers'");
+      pp.place.push_back(placement);
+    }
+    spec->specifications.push_back(pp);
+  }
+}
+
+// The instruction template and the placeholders its family allows.
+void ReadInstruction(const ConfigNode& root, ScenarioSpec* spec) {
+  const ConfigNode instruction = root["instruction"];
+  spec->instruction = instruction.AsString();
+  if (spec->instruction.empty()) instruction.Fail("a non-empty instruction");
+  if (spec->family == Family::kDsb) CheckPlaceholders(instruction, {});
+  if (spec->family == Family::kSs) CheckPlaceholders(instruction, {"order"});
+  if (spec->family == Family::kDpp) CheckPlaceholders(instruction, {"placements"});
+}
+
+void ReadPerturbations(const ConfigNode& root, ScenarioSpec* spec) {
+  if (!root.Has("perturbations")) return;
+  const ConfigNode ps = root["perturbations"];
+  if (!ps.IsSequence()) ps.Fail("a list of perturbations {name, trigger, effect}");
+  if (ps.size() > static_cast<size_t>(kScenarioLimits.max_perturbations))
+    ps.Fail("at most " + std::to_string(kScenarioLimits.max_perturbations) + " perturbations");
+  std::set<std::string> pnames;
+  for (size_t i = 0; i < ps.size(); ++i) {
+    PerturbationSpec p = ReadPerturbation(ps[i], i);
+    if (!pnames.insert(p.name).second) ps[i]["name"].Fail("a perturbation name not used before");
+    const bool frog_effect = p.effect == EffectType::kAddFrogs || p.effect == EffectType::kRemoveFrogs;
+    if (frog_effect && spec->family != Family::kDsb)
+      ps[i]["effect"]["type"].Fail("an effect of family " + ToString(spec->family) +
+                                   " (add_frogs / remove_frogs are dsb's)");
+    if (p.trigger == TriggerType::kWeightPlaced) {
+      if (spec->family != Family::kDsb)
+        ps[i]["trigger"]["type"].Fail("a trigger of family " + ToString(spec->family) + " (weight_placed is dsb's)");
+      if (p.k > static_cast<int>(spec->balance.weights.size()))
+        ps[i]["trigger"]["k"].Fail("k at most the number of weights");
+    }
+    if (!p.region.empty() && !spec->Region(p.region))
+      ps[i]["effect"]["region"].Fail("the name of a region under 'regions'");
+    spec->perturbations.push_back(p);
+  }
+}
+
+// The most objects an episode can hold: every count at its maximum, and every frog that
+// perturbations can add.
+void CheckObjectCount(const ConfigNode& root, const ScenarioSpec& spec) {
+  long most = 0;
+  for (const ObjectTemplate& t : spec.objects) most += t.count.max;
+  for (const PerturbationSpec& p : spec.perturbations)
+    if (p.effect == EffectType::kAddFrogs) most += static_cast<long>(p.count.max) * p.repeat;
+  if (most > kScenarioLimits.max_objects)
+    root["objects"].Fail("objects whose counts (and the frogs perturbations add) come to at most " +
+                         std::to_string(kScenarioLimits.max_objects) + " (they come to " + std::to_string(most) + ")");
+}
+
+}  // namespace
+
 ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
   const ConfigNode root = ConfigNode::Parse(yaml, source);
   if (!root.IsMap()) root.Fail("a map of scenario keys");
@@ -377,255 +646,28 @@ ScenarioSpec ParseScenario(const std::string& yaml, const std::string& source) {
   spec.source = source;
   spec.yaml = yaml;
   spec.name = std::filesystem::path(source).stem().string();
-
-  const ConfigNode fam = root["family"];
-  const std::string family = fam.AsString();
-  if (family == "dsb")
-    spec.family = Family::kDsb;
-  else if (family == "ss")
-    spec.family = Family::kSs;
-  else if (family == "dpp")
-    spec.family = Family::kDpp;
-  else
-    fam.Fail("one of dsb, ss, dpp");
-  const ConfigNode set = root["setting"];
-  const std::string setting = set.AsString();
-  if (setting == "seen")
-    spec.setting = Setting::kSeen;
-  else if (setting == "unseen")
-    spec.setting = Setting::kUnseen;
-  else if (setting == "perturbed")
-    spec.setting = Setting::kPerturbed;
-  else if (setting == "human")
-    spec.setting = Setting::kHuman;
-  else
-    set.Fail("one of seen, unseen, perturbed, human");
-
-  // The scene: read now so that a bad scene file is refused before anything runs.
-  world::SceneConfig scene;
-  if (root.Has("scene")) spec.scene = root["scene"].AsString();
-  try {
-    scene = world::LoadSceneConfig(config::ResolveDataPath(spec.scene));
-  } catch (const ConfigError& e) {
-    throw ConfigError(source + ": key 'scene': the scene file is not valid: " + e.what());
+  spec.family = ReadFamily(root["family"]);
+  spec.setting = ReadSetting(root["setting"]);
+  const world::SceneConfig scene = ReadScene(root, source, &spec);
+  ReadEpisodeKeys(root, scene, &spec);
+  ReadRegions(root, scene, &spec);
+  std::set<std::string> names;  // of objects, their instances and containers
+  ReadObjects(root, &spec, &names);
+  RequireFamilySections(root, spec.family);
+  switch (spec.family) {
+    case Family::kDsb:
+      ReadDsbSection(root, &spec);
+      break;
+    case Family::kSs:
+      ReadSsSection(root, &spec);
+      break;
+    case Family::kDpp:
+      ReadDppSections(root, &spec, &names);
+      break;
   }
-
-  spec.time_limit_s = Positive(root["time_limit_s"], "a positive time limit (s)");
-  if (spec.time_limit_s > kScenarioLimits.max_time_limit_s)
-    root["time_limit_s"].Fail("a time limit of at most " + Text(kScenarioLimits.max_time_limit_s) + " s");
-  if (root.Has("success_hold_s")) spec.success_hold_s = NonNegative(root["success_hold_s"], "a time >= 0 s");
-  // The scene's rig at 128×128 unless the scenario's `cameras:` says otherwise.
-  spec.cameras = scene.cameras;
-  robots::SetOutputSize(&spec.cameras, 128, 128);
-  if (root.Has("cameras")) spec.cameras = robots::ReadCameraRig(root["cameras"], spec.cameras);
-  if (root.Has("seeds")) {
-    const ConfigNode s = root["seeds"];
-    if (s.IsSequence()) {
-      if (s.size() == 0) s.Fail("a non-empty list of seeds, or {base: N}");
-      for (size_t i = 0; i < s.size(); ++i) spec.seeds.push_back(ReadSeed(s[i]));
-    } else if (s.IsMap()) {
-      s.RequireOnlyKeys({"base"});
-      spec.base_seed = ReadSeed(s["base"]);
-    } else {
-      s.Fail("a list of seeds, or {base: N} (episode i uses N + i)");
-    }
-  }
-
-  // Regions: rectangles on the table, within the arm's reach.
-  const Eigen::Vector2d base_xy = scene.world.world_T_robot_base.translation().head<2>();
-  const Eigen::Vector2d table_lo = scene.world.table_centre_m - scene.world.table_size_m / 2;
-  const Eigen::Vector2d table_hi = scene.world.table_centre_m + scene.world.table_size_m / 2;
-  std::set<std::string> names;
-  if (root.Has("regions")) {
-    const ConfigNode regions = root["regions"];
-    if (!regions.IsSequence()) regions.Fail("a list of regions {name, centre, size}");
-    for (size_t i = 0; i < regions.size(); ++i) {
-      const ConfigNode r = regions[i];
-      r.RequireOnlyKeys({"name", "centre", "size"});
-      RegionSpec region;
-      region.name = ReadName(r["name"]);
-      if (spec.Region(region.name) || kReserved.count(region.name)) r["name"].Fail("a region name not used before");
-      region.centre_m = r["centre"].AsVector<2>();
-      region.size_m = ReadPositive2(r["size"], "two positive lengths (m)");
-      const Eigen::Vector2d lo = region.centre_m - region.size_m / 2, hi = region.centre_m + region.size_m / 2;
-      if ((lo.array() < table_lo.array()).any() || (hi.array() > table_hi.array()).any())
-        r["size"].Fail("a region on the table");
-      for (const Eigen::Vector2d& corner : {lo, hi, Eigen::Vector2d(lo.x(), hi.y()), Eigen::Vector2d(hi.x(), lo.y())}) {
-        const double reach = (corner - base_xy).norm();
-        if (reach < 0.25 || reach > 0.8)
-          r["size"].Fail("a region within the arm's reach (every corner 0.25-0.8 m from the robot base)");
-      }
-      spec.regions.push_back(region);
-    }
-  }
-
-  // Objects.
-  const ConfigNode objects = root["objects"];
-  if (!objects.IsSequence() || objects.size() == 0) objects.Fail("a non-empty list of objects");
-  for (size_t i = 0; i < objects.size(); ++i) {
-    const ConfigNode o = objects[i];
-    ObjectTemplate t = ReadObject(o);
-    if (kReserved.count(t.name) || names.count(t.name))
-      o["name"].Fail(
-          "a name not used by another object or by the scene (gripper, table, left_pan, right_pan, scale_beam, "
-          "scale_stand)");
-    names.insert(t.name);
-    // Several instances are named name_1, name_2, ...: those names must be free as well, and stay so.
-    if (t.count.max > 1)
-      for (int k = 1; k <= t.count.max; ++k)
-        if (!names.insert(t.name + "_" + std::to_string(k)).second)
-          o["count"].Fail("a count whose instance names (" + t.name + "_1 ... " + t.name + "_" +
-                          std::to_string(t.count.max) + ") no other object uses");
-    const bool dsb_frogs = spec.family == Family::kDsb && root.Has("balance") && root["balance"].Has("frogs") &&
-                           root["balance"]["frogs"].AsString() == t.name;
-    if (t.region.empty()) {
-      if (!dsb_frogs) o["region"].AsString();  // "missing" error
-      t.region = "left_pan";
-    }
-    const bool pan = spec.family == Family::kDsb && (t.region == "left_pan" || t.region == "right_pan");
-    if (!pan && !spec.Region(t.region))
-      o["region"].Fail("the name of a region under 'regions'" +
-                       std::string(spec.family == Family::kDsb ? " (or left_pan, right_pan)" : ""));
-    spec.objects.push_back(t);
-  }
-
-  // Family sections.
-  auto only_for = [&](const std::string& key, Family f) {
-    if (root.Has(key) && spec.family != f)
-      root[key].Fail("no '" + key + "' for family " + ToString(spec.family) + " (it belongs to " + ToString(f) + ")");
-  };
-  only_for("balance", Family::kDsb);
-  only_for("stacking", Family::kSs);
-  only_for("containers", Family::kDpp);
-  only_for("specifications", Family::kDpp);
-  auto single_object = [&](const ConfigNode& node, const std::string& name) {
-    const ObjectTemplate* t = nullptr;
-    for (const ObjectTemplate& o : spec.objects)
-      if (o.name == name) t = &o;
-    if (!t) node.Fail("the name of an object under 'objects'");
-    if (t->count.max != 1) node.Fail("an object with count 1 ('" + name + "' has several instances)");
-  };
-
-  if (spec.family == Family::kDsb) {
-    const ConfigNode b = root["balance"];
-    spec.balance = ReadBalance(b);
-    const ObjectTemplate* frogs = nullptr;
-    for (const ObjectTemplate& o : spec.objects)
-      if (o.name == spec.balance.frogs) frogs = &o;
-    if (!frogs) b["frogs"].Fail("the name of an object under 'objects'");
-    if (frogs->region != "left_pan") b["frogs"].Fail("frogs whose region is left_pan (or absent)");
-    std::set<std::string> seen;
-    for (size_t i = 0; i < spec.balance.weights.size(); ++i) {
-      const std::string& w = spec.balance.weights[i];
-      single_object(b["weights"][i], w);
-      if (w == spec.balance.frogs || !seen.insert(w).second) b["weights"][i].Fail("a weight named once, not the frogs");
-    }
-    for (const ObjectTemplate& o : spec.objects)
-      if (o.region == "right_pan") objects.Fail("no object starting in right_pan (the robot fills it)");
-  } else if (spec.family == Family::kSs) {
-    const ConfigNode s = root["stacking"];
-    s.RequireOnlyKeys({"orders"});
-    const ConfigNode orders = s["orders"];
-    if (!orders.IsSequence() || orders.size() == 0)
-      orders.Fail("a non-empty list of stacking orders (each a list of block names, bottom to top)");
-    for (size_t i = 0; i < orders.size(); ++i) {
-      const ConfigNode order = orders[i];
-      if (!order.IsSequence() || order.size() < 2)
-        order.Fail("a stacking order of at least two block names, bottom to top");
-      std::vector<std::string> blocks;
-      for (size_t j = 0; j < order.size(); ++j) {
-        const std::string name = ReadName(order[j]);
-        single_object(order[j], name);
-        if (std::find(blocks.begin(), blocks.end(), name) != blocks.end())
-          order[j].Fail("a block not already in this order");
-        blocks.push_back(name);
-      }
-      spec.stacking.orders.push_back(blocks);
-    }
-  } else {
-    const ConfigNode containers = root["containers"];
-    if (!containers.IsSequence() || containers.size() == 0) containers.Fail("a non-empty list of containers");
-    for (size_t i = 0; i < containers.size(); ++i) {
-      ContainerSpec c = ReadContainer(containers[i]);
-      if (kReserved.count(c.name) || names.count(c.name))
-        containers[i]["name"].Fail("a name not used by another object or container");
-      names.insert(c.name);
-      spec.containers.push_back(c);
-    }
-    const ConfigNode specs = root["specifications"];
-    if (!specs.IsSequence() || specs.size() == 0) specs.Fail("a non-empty list of specifications {name, place}");
-    for (size_t i = 0; i < specs.size(); ++i) {
-      const ConfigNode sp = specs[i];
-      sp.RequireOnlyKeys({"name", "place"});
-      PickPlaceSpec pp;
-      pp.name = sp.Has("name") ? sp["name"].AsString() : "specification_" + std::to_string(i);
-      const ConfigNode place = sp["place"];
-      if (!place.IsSequence() || place.size() == 0) place.Fail("a non-empty list of {object, into}");
-      std::set<std::string> used;
-      for (size_t j = 0; j < place.size(); ++j) {
-        const ConfigNode pl = place[j];
-        pl.RequireOnlyKeys({"object", "into"});
-        PlacementSpec placement;
-        placement.alternatives = ReadNames(pl["object"], "an object name or a list of alternatives");
-        for (size_t k = 0; k < placement.alternatives.size(); ++k) {
-          const ConfigNode which = pl["object"].IsSequence() ? pl["object"][k] : pl["object"];
-          single_object(which, placement.alternatives[k]);
-          if (!used.insert(placement.alternatives[k]).second)
-            which.Fail("an object placed only once per specification");
-        }
-        placement.into = ReadName(pl["into"]);
-        if (std::none_of(spec.containers.begin(), spec.containers.end(),
-                         [&](const ContainerSpec& c) { return c.name == placement.into; }))
-          pl["into"].Fail("the name of a container under 'containers'");
-        pp.place.push_back(placement);
-      }
-      spec.specifications.push_back(pp);
-    }
-  }
-
-  // Instruction template.
-  const ConfigNode instruction = root["instruction"];
-  spec.instruction = instruction.AsString();
-  if (spec.instruction.empty()) instruction.Fail("a non-empty instruction");
-  if (spec.family == Family::kDsb) CheckPlaceholders(instruction, {});
-  if (spec.family == Family::kSs) CheckPlaceholders(instruction, {"order"});
-  if (spec.family == Family::kDpp) CheckPlaceholders(instruction, {"placements"});
-
-  // Perturbations.
-  if (root.Has("perturbations")) {
-    const ConfigNode ps = root["perturbations"];
-    if (!ps.IsSequence()) ps.Fail("a list of perturbations {name, trigger, effect}");
-    if (ps.size() > static_cast<size_t>(kScenarioLimits.max_perturbations))
-      ps.Fail("at most " + std::to_string(kScenarioLimits.max_perturbations) + " perturbations");
-    std::set<std::string> pnames;
-    for (size_t i = 0; i < ps.size(); ++i) {
-      PerturbationSpec p = ReadPerturbation(ps[i], i);
-      if (!pnames.insert(p.name).second) ps[i]["name"].Fail("a perturbation name not used before");
-      const bool frog_effect = p.effect == EffectType::kAddFrogs || p.effect == EffectType::kRemoveFrogs;
-      if (frog_effect && spec.family != Family::kDsb)
-        ps[i]["effect"]["type"].Fail("an effect of family " + ToString(spec.family) +
-                                     " (add_frogs / remove_frogs are dsb's)");
-      if (p.trigger == TriggerType::kWeightPlaced) {
-        if (spec.family != Family::kDsb)
-          ps[i]["trigger"]["type"].Fail("a trigger of family " + ToString(spec.family) + " (weight_placed is dsb's)");
-        if (p.k > static_cast<int>(spec.balance.weights.size()))
-          ps[i]["trigger"]["k"].Fail("k at most the number of weights");
-      }
-      if (!p.region.empty() && !spec.Region(p.region))
-        ps[i]["effect"]["region"].Fail("the name of a region under 'regions'");
-      spec.perturbations.push_back(p);
-    }
-  }
-
-  // The most objects an episode can hold: every count at its maximum, and every frog that
-  // perturbations can add.
-  long most = 0;
-  for (const ObjectTemplate& t : spec.objects) most += t.count.max;
-  for (const PerturbationSpec& p : spec.perturbations)
-    if (p.effect == EffectType::kAddFrogs) most += static_cast<long>(p.count.max) * p.repeat;
-  if (most > kScenarioLimits.max_objects)
-    objects.Fail("objects whose counts (and the frogs perturbations add) come to at most " +
-                 std::to_string(kScenarioLimits.max_objects) + " (they come to " + std::to_string(most) + ")");
+  ReadInstruction(root, &spec);
+  ReadPerturbations(root, &spec);
+  CheckObjectCount(root, spec);
   return spec;
 }
 

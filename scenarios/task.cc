@@ -620,7 +620,8 @@ std::vector<PerturbationEvent> Task::Perturb(world::World* world, double t_s) {
     // Fires on a rising edge of its trigger, at most `repeat` times. A state trigger (grasped,
     // placed, goal holds) that is already on at the first check was not brought about by the
     // controller — dsb's scale reads level for a moment before the frogs tip it — so the first
-    // check only records it; a time trigger fires at its time.
+    // check only records it; a time trigger fires at its time. Each trigger sees the scene as
+    // the perturbations before it left it.
     const Trigger trigger = EvaluateTrigger(p, world->SceneSnapshot(), t_s);
     const bool first_check = !state.checked;
     state.checked = true;
@@ -628,39 +629,44 @@ std::vector<PerturbationEvent> Task::Perturb(world::World* world, double t_s) {
     state.was_triggered = trigger.on;
     if (!rising || state.fired >= p.repeat) continue;
     ++state.fired;
-
-    PerturbationEvent e;
-    e.t_s = t_s;
-    e.name = p.name;
-    e.trigger = trigger.text;
-    switch (p.effect) {
-      case EffectType::kAddFrogs:
-        e.effect = "add_frogs";
-        AddFrogs(world, state.count, &e);
-        break;
-      case EffectType::kRemoveFrogs:
-        e.effect = "remove_frogs";
-        RemoveFrogs(world, state.count, &e);
-        break;
-      case EffectType::kTakeFromGripper:
-        e.effect = "take_from_gripper";
-        TakeFromGripper(world, p, trigger.object, &e);
-        break;
-    }
-    if (p.effect == EffectType::kAddFrogs || p.effect == EffectType::kRemoveFrogs) {
-      const int now = FrogsPresent(*world);
-      const bool add = p.effect == EffectType::kAddFrogs;
-      const size_t n = add ? e.added.size() : e.removed.size();
-      e.description = std::string(add ? "added " : "removed ") + std::to_string(n) + (n == 1 ? " frog" : " frogs") +
-                      (add ? " to" : " from") + " left_pan (now " + std::to_string(now) + " frogs, " +
-                      Fixed(now * balance_->frog_mass_kg) + " kg)";
-      if (!e.complete) e.description += add ? "; the tray had room for no more" : "; no more frogs to take";
-    }
+    const PerturbationEvent e = ApplyEffect(world, p, state.count, trigger, t_s);
     state.complete_firings += e.complete;
     state.what.push_back(e.description);
     events.push_back(e);
   }
   return events;
+}
+
+PerturbationEvent Task::ApplyEffect(world::World* world, const PerturbationSpec& p, int count, const Trigger& trigger,
+                                    double t_s) {
+  PerturbationEvent e;
+  e.t_s = t_s;
+  e.name = p.name;
+  e.trigger = trigger.text;
+  switch (p.effect) {
+    case EffectType::kAddFrogs:
+      e.effect = "add_frogs";
+      AddFrogs(world, count, &e);
+      break;
+    case EffectType::kRemoveFrogs:
+      e.effect = "remove_frogs";
+      RemoveFrogs(world, count, &e);
+      break;
+    case EffectType::kTakeFromGripper:
+      e.effect = "take_from_gripper";
+      TakeFromGripper(world, p, trigger.object, &e);
+      break;
+  }
+  if (p.effect == EffectType::kAddFrogs || p.effect == EffectType::kRemoveFrogs) {
+    const int now = FrogsPresent(*world);
+    const bool add = p.effect == EffectType::kAddFrogs;
+    const size_t n = add ? e.added.size() : e.removed.size();
+    e.description = std::string(add ? "added " : "removed ") + std::to_string(n) + (n == 1 ? " frog" : " frogs") +
+                    (add ? " to" : " from") + " left_pan (now " + std::to_string(now) + " frogs, " +
+                    Fixed(now * balance_->frog_mass_kg) + " kg)";
+    if (!e.complete) e.description += add ? "; the tray had room for no more" : "; no more frogs to take";
+  }
+  return e;
 }
 
 std::vector<PerturbationOutcome> Task::PerturbationOutcomes() const {

@@ -159,6 +159,10 @@ class Task {
     int object = -1;   // kTargetGrasped: the grasped target
   };
   Trigger EvaluateTrigger(const PerturbationSpec& p, const SceneState& state, double t_s) const;
+  // Applies p's effect (`count`: the drawn frog count) for a trigger that fired at t_s: what
+  // happened, for the trace.
+  PerturbationEvent ApplyEffect(world::World* world, const PerturbationSpec& p, int count, const Trigger& trigger,
+                                double t_s);
   void AddFrogs(world::World* world, int count, PerturbationEvent* e);
   void RemoveFrogs(world::World* world, int count, PerturbationEvent* e);
   void TakeFromGripper(world::World* world, const PerturbationSpec& p, int grasped, PerturbationEvent* e);

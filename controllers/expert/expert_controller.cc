@@ -170,100 +170,19 @@ void ExpertController::Advance(const Observation& obs, StepReport* report) {
     case Phase::kIdle:
       StartPick(obs, report);
       return;
-    case Phase::kToPick: {
-      // The object may have moved meanwhile (knocked, perturbed): then decide again.
-      const ObjectTruth object = truth_->Object(decision_.object);
-      const std::optional<Grasp> g =
-          TopDownGrasp(object, options_.max_grasp_width_m, Bearing(object.world_T_object.translation()));
-      if (!object.present || !g || (g->tcp_world - grasp_.tcp_world).norm() > options_.moved_tolerance_m) {
-        phase_ = Phase::kIdle;
-        report->events.push_back("replan: " + decision_.object + " moved");
-        return;
-      }
-      if (!Linear(obs, grasp_.Pose(), options_.descend_speed_mps))
-        return Fail("no straight descent to " + decision_.object, report);
-      subgoal_ = Triplet{"gripper", "grasped", decision_.object};
-      phase_ = Phase::kDescend;
+    case Phase::kToPick:
+      DescendToPick(obs, report);
       return;
-    }
     case Phase::kDescend:
       executor_.Push(Primitive::Gripper("grasp", 0.0, options_.grasp_force_n, options_.grasp_hold_s));
       phase_ = Phase::kGrasp;
       return;
-    case Phase::kGrasp: {
-      held_ = decision_.object;
-      if (!HeldInHand(obs) || obs.robot.gripper_width_m < options_.missed_grasp_fraction * grasp_.width_m) {
-        held_.clear();
-        report->events.push_back("replan: grasp of " + decision_.object + " missed (width " +
-                                 Mm(obs.robot.gripper_width_m) + ")");
-        executor_.Push(Primitive::Gripper("open", options_.open_width_m, options_.grasp_force_n));
-        Eigen::Isometry3d up = CommandedWorldTcp();
-        up.translation().z() += options_.hover_m;
-        Linear(obs, up, options_.descend_speed_mps);
-        if (++failures_ >= options_.max_consecutive_failures) {
-          report->declare_failure = true;
-          report->failure_reason = "grasp of " + decision_.object + " keeps missing";
-        }
-        phase_ = Phase::kRetreat;
-        return;
-      }
-      Eigen::Isometry3d up = CommandedWorldTcp();
-      up.translation().z() += options_.hover_m;
-      if (!Linear(obs, up, options_.descend_speed_mps)) return Fail("no straight lift", report);
-      phase_ = Phase::kLift;
+    case Phase::kGrasp:
+      LiftOrLetGo(obs, report);
       return;
-    }
-    case Phase::kLift: {
-      const std::optional<PlaceTarget> place = logic_->Place(*truth_, decision_);
-      if (!place) return Fail("nowhere to put " + held_, report);
-      const ObjectTruth held = truth_->Object(held_);
-      const Eigen::Isometry3d tcp = WorldTcp(obs);
-      const Box3 box = WorldBox(held);
-      const double below = tcp.translation().z() - box.min.z();  // TCP above the object's bottom
-      const Eigen::Vector2d offset = box.centre().head<2>() - tcp.translation().head<2>();
-      const double yaw = TopDownYaw(tcp.linear());
-      double turn = 0.0;
-      if (place->tcp_yaw_rad) {
-        turn = *place->tcp_yaw_rad - yaw;
-        turn = turn - M_PI * std::round(turn / M_PI);
-      } else if (place->heading_rad) {
-        const Footprint f = HorizontalFootprint(held);
-        const double heading = std::atan2(f.axis.y(), f.axis.x());
-        const double sym = place->symmetry_rad;
-        turn = *place->heading_rad - heading;
-        turn = turn - sym * std::round(turn / sym);  // within ±sym/2
-      }
-      // The hand is symmetric and so are the placements: of the turns equal modulo pi, the one
-      // ending nearest the destination's bearing (nearest the rest posture).
-      const double bearing = Bearing(place->point_world);
-      turn += M_PI * std::round((bearing - (yaw + turn)) / M_PI);
-      const Eigen::Vector2d turned = Eigen::Rotation2Dd(turn) * offset;
-      Eigen::Vector3d release;
-      release << place->point_world.head<2>() - turned, place->point_world.z() + place->clearance_m + below;
-      Eigen::Isometry3d release_pose = TopDownPose(release, yaw + turn);
-      Eigen::Isometry3d hover = release_pose;
-      hover.translation().z() += std::max(options_.place_hover_min_m, options_.hover_m - options_.place_hover_drop_m);
-      if (style_) hover = SlantedHover(obs, release_pose, hover);
-      std::string why;
-      if (!Transit(obs, hover, {}, &why)) {
-        // Keep the grasp's yaw as the fallback.
-        release.head<2>() = place->point_world.head<2>() - offset;
-        release_pose = TopDownPose(release, yaw);
-        hover = release_pose;
-        hover.translation().z() += std::max(options_.place_hover_min_m, options_.hover_m - options_.place_hover_drop_m);
-        if (style_) hover = SlantedHover(obs, release_pose, hover);
-        if (!Transit(obs, hover, {}, &why)) return Fail("no path over " + place->destination + ": " + why, report);
-      }
-      grasp_.tcp_world = release_pose.translation();  // remembered for the lowering
-      grasp_.yaw_rad = TopDownYaw(release_pose.linear());
-      grasp_.world_R_tcp = release_pose.linear();
-      subgoal_ = place->over;
-      placed_ = place->placed;
-      release_opening_ = place->release_opening_m > 0 ? place->release_opening_m
-                                                      : obs.robot.gripper_width_m + options_.release_margin_m;
-      phase_ = Phase::kToPlace;
+    case Phase::kLift:
+      CarryToPlace(obs, report);
       return;
-    }
     case Phase::kToPlace:
       if (!Linear(obs, grasp_.Pose(), options_.lower_speed_mps)) return Fail("no straight lowering", report);
       subgoal_ = placed_;
@@ -274,21 +193,121 @@ void ExpertController::Advance(const Observation& obs, StepReport* report) {
                                         options_.grasp_force_n, options_.release_hold_s));
       phase_ = Phase::kRelease;
       return;
-    case Phase::kRelease: {
-      subgoal_ = Triplet{"gripper", "not_grasped", held_};
-      held_.clear();
-      Eigen::Isometry3d up = CommandedWorldTcp();
-      up.translation().z() += options_.retreat_m;
-      Linear(obs, up, options_.descend_speed_mps);
-      failures_ = 0;
-      phase_ = Phase::kRetreat;
+    case Phase::kRelease:
+      RetreatFromPlace(obs);
       return;
-    }
     case Phase::kRetreat:
       phase_ = Phase::kIdle;
       StartPick(obs, report);
       return;
   }
+}
+
+void ExpertController::DescendToPick(const Observation& obs, StepReport* report) {
+  // The object may have moved meanwhile (knocked, perturbed): then decide again.
+  const ObjectTruth object = truth_->Object(decision_.object);
+  const std::optional<Grasp> g =
+      TopDownGrasp(object, options_.max_grasp_width_m, Bearing(object.world_T_object.translation()));
+  if (!object.present || !g || (g->tcp_world - grasp_.tcp_world).norm() > options_.moved_tolerance_m) {
+    phase_ = Phase::kIdle;
+    report->events.push_back("replan: " + decision_.object + " moved");
+    return;
+  }
+  if (!Linear(obs, grasp_.Pose(), options_.descend_speed_mps))
+    return Fail("no straight descent to " + decision_.object, report);
+  subgoal_ = Triplet{"gripper", "grasped", decision_.object};
+  phase_ = Phase::kDescend;
+}
+
+void ExpertController::LiftOrLetGo(const Observation& obs, StepReport* report) {
+  held_ = decision_.object;
+  if (!HeldInHand(obs) || obs.robot.gripper_width_m < options_.missed_grasp_fraction * grasp_.width_m) {
+    held_.clear();
+    report->events.push_back("replan: grasp of " + decision_.object + " missed (width " +
+                             Mm(obs.robot.gripper_width_m) + ")");
+    executor_.Push(Primitive::Gripper("open", options_.open_width_m, options_.grasp_force_n));
+    Eigen::Isometry3d up = CommandedWorldTcp();
+    up.translation().z() += options_.hover_m;
+    Linear(obs, up, options_.descend_speed_mps);
+    if (++failures_ >= options_.max_consecutive_failures) {
+      report->declare_failure = true;
+      report->failure_reason = "grasp of " + decision_.object + " keeps missing";
+    }
+    phase_ = Phase::kRetreat;
+    return;
+  }
+  Eigen::Isometry3d up = CommandedWorldTcp();
+  up.translation().z() += options_.hover_m;
+  if (!Linear(obs, up, options_.descend_speed_mps)) return Fail("no straight lift", report);
+  phase_ = Phase::kLift;
+}
+
+double ExpertController::PlacementTurn(const PlaceTarget& place, const ObjectTruth& held, double yaw) const {
+  double turn = 0.0;
+  if (place.tcp_yaw_rad) {
+    turn = *place.tcp_yaw_rad - yaw;
+    turn = turn - M_PI * std::round(turn / M_PI);
+  } else if (place.heading_rad) {
+    const Footprint f = HorizontalFootprint(held);
+    const double heading = std::atan2(f.axis.y(), f.axis.x());
+    const double sym = place.symmetry_rad;
+    turn = *place.heading_rad - heading;
+    turn = turn - sym * std::round(turn / sym);  // within ±sym/2
+  }
+  // The hand is symmetric and so are the placements: of the turns equal modulo pi, the one
+  // ending nearest the destination's bearing (nearest the rest posture).
+  const double bearing = Bearing(place.point_world);
+  turn += M_PI * std::round((bearing - (yaw + turn)) / M_PI);
+  return turn;
+}
+
+Eigen::Isometry3d ExpertController::PlaceHover(const Observation& obs, const Eigen::Isometry3d& release_pose) {
+  Eigen::Isometry3d hover = release_pose;
+  hover.translation().z() += std::max(options_.place_hover_min_m, options_.hover_m - options_.place_hover_drop_m);
+  if (style_) hover = SlantedHover(obs, release_pose, hover);
+  return hover;
+}
+
+void ExpertController::CarryToPlace(const Observation& obs, StepReport* report) {
+  const std::optional<PlaceTarget> place = logic_->Place(*truth_, decision_);
+  if (!place) return Fail("nowhere to put " + held_, report);
+  const ObjectTruth held = truth_->Object(held_);
+  const Eigen::Isometry3d tcp = WorldTcp(obs);
+  const Box3 box = WorldBox(held);
+  const double below = tcp.translation().z() - box.min.z();  // TCP above the object's bottom
+  const Eigen::Vector2d offset = box.centre().head<2>() - tcp.translation().head<2>();
+  const double yaw = TopDownYaw(tcp.linear());
+  const double turn = PlacementTurn(*place, held, yaw);
+  const Eigen::Vector2d turned = Eigen::Rotation2Dd(turn) * offset;
+  Eigen::Vector3d release;
+  release << place->point_world.head<2>() - turned, place->point_world.z() + place->clearance_m + below;
+  Eigen::Isometry3d release_pose = TopDownPose(release, yaw + turn);
+  std::string why;
+  if (!Transit(obs, PlaceHover(obs, release_pose), {}, &why)) {
+    // Keep the grasp's yaw as the fallback.
+    release.head<2>() = place->point_world.head<2>() - offset;
+    release_pose = TopDownPose(release, yaw);
+    if (!Transit(obs, PlaceHover(obs, release_pose), {}, &why))
+      return Fail("no path over " + place->destination + ": " + why, report);
+  }
+  grasp_.tcp_world = release_pose.translation();  // remembered for the lowering
+  grasp_.yaw_rad = TopDownYaw(release_pose.linear());
+  grasp_.world_R_tcp = release_pose.linear();
+  subgoal_ = place->over;
+  placed_ = place->placed;
+  release_opening_ =
+      place->release_opening_m > 0 ? place->release_opening_m : obs.robot.gripper_width_m + options_.release_margin_m;
+  phase_ = Phase::kToPlace;
+}
+
+void ExpertController::RetreatFromPlace(const Observation& obs) {
+  subgoal_ = Triplet{"gripper", "not_grasped", held_};
+  held_.clear();
+  Eigen::Isometry3d up = CommandedWorldTcp();
+  up.translation().z() += options_.retreat_m;
+  Linear(obs, up, options_.descend_speed_mps);
+  failures_ = 0;
+  phase_ = Phase::kRetreat;
 }
 
 bool ExpertController::Transit(const Observation& obs, const Eigen::Isometry3d& world_T_tcp,

@@ -54,8 +54,17 @@ class ExpertController final : public Controller {
  private:
   enum class Phase { kIdle, kToPick, kDescend, kGrasp, kLift, kToPlace, kLower, kRelease, kRetreat };
 
+  // One phase's step: what the phase ends with, and the motion of the next.
   void Advance(const Observation& obs, StepReport* report);
-  void StartPick(const Observation& obs, StepReport* report);
+  void StartPick(const Observation& obs, StepReport* report);      // kIdle: decide, then over the object
+  void DescendToPick(const Observation& obs, StepReport* report);  // kToPick: down to the grasp
+  void LiftOrLetGo(const Observation& obs, StepReport* report);    // kGrasp: lift, or a missed grasp
+  void CarryToPlace(const Observation& obs, StepReport* report);   // kLift: over the release pose
+  void RetreatFromPlace(const Observation& obs);                   // kRelease: up and away
+  // The TCP's turn about z (rad) from `yaw` for placing `held` as `place` asks.
+  double PlacementTurn(const PlaceTarget& place, const ObjectTruth& held, double yaw) const;
+  // The hover above a release pose.
+  Eigen::Isometry3d PlaceHover(const Observation& obs, const Eigen::Isometry3d& release_pose);
   bool HeldInHand(const Observation& obs) const;
   void Replan(const std::string& why, StepReport* report);
   void Fail(const std::string& why, StepReport* report);

@@ -104,70 +104,126 @@ int RunAttempt(const CollectOptions& o, const scenarios::ScenarioSpec& spec, con
   return 0;
 }
 
-}  // namespace
-
-int DefaultEpisodes(dataset::Embodiment embodiment) { return embodiment == dataset::Embodiment::kRobot ? 30 : 50; }
-
-CollectSummary RunCollection(const CollectOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
+// The options with their defaults filled in; throws std::invalid_argument for bad ones.
+CollectOptions Resolved(const CollectOptions& options) {
   CollectOptions o = options;
   if (o.episodes <= 0) o.episodes = DefaultEpisodes(o.embodiment);
   if (o.max_attempts <= 0) o.max_attempts = 2 * o.episodes + 10;
   if (o.out.empty()) throw std::invalid_argument("--out: a dataset file (.h5) is needed");
   if (o.image_width <= 0 || o.image_height <= 0) throw std::invalid_argument("--size: must be positive");
-  const std::string scenario_path = eval::ScenarioPath(o.scenario);
-  const scenarios::ScenarioSpec spec = scenarios::LoadScenario(scenario_path);
+  return o;
+}
+
+// The scenario, if demonstrations can be collected on it.
+scenarios::ScenarioSpec CollectableScenario(const CollectOptions& o, const std::string& scenario_path) {
+  scenarios::ScenarioSpec spec = scenarios::LoadScenario(scenario_path);
   if (o.embodiment == dataset::Embodiment::kRobot && spec.setting != scenarios::Setting::kSeen)
     throw std::invalid_argument("--scenario " + spec.name + ": robot demonstrations come from seen settings only (" +
                                 spec.name + " is " + scenarios::ToString(spec.setting) + ")");
   if (!spec.perturbations.empty())
     throw std::invalid_argument("--scenario " + spec.name +
                                 ": has perturbations; demonstrations are collected without them");
+  return spec;
+}
 
-  const ordered_json request = Request(o, spec);
+// Where an interrupted or finished collection in o.out stands.
+struct ResumePoint {
+  int stored = 0;    // demos in the file
+  int attempts = 0;  // attempts merged
+  int failed = 0;
+};
+
+// The state of an existing o.out, refused unless it holds the same request (`env`) of the same
+// scenario text; nothing when there is no such file yet.
+ResumePoint ReadResumePoint(const CollectOptions& o, const scenarios::ScenarioSpec& spec, const ordered_json& env,
+                            const std::string& scenario_path) {
+  ResumePoint at;
+  if (!fs::exists(o.out)) return at;
+  const ordered_json& request = env.at("collection");
+  // A damaged file or another collection's: a clear error, and the file is left as it is.
+  std::optional<dataset::DatasetReader> reader;
+  try {
+    reader.emplace(o.out);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(std::string(e.what()) + "; --out is not a readable dataset, left untouched");
+  }
+  const dataset::DatasetReader& existing = *reader;
+  ordered_json had;
+  try {
+    had = ordered_json::parse(existing.env_args_json());
+  } catch (const std::exception&) {
+    throw std::invalid_argument(o.out + ": /data@env_args is not JSON; not a collection file");
+  }
+  if (!had.contains("collection")) throw std::invalid_argument(o.out + ": /data@env_args has no \"collection\"");
+  for (const auto& [key, value] : request.items()) {
+    if (!had["collection"].contains(key) || had["collection"][key] != value)
+      throw std::invalid_argument(o.out + ": holds a collection with " + key + " = " +
+                                  (had["collection"].contains(key) ? had["collection"][key].dump() : "(none)") +
+                                  ", this request has " + value.dump() + "; use another --out");
+  }
+  // The same path may hold another version of the task: an edited scenario file is another
+  // collection (its text is stored whole in /data@env_args).
+  if (had.contains("scenario_yaml") && had["scenario_yaml"] != env.at("scenario_yaml"))
+    throw std::invalid_argument(o.out + ": was collected from another version of " + scenario_path +
+                                " (the file changed since); use another --out");
+  at.stored = static_cast<int>(existing.demos().size());
+  at.attempts = static_cast<int>(existing.DataAttr("attempts").value_or(0));
+  at.failed = static_cast<int>(existing.DataAttr("failed_attempts").value_or(0));
+  // A kill between merging a demo and counting its attempt: the seeds say how far it got.
+  for (const dataset::DemoInfo& d : existing.demos())
+    at.attempts = std::max(at.attempts, static_cast<int>(d.spec.seed - spec.base_seed - kCollectionSeedOffset) + 1);
+  return at;
+}
+
+// Attempt `a` into the open `writer`: its part file as a demo (counted in `summary`), or its
+// failure (its note, else the worker's crash, else "no result") printed and counted in
+// `failed`. Either way the part's files are gone after.
+void MergeAttempt(const CollectOptions& o, int a, const std::string& label, const std::string* crash,
+                  dataset::DatasetWriter* writer, CollectSummary* summary, int* failed, process::Progress* progress) {
+  const std::string part = PartPath(o.out, a);
+  if (fs::exists(part)) {
+    const bool annotated = summary->stored < o.annotated;
+    writer->AppendDemoFrom(part, "demo_0", annotated);
+    const dataset::DatasetReader r(part);
+    summary->sim_time_s += static_cast<double>(r.DataAttr("sim_time_ms").value_or(0)) / 1000.0;
+    ++summary->stored;
+    fs::remove(part);
+    progress->Done(label, annotated ? "stored (annotated)" : "stored");
+    return;
+  }
+  std::string why = crash ? "worker " + *crash : "no result";
+  if (fs::exists(FailedPath(o.out, a))) {
+    why = FileText(FailedPath(o.out, a));
+    if (!why.empty() && why.back() == '\n') why.pop_back();
+    fs::remove(FailedPath(o.out, a));
+  }
+  ++*failed;
+  std::fprintf(stderr, "\n%s: attempt %d failed, not stored: %s\n", o.out.c_str(), a, why.c_str());
+  progress->SetTotal(o.episodes - summary->stored_before + *failed);
+  progress->Done(label, "failed");
+}
+
+}  // namespace
+
+int DefaultEpisodes(dataset::Embodiment embodiment) { return embodiment == dataset::Embodiment::kRobot ? 30 : 50; }
+
+CollectSummary RunCollection(const CollectOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const CollectOptions o = Resolved(options);
+  const std::string scenario_path = eval::ScenarioPath(o.scenario);
+  const scenarios::ScenarioSpec spec = CollectableScenario(o, scenario_path);
+
   ordered_json env;
-  env["collection"] = request;
+  env["collection"] = Request(o, spec);
   env["episodes_requested"] = o.episodes;
   env["scenario_file"] = scenario_path;
   env["scenario_yaml"] = config::ReadTextFile(scenario_path);
   const std::string env_text = env.dump();
 
+  const ResumePoint resume = ReadResumePoint(o, spec, env, scenario_path);
   CollectSummary summary;
-  int attempts = 0, failed = 0;
-  if (fs::exists(o.out)) {
-    // A damaged file or another collection's: a clear error, and the file is left as it is.
-    std::optional<dataset::DatasetReader> reader;
-    try {
-      reader.emplace(o.out);
-    } catch (const std::runtime_error& e) {
-      throw std::invalid_argument(std::string(e.what()) + "; --out is not a readable dataset, left untouched");
-    }
-    const dataset::DatasetReader& existing = *reader;
-    ordered_json had;
-    try {
-      had = ordered_json::parse(existing.env_args_json());
-    } catch (const std::exception&) {
-      throw std::invalid_argument(o.out + ": /data@env_args is not JSON; not a collection file");
-    }
-    if (!had.contains("collection")) throw std::invalid_argument(o.out + ": /data@env_args has no \"collection\"");
-    for (const auto& [key, value] : request.items()) {
-      if (!had["collection"].contains(key) || had["collection"][key] != value)
-        throw std::invalid_argument(o.out + ": holds a collection with " + key + " = " +
-                                    (had["collection"].contains(key) ? had["collection"][key].dump() : "(none)") +
-                                    ", this request has " + value.dump() + "; use another --out");
-    }
-    // The same path may hold another version of the task: an edited scenario file is another
-    // collection (its text is stored whole in /data@env_args).
-    if (had.contains("scenario_yaml") && had["scenario_yaml"] != env["scenario_yaml"])
-      throw std::invalid_argument(o.out + ": was collected from another version of " + scenario_path +
-                                  " (the file changed since); use another --out");
-    summary.stored_before = static_cast<int>(existing.demos().size());
-    attempts = static_cast<int>(existing.DataAttr("attempts").value_or(0));
-    failed = static_cast<int>(existing.DataAttr("failed_attempts").value_or(0));
-    // A kill between merging a demo and counting its attempt: the seeds say how far it got.
-    for (const dataset::DemoInfo& d : existing.demos())
-      attempts = std::max(attempts, static_cast<int>(d.spec.seed - spec.base_seed - kCollectionSeedOffset) + 1);
-  }
+  summary.stored_before = resume.stored;
+  int attempts = resume.attempts, failed = resume.failed;
   summary.stored = summary.stored_before;
   if (summary.stored >= o.episodes) {
     summary.attempts = attempts;
@@ -214,28 +270,10 @@ CollectSummary RunCollection(const CollectOptions& options) {
     // Merge attempt `attempts`, the oldest not yet merged.
     const int a = attempts;
     finished.erase(a);
-    const std::string part = PartPath(o.out, a);
     dataset::DatasetWriter writer = open_writer();
-    if (fs::exists(part)) {
-      const bool annotated = summary.stored < o.annotated;
-      writer.AppendDemoFrom(part, "demo_0", annotated);
-      const dataset::DatasetReader r(part);
-      summary.sim_time_s += static_cast<double>(r.DataAttr("sim_time_ms").value_or(0)) / 1000.0;
-      ++summary.stored;
-      fs::remove(part);
-      progress.Done(label(a), annotated ? "stored (annotated)" : "stored");
-    } else {
-      std::string why = crashes.count(a) ? "worker " + crashes[a] : "no result";
-      if (fs::exists(FailedPath(o.out, a))) {
-        why = FileText(FailedPath(o.out, a));
-        if (!why.empty() && why.back() == '\n') why.pop_back();
-        fs::remove(FailedPath(o.out, a));
-      }
-      ++failed;
-      std::fprintf(stderr, "\n%s: attempt %d failed, not stored: %s\n", o.out.c_str(), a, why.c_str());
-      progress.SetTotal(o.episodes - summary.stored_before + failed);
-      progress.Done(label(a), "failed");
-    }
+    const auto crash = crashes.find(a);
+    MergeAttempt(o, a, label(a), crash == crashes.end() ? nullptr : &crash->second, &writer, &summary, &failed,
+                 &progress);
     ++attempts;
     writer.SetDataAttr("attempts", attempts);
     writer.SetDataAttr("failed_attempts", failed);

@@ -1,8 +1,10 @@
 #pragma once
-// A GroundTruth without a simulator for the expert's unit tests: the arm collides when any
-// point sampled along its links (joint origins, the TCP and points between them) lies inside
-// one of a few axis-aligned boxes.
+// A GroundTruth without a simulator for the expert's unit tests: objects, goal and relations
+// as the test sets them; the arm collides when any point sampled along its links (joint
+// origins, the TCP and points between them) lies inside one of a few axis-aligned boxes.
 
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "controllers/expert/arm_model.h"
@@ -15,15 +17,22 @@ class FakeGroundTruth final : public GroundTruth {
   struct Obstacle {
     Eigen::Vector3d min, max;
   };
-  explicit FakeGroundTruth(const ArmModel* arm) : arm_(arm) {}
+  // `arm` may be null for tests that make no collision query.
+  explicit FakeGroundTruth(const ArmModel* arm = nullptr) : arm_(arm) {}
   std::vector<Obstacle> obstacles;
+  std::vector<ObjectTruth> objects;
+  std::vector<Triplet> goal, relations;
   mutable int queries = 0;
 
   Eigen::Isometry3d world_T_base() const override { return Eigen::Isometry3d::Identity(); }
-  std::vector<ObjectTruth> Objects() const override { return {}; }
-  ObjectTruth Object(const std::string& name) const override { throw std::out_of_range(name); }
-  std::vector<Triplet> Goal() const override { return {}; }
-  std::vector<Triplet> Relations() const override { return {}; }
+  std::vector<ObjectTruth> Objects() const override { return objects; }
+  ObjectTruth Object(const std::string& name) const override {
+    for (const ObjectTruth& o : objects)
+      if (o.name == name) return o;
+    throw std::out_of_range(name);
+  }
+  std::vector<Triplet> Goal() const override { return goal; }
+  std::vector<Triplet> Relations() const override { return relations; }
   bool ArmCollisionFree(const Eigen::Matrix<double, 7, 1>& q, const std::vector<std::string>&) const override {
     ++queries;
     for (const Eigen::Vector3d& p : Points(q))
