@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/config/data_path.h"
+#include "common/config/rpy.h"
 #include "common/config/yaml_config.h"
 #include "robots/bullet/bullet_robot.h"
 #include "scenarios/balance.h"
@@ -24,11 +25,7 @@ constexpr double kTrayGap = 0.004;  // between frogs in a tray
 constexpr int kPlacementRestarts = 50;
 constexpr double kHandClearance = 0.03;  // take_from_gripper puts nothing this close (xy) under the hand
 
-Eigen::Matrix3d Rpy(const Eigen::Vector3d& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
+Eigen::Matrix3d Rpy(const Eigen::Vector3d& rpy) { return config::RpyRotation(rpy); }
 
 std::string Fixed(double v, int digits = 3) {
   char buf[64];

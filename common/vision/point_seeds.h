@@ -14,7 +14,7 @@ namespace tts::vision {
 using Mask = robots::Image<uint8_t, 1>;
 
 struct SeedPoint {
-  float u = 0;  // px, pixel centres at i + 0.5 (harness/render/camera_model.h)
+  float u = 0;  // px, pixel centres at i + 0.5 (common/vision/camera_model.h)
   float v = 0;
   int instance = 0;  // 0 = x, 1 = y
 };

@@ -2,7 +2,7 @@
 // Point tracks over one segment of a demo, as ground truth or a tracker gives them: one (u, v)
 // and one flag per (frame, point), and the instance each point was seeded on.
 //
-// Pixel coordinates follow harness/render/camera_model.h: u right, v down, the centre of pixel
+// Pixel coordinates follow common/vision/camera_model.h: u right, v down, the centre of pixel
 // (i, j) at (i + 0.5, j + 0.5). (OpenCV puts pixel centres at integers; lk_tracker.cc converts.)
 
 #include <cstdint>

@@ -9,7 +9,7 @@ variant: full                  # full | no_graph (Table III: no temporal graph) 
 relation_mode: only_ltp        # only_ltp | cascade (LTP flags, the verifier confirms) | only_verifier (Table II)
 checkpoint: controllers/checkpoints/ltp.pt            # the LTP
 verifier_checkpoint: controllers/checkpoints/verifier.pt   # the learned verifier (cascade, only_verifier)
-graphs:                        # temporal graphs from the human videos (controllers/checkpoints/graphs/README.md)
+graphs:                        # temporal graphs from the human videos (controllers/checkpoints/README.md, "Temporal graphs")
   dsb: controllers/checkpoints/graphs/dsb_human_perceived.json
   ss: controllers/checkpoints/graphs/ss_human_perceived.json
   dpp: controllers/checkpoints/graphs/dpp_human_perceived.json

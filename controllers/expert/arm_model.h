@@ -25,7 +25,8 @@ class ArmModel final {
   Vector7d lower() const { return chain().lower_limits(); }
   Vector7d upper() const { return chain().upper_limits(); }
   Vector7d max_velocity() const { return chain().max_velocities(); }
-  // Panda joint acceleration limits (rad/s², FACTS.md).
+  // Panda joint acceleration limits (rad/s²): Franka's published joint limits (the
+  // control-parameters documentation of libfranka).
   static Vector7d MaxAcceleration();
 
   Eigen::Isometry3d FK(const Vector7d& q) const { return chain().FK(q); }

@@ -7,12 +7,12 @@
 #include <fstream>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "common/config/text_file.h"
+#include "common/config/yaml_config.h"
 #include "controllers/expert/expert_controller.h"
 #include "harness/collect/episode_recorder.h"
 #include "harness/collect/noisy_demonstrator.h"
@@ -31,12 +31,13 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-// A worker's failure note (any bytes; it is only printed).
-std::string FileText(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
+// A worker's failure note (it is only printed): its text, or why it could not be read.
+std::string NoteText(const std::string& path) {
+  try {
+    return config::ReadTextFile(path);
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
 }
 
 // What makes two collections the same (everything but how many demos).
@@ -193,7 +194,7 @@ void MergeAttempt(const CollectOptions& o, int a, const std::string& label, cons
   }
   std::string why = crash ? "worker " + *crash : "no result";
   if (fs::exists(FailedPath(o.out, a))) {
-    why = FileText(FailedPath(o.out, a));
+    why = NoteText(FailedPath(o.out, a));
     if (!why.empty() && why.back() == '\n') why.pop_back();
     fs::remove(FailedPath(o.out, a));
   }

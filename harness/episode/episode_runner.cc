@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <sstream>
 
 #include "common/config/text_hash.h"
 #include "harness/episode/action_applier.h"
@@ -253,8 +254,10 @@ void Episode::ProgressCheck() {
     const std::vector<Triplet> goal = task_.goal();
     for (const Triplet& g : goal)
       if (!scenarios::Holds(scene, task_.relation_scene(), g)) missing += (missing.empty() ? "" : ", ") + g.ToString();
-    Finish(metrics::kOutcomeTimeLimit,
-           "time limit: not holding " + (missing.empty() ? std::string("for 1 s") : missing));
+    // Every goal relation holds now but not yet for success_hold_s, or some do not hold.
+    std::ostringstream hold;
+    hold << "for " << spec_.success_hold_s << " s";
+    Finish(metrics::kOutcomeTimeLimit, "time limit: not holding " + (missing.empty() ? hold.str() : missing));
     return;
   }
   queue_.Schedule(step_ + control_period_, EventKind::kProgressCheck);

@@ -1,6 +1,6 @@
 #pragma once
 // How large a scenario's objects appear in its cameras: over the first episodes of a scenario,
-// the smallest and median extent (robots/sensors/mask_extents.h: the smaller side of the
+// the smallest and median extent (harness/sensors/mask_extents.h: the smaller side of the
 // mask's bounding box) of every kind of object in every view, at the episode's start. The
 // numbers of docs/cameras.md; `tts render --scenario S --measure N` prints them.
 

@@ -1,6 +1,7 @@
 #include "harness/world/scene_config.h"
 
 #include "common/config/data_path.h"
+#include "common/config/rpy.h"
 #include "common/config/yaml_config.h"
 #include "robots/cameras/camera_rig_yaml.h"
 
@@ -14,10 +15,7 @@ Eigen::Isometry3d ReadPose(const ConfigNode& node) {
   pose.translation() = node["position"].AsVector<3>();
   if (node.Has("rpy")) {
     const Eigen::Vector3d rpy = node["rpy"].AsVector<3>();
-    pose.linear() =
-        (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-            .toRotationMatrix();
+    pose.linear() = config::RpyRotation(rpy);
   }
   return pose;
 }

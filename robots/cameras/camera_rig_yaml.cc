@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "common/config/rpy.h"
 #include "common/vision/camera_model.h"
 
 namespace tts::robots {
@@ -29,10 +30,7 @@ Eigen::Isometry3d ReadPose(const ConfigNode& pose) {
     if (pose.Has("up")) pose["up"].Fail("no 'up' beside rpy (up goes with look_at)");
     const Eigen::Vector3d rpy = pose["rpy"].AsVector<3>();
     Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
-    m.linear() =
-        (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-            .toRotationMatrix();
+    m.linear() = config::RpyRotation(rpy);
     m.translation() = position;
     return m;
   }

@@ -568,7 +568,8 @@ void FciEmulatorServer::SendRobotState(Session* s, const RobotState& measured) {
   TTS_PUT(w, O_T_EE, o_t_ee);
   TTS_PUT(w, O_T_EE_d, o_t_ee);
   TTS_PUT(w, O_T_EE_c, o_t_ee);
-  // The Franka Hand's flange -> TCP (FACTS.md): 0.1034 m along z, turned -π/4 about z.
+  // The Franka Hand's flange -> TCP (Franka's documentation of the hand): 0.1034 m along z,
+  // turned -π/4 about z.
   Eigen::Isometry3d f_t_ee = Eigen::Isometry3d::Identity();
   f_t_ee.linear() = Eigen::AngleAxisd(-M_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   f_t_ee.translation() = Eigen::Vector3d(0, 0, 0.1034);

@@ -1,8 +1,8 @@
-#Safety limits of the Franka Panda for the safety layer(robots / safety / safe_backend.h) in front
-#of every backend, simulated or real.Joint figures are Franka's published limits
-#(../ shared / FACTS.md); the rest are this project's choices for a Panda on a table, in the
-#robot base frame(panda_link0), metres, radians, seconds.docs / hardware.md says how to change
-#them(copy this file and pass it with-- safety FILE).
+# Safety limits of the Franka Panda for the safety layer (robots/safety/safe_backend.h) in front
+# of every backend, simulated or real. Joint figures are Franka's published limits (libfranka's
+# control-parameters documentation); the rest are this project's choices for a Panda on a
+# table, in the robot base frame (panda_link0), metres, radians, seconds. docs/hardware.md says
+# how to change them (copy this file and pass it with --safety FILE).
 joints:
   lower: [-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973]   # rad
   upper: [ 2.8973,  1.7628,  2.8973, -0.0698,  2.8973,  3.7525,  2.8973]   # rad

@@ -37,7 +37,7 @@ class BlobTexture {
   }
 
   // A kSize x kSize image whose pixel (i, j) shows the texture at texture_of(centre), with the
-  // centre at (i + 0.5, j + 0.5) (harness/render/camera_model.h).
+  // centre at (i + 0.5, j + 0.5) (common/vision/camera_model.h).
   robots::RgbImage RenderMapped(const std::function<Eigen::Vector2d(double u, double v)>& texture_of) const {
     robots::RgbImage img(kSize, kSize);
     for (int j = 0; j < kSize; ++j)

@@ -1,6 +1,7 @@
 #pragma once
 // Shared by the kinematics tests and benchmarks/kinematics_bench.cc: the Panda model, an
-// independent modified-DH forward kinematics from FACTS.md, and the table-top target set.
+// independent modified-DH forward kinematics from Franka's published DH table (libfranka's
+// control-parameters documentation), and the table-top target set.
 
 #include <cmath>
 #include <cstdint>
@@ -42,7 +43,8 @@ inline Eigen::Isometry3d DhStep(double a, double d, double alpha, double theta) 
   return Eigen::Isometry3d(m);
 }
 
-// base_T_flange of the Panda from the DH table of FACTS.md (Franka's documentation).
+// base_T_flange of the Panda from Franka's modified (Craig) DH table, θ_i = q_i (libfranka's
+// control-parameters documentation; the franka_description URDF's joint origins agree).
 inline Eigen::Isometry3d DhFlange(const Eigen::VectorXd& q) {
   static constexpr double kA[7] = {0, 0, 0, 0.0825, -0.0825, 0, 0.088};
   static constexpr double kD[7] = {0.333, 0, 0.316, 0, 0.384, 0, 0};

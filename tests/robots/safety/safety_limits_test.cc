@@ -1,4 +1,5 @@
-// The safety limits YAML: the Panda's file reads as FACTS.md's figures; bad files are refused
+// The safety limits YAML: the Panda's file reads as Franka's published joint limits (libfranka's
+// control-parameters documentation); bad files are refused
 // naming the file and the key.
 
 #include "robots/safety/safety_limits.h"
