@@ -160,12 +160,11 @@ std::vector<std::string> TaskPlanner::Update(const RelationTable& table, double 
   const auto placement = [](const Triplet& t) {
     return t.subject != rel::kGripper && (t.relation == rel::kOn || t.relation == rel::kIn);
   };
-  if (subgoal_ && table.Holds(*subgoal_) && !released && placement(*subgoal_)) {
-    if (!awaiting_release_) events.push_back("subgoal " + subgoal_->ToString() + " perceived; waiting for the release");
-    awaiting_release_ = true;
-  }
-  if (subgoal_ && table.Holds(*subgoal_) && (released || !placement(*subgoal_))) {
-    awaiting_release_ = false;
+  const bool perceived = subgoal_ && table.Holds(*subgoal_);
+  const bool waits = perceived && !released && placement(*subgoal_);
+  if (waits && !awaiting_release_) events.push_back("subgoal " + subgoal_->ToString() + " perceived; waiting for the release");
+  awaiting_release_ = waits;
+  if (perceived && !waits) {
     events.push_back("subgoal reached: " + subgoal_->ToString());
     AddGuard(*subgoal_, table);
     const int n = graph_ && options_.use_graph ? graph_->FindNode(*subgoal_) : -1;

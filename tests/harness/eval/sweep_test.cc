@@ -34,6 +34,14 @@ std::string ShortScenarioFile(const std::string& dir) {
   return path;
 }
 
+// An empty folder under the test's temporary directory.
+std::string FreshDir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
 pid_t StartEval(const std::string& scenario, const std::string& out) {
   const pid_t pid = fork();
   if (pid == 0) {
@@ -58,11 +66,8 @@ std::vector<fs::path> Files(const std::string& dir, const std::string& suffix) {
 }
 
 TEST(Sweep, KilledMidRunAndRerunCompletesEveryEpisodeOnce) {
-  const std::string dir = ::testing::TempDir() + "/sweep_kill";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string scenario = ShortScenarioFile(dir);
-  const std::string out = dir + "/results";
+  const std::string dir = FreshDir("sweep_kill");
+  const std::string scenario = ShortScenarioFile(dir), out = dir + "/results";
 
   const pid_t first = StartEval(scenario, out);
   // Kill it once some, but not all, episodes have finished.
@@ -93,11 +98,8 @@ TEST(Sweep, KilledMidRunAndRerunCompletesEveryEpisodeOnce) {
 // A second tts eval into a folder the first is still writing is refused (harness/eval/output_lock.h)
 // and changes nothing; the first completes every episode.
 TEST(Sweep, ASecondEvalIntoTheSameFolderIsRefusedWhileTheFirstRuns) {
-  const std::string dir = ::testing::TempDir() + "/sweep_twice";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string scenario = ShortScenarioFile(dir);
-  const std::string out = dir + "/results";
+  const std::string dir = FreshDir("sweep_twice");
+  const std::string scenario = ShortScenarioFile(dir), out = dir + "/results";
   const pid_t first = StartEval(scenario, out);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (!fs::exists(out + "/.lock-idle-shard-0-of-1") && std::chrono::steady_clock::now() < deadline)
