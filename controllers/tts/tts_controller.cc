@@ -1,5 +1,6 @@
 #include "controllers/tts/tts_controller.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -96,8 +97,14 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
   for (int k = 0; k < net.chunk; ++k) {
     const float* o = &out[static_cast<size_t>(k) * step];
     if (net.output == "anchored") {
-      chunk.push_back(policy::DecodeAnchored(policy::AnchorsOf(obs.robot.base_T_tcp, in.objects), o));
+      const policy::Anchors anchors = policy::AnchorsOf(obs.robot.base_T_tcp, in.objects);
+      chunk.push_back(policy::DecodeAnchored(anchors, o));
       const int cls = static_cast<int>(std::lround(o[0]));  // DecodeAnchored checked it
+      if (options_.grasp_below_top_m > 0 && policy::AnchorOfClass(cls) == policy::kAnchorX &&
+          chunk.back().gripper_width_m < follower_.options().close_below_m) {
+        double& z = chunk.back().base_T_tcp_target.translation().z();
+        z = std::min(z, anchors.position[policy::kAnchorX].z() - options_.grasp_below_top_m);
+      }
       if (cls != anchor_) {
         static const char* kNames[] = {"the TCP", "x", "y"};
         report->events.push_back(std::string("policy: the waypoint against ") + kNames[policy::AnchorOfClass(cls)] +

@@ -13,6 +13,7 @@ TtsOptions ReadTtsOptions(const config::ConfigNode& node) {
     if (bad && node.IsMap() && node.Has(key)) node[key].Fail(expected);
   };
   fail_if(o.waypoint_speed_mps <= 0 || o.waypoint_speed_mps > 1, "waypoint_speed_mps", "a speed in (0, 1] m/s");
+  fail_if(o.grasp_below_top_m < 0 || o.grasp_below_top_m > 0.1, "grasp_below_top_m", "a distance in [0, 0.1] m");
   fail_if(o.waypoint_gate_m <= 0 || o.waypoint_gate_m > 0.2, "waypoint_gate_m", "a distance in (0, 0.2] m");
   fail_if(o.waypoint_smoothing <= 0 || o.waypoint_smoothing > 1, "waypoint_smoothing", "a weight in (0, 1]");
   fail_if(o.stall_s < 0 || o.stall_s > 600, "stall_s", "seconds in [0, 600] (0: no stall recovery)");

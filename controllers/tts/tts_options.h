@@ -45,6 +45,9 @@ struct TtsOptions {
   // waypoint_gate_m of it (or the anchor changes); the next one is taken from there. Off: taken
   // again every step, against the TCP as it moves (a biased offset then never ends).
   bool latch_tcp_waypoints = true;
+  // output: anchored: a grasp waypoint against x (the predicted opening closed) no higher than
+  // this below x's perceived top, so that the hand closes around x rather than over it (0: off).
+  double grasp_below_top_m = 0.0;
 };
 
 // Reads and checks the settings. Throws config::ConfigError naming the source and the key.
@@ -64,6 +67,7 @@ void DescribeFields(TtsOptions& o, V& v) {
   v("stall_s", o.stall_s);
   v("stall_radius_m", o.stall_radius_m);
   v("latch_tcp_waypoints", o.latch_tcp_waypoints);
+  v("grasp_below_top_m", o.grasp_below_top_m);
 }
 
 }  // namespace tts::controllers::tts_loop

@@ -37,6 +37,7 @@ class WaypointFollower {
   controllers::Action Step(const PolicyAction& waypoint, const robots::RobotState& robot);
 
   bool closed() const { return closed_; }
+  const WaypointFollowerOptions& options() const { return options_; }
   bool waiting_for_gripper() const { return waiting_; }
 
  private:
