@@ -40,4 +40,4 @@ waypoint_top_down: true        # ... only the waypoint rotation's yaw, the gripp
 stall_s: 4.0                   # ... the TCP within stall_radius_m this long: back to the start pose (0: never)
 stall_radius_m: 0.01
 latch_tcp_waypoints: true      # output: anchored: a waypoint against the TCP held until reached, not re-taken each step
-grasp_below_top_m: 0.0         # ... a grasp against x no higher than this below x's perceived top (0: off)
+grasp_below_top_m: 0.02        # ... a grasp against x no higher than this below x's perceived top (0: off)

@@ -46,8 +46,9 @@ struct TtsOptions {
   // again every step, against the TCP as it moves (a biased offset then never ends).
   bool latch_tcp_waypoints = true;
   // output: anchored: a grasp waypoint against x (the predicted opening closed) no higher than
-  // this below x's perceived top, so that the hand closes around x rather than over it (0: off).
-  double grasp_below_top_m = 0.0;
+  // this below x's perceived top, so that the hand closes around x rather than over it (0: off;
+  // 0.02: dsb_seen 4/20 from 0/20, results/table1_tts_grasp_cap/).
+  double grasp_below_top_m = 0.02;
 };
 
 // Reads and checks the settings. Throws config::ConfigError naming the source and the key.
