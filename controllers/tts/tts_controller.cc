@@ -50,6 +50,8 @@ void TtsController::Reset(const EpisodeInfo& episode, const GroundTruth* /*groun
   unseen_ = false;
   waypoint_.reset();
   follower_started_ = false;
+  grip_closed_ = false;
+  grip_changed_xy_.reset();
   steps_ = stall_since_ = 0;
   last_follow_ = -2;
   recovering_ = false;
@@ -88,9 +90,14 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
       }
     }
   }
-  const policy::PolicyInput in =
+  policy::PolicyInput in =
       policy::BuildPolicyInput(obs.views, instances, obs.robot, spec, net.image_px, track_in ? &*track_in : nullptr,
                                track_out ? &*track_out : nullptr, net.object_estimates);
+  const policy::HandPhase hand{follower_.closed(), obs.robot.gripper_width_m,
+                               obs.robot.base_T_tcp.translation().head<2>(), grip_changed_xy_};
+  const policy::PhaseMaskOptions phase{options_.phase_near_m, options_.phase_empty_below_m};
+  const bool phase_mask = net.output == "anchored" && options_.phase_mask;
+  if (phase_mask) in.anchors_allowed = policy::PhaseAnchors(policy::AnchorsOf(obs.robot.base_T_tcp, in.objects), hand, phase);
   const std::vector<float> out = policy_->Predict(in);
   std::vector<policy::PolicyAction> chunk;
   const int step = policy::StepSize(net);
@@ -105,6 +112,11 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
         double& z = chunk.back().base_T_tcp_target.translation().z();
         z = std::min(z, anchors.position[policy::kAnchorX].z() - options_.grasp_below_top_m);
       }
+      if (options_.grip_at_anchors)
+        policy::KeepGripUnlessAtAnchor(policy::AnchorOfClass(cls), follower_.closed(), follower_.options().close_below_m,
+                                       follower_.options().open_width_m, &chunk.back());
+      if (phase_mask && policy::HoldingNothing(hand, phase) && !follower_.waiting_for_gripper())
+        chunk.back().gripper_width_m = follower_.options().open_width_m;
       if (cls != anchor_) {
         static const char* kNames[] = {"the TCP", "x", "y"};
         report->events.push_back(std::string("policy: the waypoint against ") + kNames[policy::AnchorOfClass(cls)] +
@@ -227,6 +239,10 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
                                       : ": perceived again"));
   }
   if (waypoints_) {
+    if (follower_started_ && follower_.closed() != grip_closed_) {
+      grip_closed_ = follower_.closed();
+      grip_changed_xy_ = obs.robot.base_T_tcp.translation().head<2>();
+    }
     policy::PolicyAction next = PredictChunk(obs, *pursue, report).front();
     if (anchor_ >= 0 && policy::AnchorOfClass(anchor_) == policy::kAnchorTcp && options_.latch_tcp_waypoints) {
       next = tcp_latch_.Follow(next, obs.robot.base_T_tcp.translation());

@@ -20,6 +20,7 @@
 
 #include "controllers/controller.h"
 #include "controllers/tts/loop/planning_stack.h"
+#include "controllers/tts/policy/phase_mask.h"
 #include "controllers/tts/policy/policy_input.h"
 #include "controllers/tts/policy/policy_model.h"
 #include "controllers/tts/policy/waypoint_follower.h"
@@ -59,6 +60,9 @@ class TtsController final : public Controller {
   bool waypoints_ = false;  // the policy's output is a waypoint
   policy::WaypointFollower follower_;
   bool follower_started_ = false;  // Reset from the first observation's robot state
+  // phase_mask: the follower's gripper state as last seen, and the TCP (xy) when it last changed.
+  bool grip_closed_ = false;
+  std::optional<Eigen::Vector2d> grip_changed_xy_;
   std::optional<policy::PolicyAction> waypoint_;  // the averaged waypoint of this subgoal
   // Stall recovery (options stall_s, stall_radius_m): the TCP has stayed near stall_anchor_
   // since step stall_since_; recovering_: on the way back to home_, the first TCP pose.

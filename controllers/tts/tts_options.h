@@ -49,6 +49,21 @@ struct TtsOptions {
   // this below x's perceived top, so that the hand closes around x rather than over it (0: off;
   // 0.02: dsb_seen 4/20 from 0/20, results/table1_tts_grasp_cap/).
   double grasp_below_top_m = 0.02;
+  // output: anchored: the gripper closes only at a waypoint against x and opens only at one
+  // against x or y; against the TCP it stays as it is. In the demos a grasp is at x and a release
+  // at y; a closing against the TCP is the lift after a grasp predicted with an empty hand.
+  bool grip_at_anchors = true;
+  // output: anchored: the anchors the policy may pick follow the hand's phase, as in the demos'
+  // labels: the TCP only within phase_near_m (xy) of where the gripper last closed or opened
+  // (the lift after a grasp, the retreat after a release); x unless holding (closed with the
+  // measured opening at least phase_empty_below_m); y while holding, or with the hand open within
+  // phase_near_m of y's perceived top (just released). None allowed and perceived: no mask.
+  // Closed on nothing (a missed or lost grasp) the hand opens. policy/phase_mask.h; with
+  // grip_at_anchors, on the seen settings' first 6 seeds: grasps closed more than 4 cm (xy) from
+  // any object 26 of 47 -> 2 of 28, stalls 62 -> 30, successes 5/18 either way.
+  bool phase_mask = true;
+  double phase_near_m = 0.06;
+  double phase_empty_below_m = 0.005;
 };
 
 // Reads and checks the settings. Throws config::ConfigError naming the source and the key.
@@ -69,6 +84,10 @@ void DescribeFields(TtsOptions& o, V& v) {
   v("stall_radius_m", o.stall_radius_m);
   v("latch_tcp_waypoints", o.latch_tcp_waypoints);
   v("grasp_below_top_m", o.grasp_below_top_m);
+  v("grip_at_anchors", o.grip_at_anchors);
+  v("phase_mask", o.phase_mask);
+  v("phase_near_m", o.phase_near_m);
+  v("phase_empty_below_m", o.phase_empty_below_m);
 }
 
 }  // namespace tts::controllers::tts_loop

@@ -60,6 +60,9 @@ struct PolicyInput {
   // kNumViews x points x horizon x kTrackChannels; empty when the policy takes no track prior.
   std::vector<float> track;
   std::vector<float> objects;  // 2 x kObjectFeatures (x, y); empty without object_estimates
+  // output: anchored, when running: the anchors (TCP, x, y) the controller allows besides the
+  // perceived ones; empty: all. Not a network input.
+  std::vector<bool> anchors_allowed;
 };
 
 // The subgoal a step pursues: (x, r -> r', y) with r the relation perceived when it was issued.

@@ -229,10 +229,22 @@ torch::Tensor AnchoredLoss(const torch::Tensor& out, const Batch& b, int classes
 
 // The prediction per step (anchored_waypoint.h's kAnchoredSize numbers): the most likely class
 // and its offset, the yaw's (cos, sin), the opening. [B,K,kAnchoredSize].
-torch::Tensor AnchoredPrediction(const torch::Tensor& out, const Batch& b, int classes) {
+// `allowed` (per anchor; empty: all) leaves out more classes, but never every one: with none
+// allowed and perceived the mask is ignored.
+torch::Tensor AnchoredPrediction(const torch::Tensor& out, const Batch& b, int classes,
+                                 const std::vector<bool>& allowed = {}) {
   const int64_t B = out.size(0), C = classes;
   const auto head = out.view({B, -1, AnchoredHeadSize(classes)});
-  const auto cls = AnchorLogits(head, b, classes).argmax(2);  // [B,K]
+  auto logits = AnchorLogits(head, b, classes);
+  if (!allowed.empty()) {
+    if (allowed.size() != kNumAnchors) throw std::invalid_argument("anchors_allowed: expected 3 flags (TCP, x, y)");
+    auto keep = torch::ones({C}, torch::kBool);
+    for (int c = 0; c < C; ++c) keep[c] = static_cast<bool>(allowed[AnchorOfClass(c)]);
+    const auto masked = logits.masked_fill(keep.logical_not().view({1, 1, C}), -1e9);
+    // Some class allowed and perceived in every step: else the perceived ones alone.
+    if ((masked.amax(2) > -1e8).all().item<bool>()) logits = masked;
+  }
+  const auto cls = logits.argmax(2);  // [B,K]
   return torch::cat({cls.to(torch::kFloat).unsqueeze(2), AnchorOffset(head, cls, classes), head.slice(2, 4 * C, 4 * C + 3)},
                     2);
 }
@@ -385,7 +397,7 @@ class TorchActionPolicy final : public ActionPolicy {
     const Batch b = MakeBatch({&input}, nullptr, config_.network);
     auto out = net_->forward(b);
     if (config_.network.output == "anchored")
-      out = AnchoredPrediction(out, b, NumAnchorClasses(config_.network.grip_classes));
+      out = AnchoredPrediction(out, b, NumAnchorClasses(config_.network.grip_classes), input.anchors_allowed);
     out = out.contiguous();
     return std::vector<float>(out.data_ptr<float>(), out.data_ptr<float>() + out.numel());
   }

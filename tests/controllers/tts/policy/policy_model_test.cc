@@ -95,6 +95,14 @@ TEST(PolicyModel, TrainingFitsAnchoredLabels) {
     PolicyInput unseen = examples[1].input;
     unseen.objects[0] = 0;
     EXPECT_NE(AnchorOfClass(static_cast<int>(trained->Predict(unseen)[0])), kAnchorX);
+    // anchors_allowed (the controller's phase mask) leaves out x and y: the TCP; none allowed: no mask.
+    PolicyInput masked = examples[1].input;
+    masked.anchors_allowed = {true, false, false};
+    EXPECT_EQ(AnchorOfClass(static_cast<int>(trained->Predict(masked)[0])), kAnchorTcp);
+    masked.anchors_allowed = {false, false, false};
+    EXPECT_EQ(trained->Predict(masked)[0], examples[1].target[0]);
+    masked.anchors_allowed = {true, false};
+    EXPECT_THROW(trained->Predict(masked), std::invalid_argument);
     fs::remove_all(dir);
   }
 }

@@ -1,0 +1,82 @@
+#include "controllers/tts/policy/phase_mask.h"
+
+#include <gtest/gtest.h>
+
+namespace tts::policy {
+namespace {
+
+// x at (0.4, 0.1), y at (0.6, -0.15), both perceived.
+Anchors Scene() {
+  Anchors a;
+  a.position[kAnchorTcp] = {0.4, 0.1, 0.2};
+  a.position[kAnchorX] = {0.4, 0.1, 0.04};
+  a.position[kAnchorY] = {0.6, -0.15, 0.05};
+  a.seen[kAnchorX] = a.seen[kAnchorY] = true;
+  return a;
+}
+
+std::vector<bool> Allowed(bool closed, double opening, Eigen::Vector2d tcp, std::optional<Eigen::Vector2d> change) {
+  return PhaseAnchors(Scene(), HandPhase{closed, opening, tcp, change}, PhaseMaskOptions{});
+}
+
+TEST(PhaseMask, AnOpenHandAwayFromYMayGoOnlyToX) {
+  // Over x before the grasp (dsb_seen seed 1001 drifted away here against the TCP).
+  EXPECT_EQ(Allowed(false, 0.08, {0.4, 0.1}, std::nullopt), (std::vector<bool>{false, true, false}));
+  // A release long ago elsewhere does not open the TCP.
+  EXPECT_EQ(Allowed(false, 0.08, {0.4, 0.1}, Eigen::Vector2d(0.6, -0.15)), (std::vector<bool>{false, true, false}));
+}
+
+TEST(PhaseMask, JustReleasedOverYTheRetreatIsAllowed) {
+  EXPECT_EQ(Allowed(false, 0.08, {0.61, -0.14}, Eigen::Vector2d(0.6, -0.15)), (std::vector<bool>{true, true, true}));
+}
+
+TEST(PhaseMask, HoldingXGoesToYOrLiftsNearTheGrasp) {
+  EXPECT_EQ(Allowed(true, 0.04, {0.4, 0.1}, Eigen::Vector2d(0.4, 0.1)), (std::vector<bool>{true, false, true}));
+  // Lifted and carried away from the grasp: only y.
+  EXPECT_EQ(Allowed(true, 0.04, {0.5, 0.0}, Eigen::Vector2d(0.4, 0.1)), (std::vector<bool>{false, false, true}));
+}
+
+TEST(PhaseMask, ClosedOnNothingIsNotCarrying) {
+  EXPECT_TRUE(HoldingNothing(HandPhase{true, 0.001, {0, 0}, std::nullopt}, PhaseMaskOptions{}));
+  EXPECT_FALSE(HoldingNothing(HandPhase{true, 0.04, {0, 0}, std::nullopt}, PhaseMaskOptions{}));
+  EXPECT_FALSE(HoldingNothing(HandPhase{false, 0.001, {0, 0}, std::nullopt}, PhaseMaskOptions{}));
+  EXPECT_EQ(Allowed(true, 0.001, {0.4, 0.1}, Eigen::Vector2d(0.4, 0.1)), (std::vector<bool>{true, true, false}));
+}
+
+TEST(PhaseMask, YNotPerceivedIsNeverNear) {
+  Anchors a = Scene();
+  a.seen[kAnchorY] = false;
+  const auto allowed = PhaseAnchors(a, HandPhase{false, 0.08, {0.6, -0.15}, std::nullopt}, PhaseMaskOptions{});
+  EXPECT_EQ(allowed, (std::vector<bool>{false, true, false}));
+}
+
+PolicyAction Opening(double w) {
+  PolicyAction a;
+  a.gripper_width_m = w;
+  return a;
+}
+
+TEST(KeepGrip, ClosesOnlyAgainstX) {
+  for (int anchor : {kAnchorTcp, kAnchorX, kAnchorY}) {
+    PolicyAction a = Opening(0.0);
+    KeepGripUnlessAtAnchor(anchor, /*closed=*/false, 0.04, 0.08, &a);
+    EXPECT_DOUBLE_EQ(a.gripper_width_m, anchor == kAnchorX ? 0.0 : 0.08) << anchor;
+  }
+}
+
+TEST(KeepGrip, OpensAgainstXOrYButNotTheTcp) {
+  for (int anchor : {kAnchorTcp, kAnchorX, kAnchorY}) {
+    PolicyAction a = Opening(0.08);
+    KeepGripUnlessAtAnchor(anchor, /*closed=*/true, 0.04, 0.08, &a);
+    EXPECT_DOUBLE_EQ(a.gripper_width_m, anchor == kAnchorTcp ? 0.0 : 0.08) << anchor;
+  }
+}
+
+TEST(KeepGrip, NoChangeAskedIsLeftAlone) {
+  PolicyAction a = Opening(0.03);
+  KeepGripUnlessAtAnchor(kAnchorTcp, /*closed=*/true, 0.04, 0.08, &a);
+  EXPECT_DOUBLE_EQ(a.gripper_width_m, 0.03);
+}
+
+}  // namespace
+}  // namespace tts::policy
