@@ -52,11 +52,12 @@ void TtsController::Reset(const EpisodeInfo& episode, const GroundTruth* /*groun
   follower_started_ = false;
   grip_closed_ = false;
   grip_changed_xy_.reset();
+  tcp_reached_at_change_ = 0;
   steps_ = stall_since_ = 0;
   last_follow_ = -2;
   recovering_ = false;
   anchor_ = -1;
-  tcp_latch_.Reset();
+  tcp_latch_ = policy::WaypointLatch(options_.waypoint_gate_m);
 }
 
 std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation& obs, const Triplet& subgoal,
@@ -94,7 +95,8 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
       policy::BuildPolicyInput(obs.views, instances, obs.robot, spec, net.image_px, track_in ? &*track_in : nullptr,
                                track_out ? &*track_out : nullptr, net.object_estimates);
   const policy::HandPhase hand{follower_.closed(), obs.robot.gripper_width_m,
-                               obs.robot.base_T_tcp.translation().head<2>(), grip_changed_xy_};
+                               obs.robot.base_T_tcp.translation().head<2>(), grip_changed_xy_,
+                               tcp_latch_.reached() - tcp_reached_at_change_};
   const policy::PhaseMaskOptions phase{options_.phase_near_m, options_.phase_empty_below_m};
   const bool phase_mask = net.output == "anchored" && options_.phase_mask;
   if (phase_mask) in.anchors_allowed = policy::PhaseAnchors(policy::AnchorsOf(obs.robot.base_T_tcp, in.objects), hand, phase);
@@ -242,6 +244,7 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
     if (follower_started_ && follower_.closed() != grip_closed_) {
       grip_closed_ = follower_.closed();
       grip_changed_xy_ = obs.robot.base_T_tcp.translation().head<2>();
+      tcp_reached_at_change_ = tcp_latch_.reached();
     }
     policy::PolicyAction next = PredictChunk(obs, *pursue, report).front();
     if (anchor_ >= 0 && policy::AnchorOfClass(anchor_) == policy::kAnchorTcp && options_.latch_tcp_waypoints) {

@@ -63,6 +63,7 @@ class TtsController final : public Controller {
   // phase_mask: the follower's gripper state as last seen, and the TCP (xy) when it last changed.
   bool grip_closed_ = false;
   std::optional<Eigen::Vector2d> grip_changed_xy_;
+  int tcp_reached_at_change_ = 0;  // tcp_latch_.reached() then
   std::optional<policy::PolicyAction> waypoint_;  // the averaged waypoint of this subgoal
   // Stall recovery (options stall_s, stall_radius_m): the TCP has stayed near stall_anchor_
   // since step stall_since_; recovering_: on the way back to home_, the first TCP pose.

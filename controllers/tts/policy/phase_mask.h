@@ -27,12 +27,15 @@ struct HandPhase {
   double opening_m = 0.08;  // measured
   Eigen::Vector2d tcp_xy = Eigen::Vector2d::Zero();
   std::optional<Eigen::Vector2d> last_change_xy;  // the TCP when the gripper last closed or opened
+  int tcp_waypoints_since_change = 0;              // waypoints against the TCP reached since then
 };
 
 // Closed with the measured opening below empty_below_m: the grasp missed or x slipped out.
 bool HoldingNothing(const HandPhase& hand, const PhaseMaskOptions& options);
 
-// Per anchor (TCP, x, y): the TCP only near the last gripper change; x unless holding; y while
+// Per anchor (TCP, x, y): the TCP only near the last gripper change and for one waypoint after
+// it (the demos' lift or retreat; more, and a policy holding x lifted and hovered for 85 s,
+// ss_unseen seed 4001); x unless holding; y while
 // holding, or with the hand open near y's perceived top (just released). Holding nothing, the
 // controller opens the hand (the demos never show a closed empty hand: the policy, asked there,
 // stayed over x closed).

@@ -21,9 +21,12 @@ class WaypointLatch {
   PolicyAction Follow(const PolicyAction& predicted, const Eigen::Vector3d& tcp);
   void Reset() { latched_.reset(); }
   bool latched() const { return latched_.has_value(); }
+  // How many latched waypoints the TCP has reached since construction (Reset keeps the count).
+  int reached() const { return reached_; }
 
  private:
   double reached_m_;
+  int reached_ = 0;
   std::optional<PolicyAction> latched_;
 };
 

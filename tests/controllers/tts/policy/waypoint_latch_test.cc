@@ -27,13 +27,16 @@ TEST(WaypointLatch, HoldsTheFirstWaypointUntilReachedThenTakesTheNext) {
     EXPECT_NEAR(w.base_T_tcp_target.translation().z(), 0.2, 1e-9) << "step " << i;  // held
     EXPECT_EQ(w.gripper_width_m, 0.0);                                          // the newest opening
   }
+  EXPECT_EQ(latch.reached(), 0);
   // Within 1.5 cm of it: the newest prediction is taken (and held from there).
   tcp.z() = 0.19;
   const PolicyAction next = latch.Follow(At(tcp + Eigen::Vector3d(0.1, 0, 0), 0.08), tcp);
   EXPECT_NEAR(next.base_T_tcp_target.translation().x(), 0.6, 1e-9);
   EXPECT_TRUE(latch.latched());
+  EXPECT_EQ(latch.reached(), 1);
   latch.Reset();
   EXPECT_FALSE(latch.latched());
+  EXPECT_EQ(latch.reached(), 1);  // kept: the phase mask counts waypoints since a gripper change
   const PolicyAction fresh = latch.Follow(At(Eigen::Vector3d(0.3, 0.1, 0.3), 0.08), tcp);
   EXPECT_NEAR(fresh.base_T_tcp_target.translation().x(), 0.3, 1e-9);
 }
