@@ -54,8 +54,8 @@ struct TtsOptions {
   // at y; a closing against the TCP is the lift after a grasp predicted with an empty hand.
   bool grip_at_anchors = true;
   // output: anchored: the anchors the policy may pick follow the hand's phase, as in the demos'
-  // labels: the TCP only within phase_near_m (xy) of where the gripper last closed or opened
-  // (the lift after a grasp, the retreat after a release); x unless holding (closed with the
+  // labels: the TCP only within phase_near_m (xy) of where the gripper last closed or opened and
+  // for one waypoint after it (the lift after a grasp, the retreat after a release); x unless holding (closed with the
   // measured opening at least phase_empty_below_m); y while holding, or with the hand open within
   // phase_near_m of y's perceived top (just released). None allowed and perceived: no mask.
   // Closed on nothing (a missed or lost grasp) the hand opens. policy/phase_mask.h; with
