@@ -42,6 +42,7 @@ stall_radius_m: 0.01
 latch_tcp_waypoints: true      # output: anchored: a waypoint against the TCP held until reached, not re-taken each step
 grasp_below_top_m: 0.02        # ... a grasp against x no higher than this below x's perceived top (0: off)
 grip_at_anchors: true          # ... the gripper closes only against x, opens only against x or y (against the TCP: as it is)
-phase_mask: true               # ... the anchors follow the hand's phase: the TCP for one waypoint near the last gripper change, x unless holding, y while holding or just released
+phase_mask: true               # ... the anchors follow the hand's phase: the TCP only near the last gripper change, x unless holding, y while holding or just released
 phase_near_m: 0.06             # ... near: within this (xy)
 phase_empty_below_m: 0.005     # ... closed with the measured opening below this: holding nothing (the hand opens)
+phase_one_tcp_waypoint: false  # ... the TCP for one waypoint after a gripper change only (tried: results/table1_tts_phase_once/)

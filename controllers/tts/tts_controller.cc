@@ -97,7 +97,8 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
   const policy::HandPhase hand{follower_.closed(), obs.robot.gripper_width_m,
                                obs.robot.base_T_tcp.translation().head<2>(), grip_changed_xy_,
                                tcp_latch_.reached() - tcp_reached_at_change_};
-  const policy::PhaseMaskOptions phase{options_.phase_near_m, options_.phase_empty_below_m};
+  const policy::PhaseMaskOptions phase{options_.phase_near_m, options_.phase_empty_below_m,
+                                       options_.phase_one_tcp_waypoint};
   const bool phase_mask = net.output == "anchored" && options_.phase_mask;
   if (phase_mask) in.anchors_allowed = policy::PhaseAnchors(policy::AnchorsOf(obs.robot.base_T_tcp, in.objects), hand, phase);
   const std::vector<float> out = policy_->Predict(in);

@@ -54,8 +54,8 @@ struct TtsOptions {
   // at y; a closing against the TCP is the lift after a grasp predicted with an empty hand.
   bool grip_at_anchors = true;
   // output: anchored: the anchors the policy may pick follow the hand's phase, as in the demos'
-  // labels: the TCP only within phase_near_m (xy) of where the gripper last closed or opened and
-  // for one waypoint after it (the lift after a grasp, the retreat after a release); x unless holding (closed with the
+  // labels: the TCP only within phase_near_m (xy) of where the gripper last closed or opened
+  // (the lift after a grasp, the retreat after a release); x unless holding (closed with the
   // measured opening at least phase_empty_below_m); y while holding, or with the hand open within
   // phase_near_m of y's perceived top (just released). None allowed and perceived: no mask.
   // Closed on nothing (a missed or lost grasp) the hand opens. policy/phase_mask.h; with
@@ -64,6 +64,10 @@ struct TtsOptions {
   bool phase_mask = true;
   double phase_near_m = 0.06;
   double phase_empty_below_m = 0.005;
+  // ... and the TCP for one waypoint after a gripper change only. Tried, not the default:
+  // results/table1_tts_phase_once/ (a policy holding x no longer hovers against the TCP, ss_unseen
+  // 8 -> 12 of 20, but ss_seen 12 -> 8 and dpp_unseen 10 -> 5).
+  bool phase_one_tcp_waypoint = false;
 };
 
 // Reads and checks the settings. Throws config::ConfigError naming the source and the key.
@@ -88,6 +92,7 @@ void DescribeFields(TtsOptions& o, V& v) {
   v("phase_mask", o.phase_mask);
   v("phase_near_m", o.phase_near_m);
   v("phase_empty_below_m", o.phase_empty_below_m);
+  v("phase_one_tcp_waypoint", o.phase_one_tcp_waypoint);
 }
 
 }  // namespace tts::controllers::tts_loop

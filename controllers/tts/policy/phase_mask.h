@@ -20,6 +20,7 @@ namespace tts::policy {
 struct PhaseMaskOptions {
   double near_m = 0.06;          // "near" (xy): the last gripper change, y's top
   double empty_below_m = 0.005;  // closed with the measured opening below this: holding nothing
+  bool one_tcp_waypoint = false; // the TCP for one waypoint after a gripper change only
 };
 
 struct HandPhase {
@@ -33,9 +34,8 @@ struct HandPhase {
 // Closed with the measured opening below empty_below_m: the grasp missed or x slipped out.
 bool HoldingNothing(const HandPhase& hand, const PhaseMaskOptions& options);
 
-// Per anchor (TCP, x, y): the TCP only near the last gripper change and for one waypoint after
-// it (the demos' lift or retreat; more, and a policy holding x lifted and hovered for 85 s,
-// ss_unseen seed 4001); x unless holding; y while
+// Per anchor (TCP, x, y): the TCP only near the last gripper change (the demos' lift or
+// retreat; with one_tcp_waypoint, for one waypoint after it); x unless holding; y while
 // holding, or with the hand open near y's perceived top (just released). Holding nothing, the
 // controller opens the hand (the demos never show a closed empty hand: the policy, asked there,
 // stayed over x closed).

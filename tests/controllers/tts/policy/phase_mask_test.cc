@@ -32,9 +32,12 @@ TEST(PhaseMask, JustReleasedOverYTheRetreatIsAllowed) {
 
 TEST(PhaseMask, HoldingXGoesToYOrLiftsNearTheGrasp) {
   EXPECT_EQ(Allowed(true, 0.04, {0.4, 0.1}, Eigen::Vector2d(0.4, 0.1)), (std::vector<bool>{true, false, true}));
-  // One lift, then on to y (ss_unseen seed 4001 lifted and hovered against the TCP for 85 s).
-  const auto lifted = PhaseAnchors(Scene(), HandPhase{true, 0.04, {0.4, 0.1}, Eigen::Vector2d(0.4, 0.1), 1}, {});
-  EXPECT_EQ(lifted, (std::vector<bool>{false, false, true}));
+  // one_tcp_waypoint: one lift, then on to y.
+  const HandPhase lifted{true, 0.04, {0.4, 0.1}, Eigen::Vector2d(0.4, 0.1), 1};
+  EXPECT_EQ(PhaseAnchors(Scene(), lifted, {}), (std::vector<bool>{true, false, true}));
+  PhaseMaskOptions once;
+  once.one_tcp_waypoint = true;
+  EXPECT_EQ(PhaseAnchors(Scene(), lifted, once), (std::vector<bool>{false, false, true}));
   // Lifted and carried away from the grasp: only y.
   EXPECT_EQ(Allowed(true, 0.04, {0.5, 0.0}, Eigen::Vector2d(0.4, 0.1)), (std::vector<bool>{false, false, true}));
 }
