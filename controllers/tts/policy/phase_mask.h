@@ -4,7 +4,7 @@
 // network does not always keep running: a grasp is at x, the lift after it against the TCP, the
 // carry and the release at y, the retreat after it against the TCP; x is never an anchor while
 // held. Run without it, the policy moved away from x over it with the hand open as if lifting
-// (dsb_seen seed 1001), and closed against the TCP with an empty hand (331 of 540 grasps in
+// (dsb_seen seed 1001), and closed against the TCP with an empty hand (334 of 540 grasps in
 // results/table1_tts_grasp_cap/ closed more than 4 cm from any object).
 // Reads proprioception, the perceived anchors and the follower's gripper state only.
 
