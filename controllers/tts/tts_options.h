@@ -11,11 +11,14 @@
 namespace tts::controllers::tts_loop {
 
 struct TtsOptions {
-  // The planning side. Here a placement waits for the release (the policy's hand may hover
-  // closed over y while the relation predictor already reads the placement), and a guard for 2 s
-  // of checks (the arm over a box makes the predictor read a cube in it "apart" for a second).
+  // The planning side. Here the cascade (LTP flags, the verifier confirms: relation failures
+  // 31 -> 15 of 140, results/table1_tts_cascade_phase/), a placement waits for the release (the
+  // policy's hand may hover closed over y while the relation predictor already reads the
+  // placement), and a guard for 2 s of checks (the arm over a box makes the predictor read a
+  // cube in it "apart" for a second).
   loop::PlanningOptions planning = [] {
     loop::PlanningOptions p;
+    p.relation_mode = "cascade";
     p.placed_after_release = true;
     p.guard_confirm_checks = 6;
     return p;

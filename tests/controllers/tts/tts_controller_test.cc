@@ -75,9 +75,9 @@ TEST(TtsController, TheConfigFileStatesTheDefaults) {
 }
 
 TEST(TtsController, OverridesLandInTheSettingsAndUnknownKeysAreRefused) {
-  const ConfiguredController made = MakeConfiguredController("tts", {"", {"ensemble=false", "relation_mode=cascade"}});
+  const ConfiguredController made = MakeConfiguredController("tts", {"", {"ensemble=false", "relation_mode=only_ltp"}});
   EXPECT_EQ(made.settings["ensemble"], false);
-  EXPECT_EQ(made.settings["relation_mode"], "cascade");
+  EXPECT_EQ(made.settings["relation_mode"], "only_ltp");
   EXPECT_EQ(made.settings["policy_checkpoint"], "controllers/checkpoints/policy_anchored.pt");
   auto error = [](const std::vector<std::string>& overrides) {
     try {
@@ -104,7 +104,9 @@ TEST(TtsController, IsNotPrivilegedAndNeverSeesTheSimulator) {
   const metrics::ResultRecord r = RunShort("ss_seen", &probe, "", 2.0);
   EXPECT_FALSE(probe.saw_ground_truth);
   EXPECT_TRUE(probe.saw_labels);  // the perception stand-in's nouns
-  EXPECT_GE(probe.steps, 29);
+  // 2 s at 15 Hz, less the steps the modelled verifier calls hold the robot (the cascade).
+  EXPECT_GE(probe.steps, 20);
+  EXPECT_LE(probe.steps, 31);
   EXPECT_FALSE(r.privileged);
   EXPECT_EQ(r.outcome, "time_limit") << r.failure_reason;
 }
