@@ -1,4 +1,4 @@
-tts_test(sweep_test SRCS sweep_test.cc DEPS tts_metrics tts_config)
+tts_test(sweep_test SRCS sweep_test.cc DEPS tts_metrics tts_config tts_eval)
 target_compile_definitions(sweep_test PRIVATE TTS_BINARY="$<TARGET_FILE:tts>")
 add_dependencies(sweep_test tts)
 tts_test(sweep_file_test SRCS sweep_file_test.cc DEPS tts_eval tts_metrics tts_config)

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "common/config/data_path.h"
+#include "harness/eval/output_lock.h"
 #include "metrics/result_record.h"
 
 namespace tts {
@@ -95,24 +96,27 @@ TEST(Sweep, KilledMidRunAndRerunCompletesEveryEpisodeOnce) {
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
 }
 
-// A second tts eval into a folder the first is still writing is refused (harness/eval/output_lock.h)
-// and changes nothing; the first completes every episode.
+// A tts eval into a folder another eval is still writing is refused (harness/eval/output_lock.h)
+// and writes nothing; once the other is done it runs every episode. The other eval is stood in
+// for by this process holding its lock: a real first eval of the idle controller could finish
+// before the second had started (the test failed so once under a loaded ctest -j2).
 TEST(Sweep, ASecondEvalIntoTheSameFolderIsRefusedWhileTheFirstRuns) {
   const std::string dir = FreshDir("sweep_twice");
   const std::string scenario = ShortScenarioFile(dir), out = dir + "/results";
-  const pid_t first = StartEval(scenario, out);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(out + "/.lock-idle-shard-0-of-1") && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  const pid_t second = StartEval(scenario, out);
+  {
+    const eval::OutputLock first(out, "idle", 0, 1);
+    const pid_t second = StartEval(scenario, out);
+    int status = 0;
+    waitpid(second, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2) << "the second eval ran";
+    EXPECT_EQ(Files(out, ".json").size(), 0u);
+  }
+  const pid_t again = StartEval(scenario, out);
   int status = 0;
-  waitpid(second, &status, 0);
+  waitpid(again, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_NE(WEXITSTATUS(status), 0) << "the second eval ran";
-  int first_status = 0;
-  waitpid(first, &first_status, 0);
-  ASSERT_TRUE(WIFEXITED(first_status));
-  EXPECT_EQ(WEXITSTATUS(first_status), 0);
+  EXPECT_EQ(WEXITSTATUS(status), 0);
   EXPECT_EQ(Files(out, ".json").size(), 6u);
 }
 
