@@ -99,15 +99,17 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
                                tcp_latch_.reached() - tcp_reached_at_change_};
   const policy::PhaseMaskOptions phase{options_.phase_near_m, options_.phase_empty_below_m,
                                        options_.phase_one_tcp_waypoint};
-  const bool phase_mask = net.output == "anchored" && options_.phase_mask;
-  if (phase_mask) in.anchors_allowed = policy::PhaseAnchors(policy::AnchorsOf(obs.robot.base_T_tcp, in.objects), hand, phase);
+  const bool anchored = net.output == "anchored";
+  const bool phase_mask = anchored && options_.phase_mask;
+  // Where the anchors are perceived now: every chunk step's waypoint is decoded against them.
+  const policy::Anchors anchors = anchored ? policy::AnchorsOf(obs.robot.base_T_tcp, in.objects) : policy::Anchors{};
+  if (phase_mask) in.anchors_allowed = policy::PhaseAnchors(anchors, hand, phase);
   const std::vector<float> out = policy_->Predict(in);
   std::vector<policy::PolicyAction> chunk;
   const int step = policy::StepSize(net);
   for (int k = 0; k < net.chunk; ++k) {
     const float* o = &out[static_cast<size_t>(k) * step];
-    if (net.output == "anchored") {
-      const policy::Anchors anchors = policy::AnchorsOf(obs.robot.base_T_tcp, in.objects);
+    if (anchored) {
       chunk.push_back(policy::DecodeAnchored(anchors, o));
       const int cls = static_cast<int>(std::lround(o[0]));  // DecodeAnchored checked it
       if (options_.grasp_below_top_m > 0 && policy::AnchorOfClass(cls) == policy::kAnchorX &&

@@ -20,9 +20,9 @@
 // Every subgoal switch, reached subgoal, guard violation, relocalization and replan is returned
 // as an event for the trace.
 
+#include <map>
 #include <memory>
 #include <optional>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -84,8 +84,8 @@ class TaskPlanner {
   std::vector<std::string> nouns_;
   std::vector<Triplet> actionable_;
   bool started_ = false;
-  bool awaiting_release_ = false;
-  std::map<std::pair<std::string, std::string>, int> violated_checks_;  // per guarded pair, checks in a row  // placed_after_release: the subgoal perceived, the hand not yet open
+  bool awaiting_release_ = false;  // placed_after_release: the subgoal perceived, the hand not yet open
+  std::map<std::pair<std::string, std::string>, int> violated_checks_;  // per guarded pair, checks in a row
   int node_ = -1;
   std::optional<Triplet> subgoal_;
   std::vector<Triplet> guards_;
