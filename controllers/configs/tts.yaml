@@ -36,13 +36,22 @@ ensemble_m: 0.1                # chunk weights exp(-m i), i = 0 the oldest predi
 waypoint_speed_mps: 0.15       # a waypoint policy (output: waypoint): the TCP's speed towards the waypoint
 waypoint_gate_m: 0.015         # ... how near the waypoint the TCP must be for the gripper to change
 waypoint_smoothing: 1.0        # ... the newest waypoint's weight in an average over steps (1: newest only)
+waypoint_lead_m: 0.0           # ... the path stepped from the last commanded position, at most this ahead of the TCP (0: from the TCP)
 waypoint_top_down: true        # ... only the waypoint rotation's yaw, the gripper pointing down
 stall_s: 4.0                   # ... the TCP within stall_radius_m this long: back to the start pose (0: never)
 stall_radius_m: 0.01
 latch_tcp_waypoints: true      # output: anchored: a waypoint against the TCP held until reached, not re-taken each step
 grasp_below_top_m: 0.02        # ... a grasp against x no higher than this below x's perceived top (0: off)
+grasp_close_below_m: 0.05      # ... against x with the hand open, a predicted opening below this is a grasp (the follower's elsewhere: 0.04)
+release_open_above_m: 0.025    # ... against y holding x, a predicted opening above this is a release, made where the TCP is once over and no higher than the waypoint (0: off)
 grip_at_anchors: true          # ... the gripper closes only against x, opens only against x or y (against the TCP: as it is)
 phase_mask: true               # ... the anchors follow the hand's phase: the TCP only near the last gripper change, x unless holding, y while holding or just released
 phase_near_m: 0.06             # ... near: within this (xy)
 phase_empty_below_m: 0.005     # ... closed with the measured opening below this: holding nothing (the hand opens)
 phase_one_tcp_waypoint: false  # ... the TCP for one waypoint after a gripper change only (tried: results/table1_tts_phase_once/)
+grasp_across_long_above: 0.4   # ... a grasp of an x elongated this much (0: a square, 1: a line) turned to close across its long side (0: off)
+y_remember_near_m: 0.2         # ... holding x, y's top as perceived from farther than this (xy), used when nearer (x and the hand hide it; 0: off)
+approach_within_m: 0.02        # ... a waypoint against x (hand open) or y (holding) approached from above: farther than this (xy), rise first
+approach_clear_m: 0.06         # ... to the anchor's perceived top + this, across at that height, then down (0 within_m: off)
+look_again_s: 1.0              # the subgoal's y, or x while not held, perceived in neither view this long: back to the start pose until it is (0: never)
+look_scan_m: 0.18              # ... then the start pose this far to the left and to the right in turn, each held look_again_s (0: the start pose only)

@@ -26,6 +26,7 @@ TtsController::TtsController(const TtsOptions& options) : options_(options), pla
   follow.control_period_s = 1.0 / specs().control_rate_hz;
   follow.max_speed_mps = options_.waypoint_speed_mps;
   follow.gripper_gate_m = options_.waypoint_gate_m;
+  follow.lead_m = options_.waypoint_lead_m;
   follower_ = policy::WaypointFollower(follow);
   tcp_latch_ = policy::WaypointLatch(options_.waypoint_gate_m);
 }
@@ -47,7 +48,12 @@ void TtsController::Reset(const EpisodeInfo& episode, const GroundTruth* /*groun
   pursued_.reset();
   relation_from_ = 0;
   last_.reset();
-  unseen_ = false;
+  unseen_ = lost_ = looking_ = false;
+  lost_since_ = 0;
+  look_pose_ = 0;
+  look_since_ = -1;
+  anchors_ = policy::Anchors{};
+  y_remembered_.reset();
   waypoint_.reset();
   follower_started_ = false;
   grip_closed_ = false;
@@ -102,7 +108,9 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
   const bool anchored = net.output == "anchored";
   const bool phase_mask = anchored && options_.phase_mask;
   // Where the anchors are perceived now: every chunk step's waypoint is decoded against them.
-  const policy::Anchors anchors = anchored ? policy::AnchorsOf(obs.robot.base_T_tcp, in.objects) : policy::Anchors{};
+  anchors_ = anchored ? policy::AnchorsOf(obs.robot.base_T_tcp, in.objects) : policy::Anchors{};
+  if (anchored && options_.y_remember_near_m > 0) RememberY(obs.robot);
+  const policy::Anchors& anchors = anchors_;
   if (phase_mask) in.anchors_allowed = policy::PhaseAnchors(anchors, hand, phase);
   const std::vector<float> out = policy_->Predict(in);
   std::vector<policy::PolicyAction> chunk;
@@ -112,10 +120,21 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
     if (anchored) {
       chunk.push_back(policy::DecodeAnchored(anchors, o));
       const int cls = static_cast<int>(std::lround(o[0]));  // DecodeAnchored checked it
+      if (policy::AnchorOfClass(cls) == policy::kAnchorX && !follower_.closed() &&
+          chunk.back().gripper_width_m < options_.grasp_close_below_m)
+        chunk.back().gripper_width_m = 0.0;
+      if (options_.release_open_above_m > 0 && policy::AnchorOfClass(cls) == policy::kAnchorY && follower_.closed() &&
+          chunk.back().gripper_width_m > options_.release_open_above_m)
+        chunk.back().gripper_width_m = follower_.options().open_width_m;
       if (options_.grasp_below_top_m > 0 && policy::AnchorOfClass(cls) == policy::kAnchorX &&
           chunk.back().gripper_width_m < follower_.options().close_below_m) {
         double& z = chunk.back().base_T_tcp_target.translation().z();
         z = std::min(z, anchors.position[policy::kAnchorX].z() - options_.grasp_below_top_m);
+      }
+      if (options_.grasp_across_long_above > 0 && policy::AnchorOfClass(cls) == policy::kAnchorX &&
+          anchors.long_strength_x >= options_.grasp_across_long_above) {
+        auto R = chunk.back().base_T_tcp_target.linear();
+        R = policy::TopDownRotation(policy::AcrossLongSide(policy::TcpYaw(R), anchors.long_yaw_x));
       }
       if (options_.grip_at_anchors)
         policy::KeepGripUnlessAtAnchor(policy::AnchorOfClass(cls), follower_.closed(), follower_.options().close_below_m,
@@ -185,8 +204,7 @@ Action TtsController::FollowWaypoint(const policy::PolicyAction& predicted, cons
       stall_anchor_ = tcp;
       stall_since_ = steps_;
     } else {
-      const policy::PolicyAction home{home_, follower_.closed() ? 0.0 : 1.0};  // the gripper as it is
-      return follower_.Step(home, robot);
+      return follower_.Step(PoseStep(robot, home_), robot);
     }
   }
   const double a = waypoint_ ? options_.waypoint_smoothing : 1.0;
@@ -204,6 +222,94 @@ Action TtsController::FollowWaypoint(const policy::PolicyAction& predicted, cons
   return follower_.Step(w, robot);
 }
 
+void TtsController::Approach(const robots::RobotState& robot, policy::PolicyAction* next) const {
+  const int anchor = policy::AnchorOfClass(anchor_);
+  // Down onto x with the hand open, onto y holding x; the lift and the retreat (the TCP) as given.
+  if (anchor == policy::kAnchorTcp || (anchor == policy::kAnchorX) == follower_.closed()) return;
+  const policy::ApproachOptions approach{options_.approach_within_m, options_.approach_clear_m};
+  const policy::ApproachTarget target = policy::ApproachFromAbove(
+      robot.base_T_tcp.translation(), next->base_T_tcp_target.translation(), anchors_.position[anchor].z(), approach);
+  next->base_T_tcp_target.translation() = target.position;
+  // Not there yet: no grasp or release on the way.
+  if (!target.descending) next->gripper_width_m = follower_.closed() ? 0.0 : follower_.options().open_width_m;
+}
+
+void TtsController::RememberY(const robots::RobotState& robot) {
+  if (!follower_.closed() || !anchors_.seen[policy::kAnchorY]) {
+    y_remembered_.reset();
+    return;
+  }
+  Eigen::Vector3d& y = anchors_.position[policy::kAnchorY];
+  const Eigen::Vector2d tcp = robot.base_T_tcp.translation().head<2>();
+  const bool near = (tcp - (y_remembered_ ? *y_remembered_ : y).head<2>()).norm() < options_.y_remember_near_m;
+  if (near && y_remembered_)
+    y = *y_remembered_;
+  else if (!near)
+    y_remembered_ = y;
+}
+
+void TtsController::ReleaseBelow(const robots::RobotState& robot, policy::PolicyAction* next) const {
+  // Over y (within approach_within_m, xy) at or below the release waypoint: open where the TCP
+  // is. The follower opens only within waypoint_gate_m of the waypoint; the policy's release
+  // waypoint over a box sat 2.5 cm above the hand pressing the cube down (dpp_seen seed 5103,
+  // a development seed: held over the box for 108 s).
+  if (options_.release_open_above_m <= 0 || anchor_ < 0 || policy::AnchorOfClass(anchor_) != policy::kAnchorY ||
+      !follower_.closed() || next->gripper_width_m < follower_.options().close_below_m)
+    return;
+  const Eigen::Vector3d tcp = robot.base_T_tcp.translation();
+  const Eigen::Vector3d w = next->base_T_tcp_target.translation();
+  if ((tcp - w).head<2>().norm() <= std::max(options_.approach_within_m, options_.waypoint_gate_m) &&
+      tcp.z() <= w.z() + options_.waypoint_gate_m)
+    next->base_T_tcp_target.translation() = tcp;
+}
+
+bool TtsController::LookAgain(const robots::RobotState& robot, StepReport* report) {
+  // lost_s: how long lost_ has held (lost or found); a look ends once found for half of
+  // look_again_s (perception flickers as the arm moves over what it looks for).
+  const double lost_s = static_cast<double>(steps_ - lost_since_) / specs().control_rate_hz;
+  const bool look = lost_ ? lost_s >= options_.look_again_s : looking_ && lost_s < 0.5 * options_.look_again_s;
+  if (!look || options_.look_again_s <= 0 || !follower_started_) {
+    looking_ = false;
+    return false;
+  }
+  if (!looking_) {
+    char event[128];
+    std::snprintf(event, sizeof event, "perception: not perceived for %.1f s: back to the start pose to look again",
+                  options_.look_again_s);
+    report->events.push_back(event);
+    looking_ = true;
+    look_pose_ = 0;
+    look_since_ = -1;
+  }
+  // The start pose, then (look_scan_m) the same pose that far to the left and to the right, each
+  // held look_again_s once reached: the start pose itself may hide what the arm last pushed.
+  const int poses = options_.look_scan_m > 0 ? 3 : 1;
+  static const double kSide[] = {0.0, 1.0, -1.0};
+  Eigen::Isometry3d pose = home_;
+  pose.translation().y() += kSide[look_pose_] * options_.look_scan_m;
+  if ((robot.base_T_tcp.translation() - pose.translation()).norm() < 0.02 && look_since_ < 0) look_since_ = steps_;
+  if (look_since_ >= 0 &&
+      static_cast<double>(steps_ - look_since_) / specs().control_rate_hz >= options_.look_again_s) {
+    look_pose_ = (look_pose_ + 1) % poses;
+    look_since_ = -1;
+  }
+  last_ = follower_.Step(PoseStep(robot, pose), robot);
+  return true;
+}
+
+policy::PolicyAction TtsController::PoseStep(const robots::RobotState& robot, const Eigen::Isometry3d& pose) const {
+  policy::PolicyAction to{pose, follower_.closed() ? 0.0 : follower_.options().open_width_m};  // the gripper as it is
+  if (options_.approach_within_m > 0) {
+    // Up first, then across: a straight line from low over the table pushes what lies on it
+    // towards the robot (dpp_perturbed: snatched cubes pushed off the table).
+    const policy::ApproachOptions up{options_.approach_within_m, 0.0};
+    to.base_T_tcp_target.translation() =
+        policy::ApproachFromAbove(robot.base_T_tcp.translation(), pose.translation(), pose.translation().z(), up)
+            .position;
+  }
+  return to;
+}
+
 Action TtsController::Step(const Observation& obs, StepReport* report) {
   ++steps_;
   planning_.Step(obs, report);
@@ -215,6 +321,7 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
     chunks_.clear();
     waypoint_.reset();
     tcp_latch_.Reset();
+    y_remembered_.reset();
     const int code = planning_.RelationCode(pursue->subject, pursue->object);
     relation_from_ = code >= 0 ? code : relations::Code(relations::kApart);
     pursued_ = pursue;
@@ -243,18 +350,29 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
                                             " not perceived in either view"
                                       : ": perceived again"));
   }
+  // Lost: y unseen, or x unseen and not in the hand (held, the fingers and the hand hide it).
+  const bool holding =
+      follower_started_ && follower_.closed() && obs.robot.gripper_width_m >= options_.phase_empty_below_m;
+  const bool lost = !seen_y || (!seen_x && !holding);
+  if (lost != lost_) {
+    lost_ = lost;
+    lost_since_ = steps_;
+  }
   if (waypoints_) {
     if (follower_started_ && follower_.closed() != grip_closed_) {
       grip_closed_ = follower_.closed();
       grip_changed_xy_ = obs.robot.base_T_tcp.translation().head<2>();
       tcp_reached_at_change_ = tcp_latch_.reached();
     }
+    if (LookAgain(obs.robot, report)) return *last_;
     policy::PolicyAction next = PredictChunk(obs, *pursue, report).front();
     if (anchor_ >= 0 && policy::AnchorOfClass(anchor_) == policy::kAnchorTcp && options_.latch_tcp_waypoints) {
       next = tcp_latch_.Follow(next, obs.robot.base_T_tcp.translation());
     } else {
       tcp_latch_.Reset();
     }
+    if (anchor_ >= 0 && options_.approach_within_m > 0) Approach(obs.robot, &next);
+    ReleaseBelow(obs.robot, &next);
     last_ = FollowWaypoint(next, obs.robot, report);
     return *last_;
   }

@@ -20,6 +20,7 @@
 
 #include "controllers/controller.h"
 #include "controllers/tts/loop/planning_stack.h"
+#include "controllers/tts/policy/approach.h"
 #include "controllers/tts/policy/phase_mask.h"
 #include "controllers/tts/policy/policy_input.h"
 #include "controllers/tts/policy/policy_model.h"
@@ -49,6 +50,21 @@ class TtsController final : public Controller {
   // A waypoint policy's action: the (averaged) waypoint, followed; or, after a stall, the way
   // back to the start pose.
   Action FollowWaypoint(const policy::PolicyAction& waypoint, const robots::RobotState& robot, StepReport* report);
+  // approach_within_m: a waypoint against x (hand open) or y (holding) approached from above
+  // (policy/approach.h), the gripper as it is until the descent.
+  void Approach(const robots::RobotState& robot, policy::PolicyAction* next) const;
+  // look_again_s: the subgoal's y, or x while not held, perceived in neither view this long:
+  // to the start pose, and held there while it stays unseen (last_ is then this step's action).
+  bool LookAgain(const robots::RobotState& robot, StepReport* report);
+  // y_remember_near_m: while holding, y's perceived top as last perceived with the TCP farther
+  // than this (xy) from it, used in anchors_ when nearer (x and the hand hide y then).
+  void RememberY(const robots::RobotState& robot);
+  // release_open_above_m: a release asked for over y, with the TCP at or below its waypoint,
+  // happens where the TCP is.
+  void ReleaseBelow(const robots::RobotState& robot, policy::PolicyAction* next) const;
+  // The next waypoint on the way to `pose` (the start pose, a look pose): with
+  // approach_within_m, straight up to its height first.
+  policy::PolicyAction PoseStep(const robots::RobotState& robot, const Eigen::Isometry3d& pose) const;
 
   TtsOptions options_;
   loop::PlanningStack planning_;
@@ -77,6 +93,15 @@ class TtsController final : public Controller {
   int relation_from_ = 0;
   std::optional<Action> last_;
   bool unseen_ = false;  // the subgoal's x or y perceived in neither view (reported on change)
+  // look_again_s: y unseen, or x unseen and not held, since step lost_since_; looking_: on the
+  // way to (or at) the start pose.
+  bool lost_ = false;
+  long lost_since_ = 0;
+  bool looking_ = false;
+  int look_pose_ = 0;      // look_scan_m: which look pose (start, left, right)
+  long look_since_ = -1;   // the step it was reached, -1 before
+  policy::Anchors anchors_;  // output: anchored: where the anchors were perceived this step
+  std::optional<Eigen::Vector3d> y_remembered_;  // y_remember_near_m
 };
 
 }  // namespace tts::controllers::tts_loop

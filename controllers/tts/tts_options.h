@@ -36,6 +36,9 @@ struct TtsOptions {
   double waypoint_speed_mps = 0.15;
   double waypoint_gate_m = 0.015;
   double waypoint_smoothing = 1.0;
+  // The TCP's path stepped from the last commanded position, at most this far ahead of the TCP as
+  // measured (policy/waypoint_follower.h; 0: from the measured TCP each step).
+  double waypoint_lead_m = 0.0;
   // Keep only the yaw of a waypoint's rotation, the gripper pointing down (the demos' grasps and
   // placements are top-down).
   bool waypoint_top_down = true;
@@ -52,6 +55,15 @@ struct TtsOptions {
   // this below x's perceived top, so that the hand closes around x rather than over it (0: off;
   // 0.02: dsb_seen 4/20 from 0/20, results/table1_tts_grasp_cap/).
   double grasp_below_top_m = 0.02;
+  // output: anchored: against x with the hand open, a predicted opening below this is a grasp
+  // (elsewhere the follower's 0.04 m). The demos' openings are 0.08 or 0; regressed, the opening
+  // over x came out between (dsb_seen seed 1000: 0.042 m, the hand hovering 2 cm over the brown
+  // weight for 100 s, sent back by the stall recovery nine times).
+  double grasp_close_below_m = 0.05;
+  // ... and against y holding x, a predicted opening above this is a release, made where the TCP
+  // is once it is over the waypoint (xy) and no higher than it (the policy's opening over a box
+  // stayed at 0-3.5 cm while it pressed the cube down, dpp_seen seed 5103). 0: off.
+  double release_open_above_m = 0.025;
   // output: anchored: the gripper closes only at a waypoint against x and opens only at one
   // against x or y; against the TCP it stays as it is. In the demos a grasp is at x and a release
   // at y; a closing against the TCP is the lift after a grasp predicted with an empty hand.
@@ -71,6 +83,29 @@ struct TtsOptions {
   // results/table1_tts_phase_once/ (a policy holding x no longer hovers against the TCP, ss_unseen
   // 8 -> 12 of 20, but ss_seen 12 -> 8 and dpp_unseen 10 -> 5).
   bool phase_one_tcp_waypoint = false;
+  // output: anchored: a waypoint against x (the hand open) or y (holding) approached from above
+  // (policy/approach.h): more than approach_within_m (xy) from it, the TCP first rises to the
+  // anchor's perceived top + approach_clear_m and moves across at that height; the gripper
+  // changes only in the descent. 0: off.
+  // output: anchored: a waypoint against an x whose perceived top is elongated (its long side's
+  // strength, perception/object_estimate.h, at least this) turned so that the pads close across
+  // it (dpp's bitter melon and corn: 14 and 13.4 cm long, the hand opens 8 cm). 0: off.
+  double grasp_across_long_above = 0.4;
+  // output: anchored: while holding x, y's perceived top is remembered from where the TCP was
+  // farther than this (xy) from it and used when nearer: over y, x and the hand hide part of it
+  // (dsb_seen seed 1000: the right pan's top jumped 6 cm from step to step with the weight over
+  // it, and the release never came). 0: off.
+  double y_remember_near_m = 0.2;
+  double approach_within_m = 0.02;
+  double approach_clear_m = 0.06;
+  // The subgoal's y, or x while not held, perceived in neither view for look_again_s: back to
+  // the start pose, the arm out of the third-person view, and held there until it is perceived
+  // again (0: never). A held x hidden by the fingers is not lost.
+  double look_again_s = 1.0;
+  // ... and, while it stays unseen, the start pose this far (m) to the left and to the right in
+  // turn, each held look_again_s (the start pose itself hid a snatched cube under the arm in
+  // dpp_perturbed seed 7101, a development seed). 0: the start pose only.
+  double look_scan_m = 0.18;
 };
 
 // Reads and checks the settings. Throws config::ConfigError naming the source and the key.
@@ -86,16 +121,25 @@ void DescribeFields(TtsOptions& o, V& v) {
   v("waypoint_speed_mps", o.waypoint_speed_mps);
   v("waypoint_gate_m", o.waypoint_gate_m);
   v("waypoint_smoothing", o.waypoint_smoothing);
+  v("waypoint_lead_m", o.waypoint_lead_m);
   v("waypoint_top_down", o.waypoint_top_down);
   v("stall_s", o.stall_s);
   v("stall_radius_m", o.stall_radius_m);
   v("latch_tcp_waypoints", o.latch_tcp_waypoints);
   v("grasp_below_top_m", o.grasp_below_top_m);
+  v("grasp_close_below_m", o.grasp_close_below_m);
+  v("release_open_above_m", o.release_open_above_m);
   v("grip_at_anchors", o.grip_at_anchors);
   v("phase_mask", o.phase_mask);
   v("phase_near_m", o.phase_near_m);
   v("phase_empty_below_m", o.phase_empty_below_m);
   v("phase_one_tcp_waypoint", o.phase_one_tcp_waypoint);
+  v("grasp_across_long_above", o.grasp_across_long_above);
+  v("y_remember_near_m", o.y_remember_near_m);
+  v("approach_within_m", o.approach_within_m);
+  v("approach_clear_m", o.approach_clear_m);
+  v("look_again_s", o.look_again_s);
+  v("look_scan_m", o.look_scan_m);
 }
 
 }  // namespace tts::controllers::tts_loop

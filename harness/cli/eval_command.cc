@@ -35,6 +35,7 @@ struct EvalArgs {
   std::string config;
   std::vector<std::string> overrides;
   int episodes = 20;
+  int first_episode = 0;
   int jobs = 1;
   std::string out;
   bool no_traces = false;
@@ -97,6 +98,11 @@ void AddEval(CLI::App& app) {
   cmd->add_option("--episodes", a->episodes, "episodes per scenario")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
+  cmd->add_option("--first-episode", a->first_episode,
+                  "run episodes K .. K+episodes-1 (episode i uses the setting's seed base + i; Table I is 0..19, "
+                  "episodes from 100 on are for development)")
+      ->check(CLI::Range(0, 10000000))
+      ->capture_default_str();
   cmd->add_option("--jobs", a->jobs, "worker processes")->check(CLI::Range(1, 256))->capture_default_str();
   cmd->add_option("--out", a->out, "results directory")->required()->check(NotAFlag());
   cmd->add_flag("--no-traces", a->no_traces, "do not write per-episode traces");
@@ -123,6 +129,7 @@ void AddEval(CLI::App& app) {
     o.controller_config = a->config;
     o.controller_overrides = a->overrides;
     o.episodes = a->episodes;
+    o.first_episode = a->first_episode;
     o.jobs = a->jobs;
     o.out_dir = a->out;
     o.write_traces = !a->no_traces;

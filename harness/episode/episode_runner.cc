@@ -316,10 +316,16 @@ metrics::ResultRecord Episode::Run() {
     record_.perturbations.push_back({p.name, scenarios::ToString(p.realized), p.firings, p.expected_firings, p.what});
   const std::vector<Triplet> goal = task_.goal();
   record_.subgoals_total = static_cast<int>(goal.size());
+  // Where every object ended (world frame, mm): what a failure's trace needs to be read.
+  nlohmann::ordered_json final_mm = nlohmann::ordered_json::object();
   if (rig_) {
     const scenarios::SceneState scene = rig_->world().SceneSnapshot();
     for (const Triplet& g : goal) record_.subgoals_reached += scenarios::Holds(scene, task_.relation_scene(), g);
     record_.sim_time_s = t();
+    for (const scenarios::ObjectState& o : scene.objects) {
+      const Eigen::Vector3d p = 1000 * o.world_T_object.translation();
+      final_mm[o.name] = {std::lround(p.x()), std::lround(p.y()), std::lround(p.z())};
+    }
   }
   record_.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   trace_.Write(record_.sim_time_s, "outcome",
@@ -327,7 +333,8 @@ metrics::ResultRecord Episode::Run() {
                 {"success", record_.success},
                 {"reason", record_.failure_reason},
                 {"subgoals_reached", record_.subgoals_reached},
-                {"subgoals_total", record_.subgoals_total}});
+                {"subgoals_total", record_.subgoals_total},
+                {"objects_mm", final_mm}});
   return record_;
 }
 

@@ -23,7 +23,15 @@ Anchors AnchorsOf(const Eigen::Isometry3d& tcp_now, const std::vector<float>& ob
   }
   // x's sides (feature 6: their yaw relative to the TCP's, folded to +-45 degrees).
   a.yaw[kAnchorX] = tcp_yaw + objects[6];
+  // Its longer side (feature 8: relative to the TCP's yaw, folded to +-90 degrees; 9: strength).
+  a.long_yaw_x = tcp_yaw + objects[8];
+  a.long_strength_x = objects[9];
   return a;
+}
+
+double AcrossLongSide(double yaw, double long_yaw) {
+  // The pads close along (-sin yaw, cos yaw): across the long side with the TCP's x along it.
+  return long_yaw + M_PI * std::round((yaw - long_yaw) / M_PI);
 }
 
 void EncodeAnchored(const Anchors& anchors, const PolicyAction& target, bool x_held, double radius_m, float* out,

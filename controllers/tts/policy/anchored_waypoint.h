@@ -50,6 +50,9 @@ struct Anchors {
   Eigen::Vector3d position[kNumAnchors];
   bool seen[kNumAnchors] = {true, false, false};
   double yaw[kNumAnchors] = {0, 0, 0};  // the yaw the rotation is relative to
+  // x's longer side: its yaw (modulo a half turn) and how much longer it is than the short one
+  // (0 for a square or a circle; perception/object_estimate.h).
+  double long_yaw_x = 0, long_strength_x = 0;
 };
 // Throws std::invalid_argument on an object token of another size.
 Anchors AnchorsOf(const Eigen::Isometry3d& tcp_now, const std::vector<float>& objects);
@@ -60,5 +63,9 @@ void EncodeAnchored(const Anchors& anchors, const PolicyAction& target, bool x_h
                     bool grip_classes = false, bool grip = false);
 // And back: a prediction (kAnchoredSize numbers, the class as its index) as a top-down pose.
 PolicyAction DecodeAnchored(const Anchors& anchors, const float* out);
+
+// The top-down yaw nearest to `yaw` whose pads close across a side of yaw `long_yaw` (the TCP's
+// x along it): for a grasp of an elongated object, whose long side may not fit the hand.
+double AcrossLongSide(double yaw, double long_yaw);
 
 }  // namespace tts::policy

@@ -9,6 +9,8 @@
 //    the expert's gripper primitive waits (a Franka Hand grasp is a blocking call too).
 // Reads only proprioception and the policy's output.
 
+#include <optional>
+
 #include <Eigen/Geometry>
 
 #include "controllers/controller.h"
@@ -25,6 +27,9 @@ struct WaypointFollowerOptions {
   double open_width_m = 0.08;
   double gripper_still_mps = 0.004; // the opening changing slower than this has finished
   double gripper_wait_max_s = 2.0;
+  // The path is stepped from the last commanded position, at most this far ahead of the TCP as
+  // measured (0: from the measured TCP each step, whose tracking lag then adds up).
+  double lead_m = 0.0;
 };
 
 class WaypointFollower {
@@ -48,6 +53,7 @@ class WaypointFollower {
   double last_width_m_ = 0;
   int still_steps_ = 0;
   Eigen::Isometry3d hold_ = Eigen::Isometry3d::Identity();
+  std::optional<Eigen::Vector3d> commanded_;  // lead_m: the last commanded position
 };
 
 }  // namespace tts::policy

@@ -90,6 +90,8 @@ TEST(TtsController, OverridesLandInTheSettingsAndUnknownKeysAreRefused) {
   EXPECT_NE(error({"ensemble_k=3"}).find("ensemble_k"), std::string::npos) << error({"ensemble_k=3"});
   EXPECT_NE(error({"ensemble_m=-1"}).find("ensemble_m"), std::string::npos);
   EXPECT_NE(error({"variant=clever"}).find("variant"), std::string::npos);
+  EXPECT_NE(error({"look_again_s=-1"}).find("look_again_s"), std::string::npos);
+  EXPECT_NE(error({"grasp_across_long_above=2"}).find("grasp_across_long_above"), std::string::npos);
   EXPECT_NE(error({"policy_checkpoint=nowhere.pt"}).find("nowhere.pt"), std::string::npos);
 }
 

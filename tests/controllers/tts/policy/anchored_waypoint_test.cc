@@ -130,5 +130,27 @@ TEST(AnchoredWaypoint, WithGripClassesWhereTheGripperActsIsAClassOfItsOwn) {
   EXPECT_EQ(d[0], kAnchorTcp);
 }
 
+TEST(AcrossLongSide, ThePadsCloseAcrossTheLongSideWithTheLeastTurn) {
+  for (double long_yaw : {-1.4, -0.3, 0.0, 0.8, 1.5}) {
+    const Eigen::Vector2d along(std::cos(long_yaw), std::sin(long_yaw));
+    for (double yaw : {-3.0, -1.0, 0.0, 0.5, 2.0, 3.1}) {
+      const double turned = AcrossLongSide(yaw, long_yaw);
+      // The pads close along the TCP's y axis (the Panda's fingers).
+      const Eigen::Vector3d close = TopDownRotation(turned).col(1);
+      EXPECT_NEAR(close.head<2>().dot(along), 0.0, 1e-9) << long_yaw << " " << yaw;
+      EXPECT_LE(std::abs(turned - yaw), M_PI / 2 + 1e-9) << long_yaw << " " << yaw;
+    }
+  }
+}
+
+TEST(AcrossLongSide, AnchorsCarryXsLongSide) {
+  Scene s({0.4, 0, 0.3}, 0.2, kX, 0.5, kY);
+  s.objects[8] = 0.6f;  // relative to the TCP's yaw
+  s.objects[9] = 0.7f;
+  const Anchors anchors = AnchorsOf(s.tcp, s.objects);
+  EXPECT_NEAR(anchors.long_yaw_x, 0.8, 1e-6);
+  EXPECT_NEAR(anchors.long_strength_x, 0.7, 1e-6);
+}
+
 }  // namespace
 }  // namespace tts::policy

@@ -93,5 +93,30 @@ TEST(WaypointFollower, AGripperThatNeverSettlesIsWaitedForAtMostTheLimit) {
   EXPECT_LE(steps, 6);
 }
 
+TEST(WaypointFollower, WithALeadThePathIsSteppedFromTheLastCommandNotTheLaggingTcp) {
+  WaypointFollowerOptions o = Options();
+  o.lead_m = 0.03;
+  WaypointFollower f(o);
+  auto robot = At({0.5, 0, 0.3}, 0.08);
+  f.Reset(robot);
+  const PolicyAction down = Waypoint({0.5, 0, 0.1}, 0.08);
+  auto a = f.Step(down, robot);
+  EXPECT_NEAR(a.base_T_tcp_target.translation().z(), 0.29, 1e-9);
+  // The arm lags 1 cm behind and drifts 5 mm sideways: the next command continues the straight
+  // path from the last one (without a lead it would start from the drifted TCP).
+  robot = At({0.505, 0, 0.30}, 0.08);
+  a = f.Step(down, robot);
+  EXPECT_NEAR(a.base_T_tcp_target.translation().x(), 0.5, 1e-9);
+  EXPECT_NEAR(a.base_T_tcp_target.translation().z(), 0.28, 1e-9);
+  // Blocked (the TCP does not follow): the command stays within lead_m of it.
+  for (int i = 0; i < 10; ++i) a = f.Step(down, robot);
+  EXPECT_LE((a.base_T_tcp_target.translation() - robot.base_T_tcp.translation()).norm(), 0.03 + 0.01 + 1e-9);
+  o.lead_m = 0;
+  WaypointFollower g(o);
+  g.Reset(At({0.5, 0, 0.3}, 0.08));
+  g.Step(down, At({0.5, 0, 0.3}, 0.08));
+  EXPECT_NEAR(g.Step(down, robot).base_T_tcp_target.translation().x(), 0.505, 1e-3);
+}
+
 }  // namespace
 }  // namespace tts::policy
