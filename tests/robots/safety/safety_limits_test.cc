@@ -22,8 +22,11 @@ std::string PandaYaml() {
 }
 
 // Writes `text` to a temporary file and loads it; returns the error message, or "" if it loaded.
+// The file is named after the test: CTest runs this binary's tests in parallel processes, which
+// raced on one shared name (one read another's half-written file).
 std::string LoadError(const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/safety_limits_test.yaml";
+  const std::string path = ::testing::TempDir() + "/safety_limits_test_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
   std::ofstream(path) << text;
   try {
     LoadSafetyLimits(path);
