@@ -17,10 +17,11 @@ TtsController::TtsController(const TtsOptions& options) : options_(options), pla
   const auto& net = policy_->config().network;
   if (net.track_prior && (tracker_->config().network.max_points != net.track_points ||
                           tracker_->config().network.horizon != net.track_horizon))
-    throw std::runtime_error(options_.track_checkpoint + ": its " + std::to_string(tracker_->config().network.max_points) +
-                             " points over " + std::to_string(tracker_->config().network.horizon) +
-                             " steps do not fit the policy " + options_.policy_checkpoint + " (" +
-                             std::to_string(net.track_points) + " over " + std::to_string(net.track_horizon) + ")");
+    throw std::runtime_error(options_.track_checkpoint + ": its " +
+                             std::to_string(tracker_->config().network.max_points) + " points over " +
+                             std::to_string(tracker_->config().network.horizon) + " steps do not fit the policy " +
+                             options_.policy_checkpoint + " (" + std::to_string(net.track_points) + " over " +
+                             std::to_string(net.track_horizon) + ")");
   waypoints_ = net.output != "chunk";
   policy::WaypointFollowerOptions follow;
   follow.control_period_s = 1.0 / specs().control_rate_hz;
@@ -133,12 +134,14 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
       }
       if (options_.grasp_across_long_above > 0 && policy::AnchorOfClass(cls) == policy::kAnchorX &&
           anchors.long_strength_x >= options_.grasp_across_long_above) {
-        auto R = chunk.back().base_T_tcp_target.linear();
-        R = policy::TopDownRotation(policy::AcrossLongSide(policy::TcpYaw(R), anchors.long_yaw_x));
+        const double yaw = policy::TcpYaw(chunk.back().base_T_tcp_target.rotation());
+        chunk.back().base_T_tcp_target.linear() =
+            policy::TopDownRotation(policy::AcrossLongSide(yaw, anchors.long_yaw_x));
       }
       if (options_.grip_at_anchors)
-        policy::KeepGripUnlessAtAnchor(policy::AnchorOfClass(cls), follower_.closed(), follower_.options().close_below_m,
-                                       follower_.options().open_width_m, &chunk.back());
+        policy::KeepGripUnlessAtAnchor(policy::AnchorOfClass(cls), follower_.closed(),
+                                       follower_.options().close_below_m, follower_.options().open_width_m,
+                                       &chunk.back());
       if (phase_mask && policy::HoldingNothing(hand, phase) && !follower_.waiting_for_gripper())
         chunk.back().gripper_width_m = follower_.options().open_width_m;
       if (cls != anchor_) {
@@ -345,10 +348,10 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
     }
   if ((!seen_x || !seen_y) != unseen_) {
     unseen_ = !seen_x || !seen_y;
-    report->events.push_back("perception: " + pursue->ToString() +
-                             (unseen_ ? std::string(": ") + (seen_x ? pursue->object : pursue->subject) +
-                                            " not perceived in either view"
-                                      : ": perceived again"));
+    report->events.push_back(
+        "perception: " + pursue->ToString() +
+        (unseen_ ? std::string(": ") + (seen_x ? pursue->object : pursue->subject) + " not perceived in either view"
+                 : ": perceived again"));
   }
   // Lost: y unseen, or x unseen and not in the hand (held, the fingers and the hand hide it).
   const bool holding =
