@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <set>
 #include <stdexcept>
 
 #include "common/config/data_path.h"
@@ -91,6 +93,26 @@ StoredResult CheckStoredResult(const std::string& path, const std::string& confi
   return r.config_hash == config_hash ? StoredResult::kDone : StoredResult::kOtherConfig;
 }
 
+// A worker killed while it saved its result (the sweep killed, its workers with it) leaves
+// RESULT.tmp.PID behind (metrics::SaveResultAtomically writes there, then renames). The
+// episodes about to run are this sweep's alone (the output lock), so their leftovers go.
+void RemoveHalfWritten(const std::vector<Job>& todo) {
+  std::map<std::filesystem::path, std::set<std::string>> by_dir;
+  for (const Job& job : todo) {
+    const std::filesystem::path p(job.result_path);
+    by_dir[p.parent_path()].insert(p.filename().string() + ".tmp.");
+  }
+  for (const auto& [dir, prefixes] : by_dir) {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+      const std::string name = entry.path().filename().string();
+      const size_t dot = name.find(".tmp.");
+      if (dot != std::string::npos && prefixes.count(name.substr(0, dot + 5)))
+        std::filesystem::remove(entry.path(), ec);
+    }
+  }
+}
+
 }  // namespace
 
 std::string ScenarioPath(const std::string& name_or_path) {
@@ -167,6 +189,7 @@ SweepSummary RunSweep(const SweepOptions& options) {
                             "run's; write to a new --out, or delete those results to run them again");
   }
   for (const Job& job : todo) std::filesystem::create_directories(std::filesystem::path(job.result_path).parent_path());
+  RemoveHalfWritten(todo);
 
   process::Progress progress(static_cast<int>(todo.size()));
   auto label = [](const Job& job) { return job.spec.name + " seed " + std::to_string(job.seed); };

@@ -96,6 +96,28 @@ TEST(Sweep, KilledMidRunAndRerunCompletesEveryEpisodeOnce) {
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
 }
 
+// A result a killed worker left half-written (RESULT.tmp.PID, never renamed) is removed when the
+// rerun runs its episode: the deterministic case of the kill above, whose timing is chance.
+TEST(Sweep, AHalfWrittenResultOfAKilledRunIsRemovedWhenItsEpisodeRunsAgain) {
+  const std::string dir = FreshDir("sweep_half_written");
+  const std::string scenario = ShortScenarioFile(dir), out = dir + "/results";
+  int status = 0;
+  waitpid(StartEval(scenario, out), &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  std::vector<fs::path> results = Files(out, ".json");
+  ASSERT_EQ(results.size(), 6u);
+  // As if the worker of one episode was killed between writing and renaming.
+  const fs::path lost = results.front();
+  const fs::path half = lost.string() + ".tmp.999999";
+  fs::rename(lost, half);
+  waitpid(StartEval(scenario, out), &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_TRUE(fs::exists(lost));
+  EXPECT_FALSE(fs::exists(half));
+  EXPECT_EQ(Files(out, ".json").size(), 6u);
+}
+
 // A tts eval into a folder another eval is still writing is refused (harness/eval/output_lock.h)
 // and writes nothing; once the other is done it runs every episode. The other eval is stood in
 // for by this process holding its lock: a real first eval of the idle controller could finish
