@@ -311,7 +311,7 @@ void SaveResultAtomically(const ResultRecord& record, const std::string& path) {
     throw std::runtime_error("cannot create directory '" + parent.string() + "' for result '" + path +
                              "': " + ec.message());
 
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const std::string tmp = path + kResultTemporaryInfix + std::to_string(::getpid());
   auto fail = [&](const std::string& what) {
     const std::string reason = std::strerror(errno);
     ::unlink(tmp.c_str());

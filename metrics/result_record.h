@@ -102,6 +102,9 @@ ResultRecord ResultFromJson(const std::string& text, const std::string& source);
 // Reads and parses one file. Throws std::runtime_error naming the path.
 ResultRecord LoadResult(const std::string& path);
 
+// What a result's temporary file adds to its path, before the writer's pid.
+inline constexpr char kResultTemporaryInfix[] = ".tmp.";
+
 // Writes to `path + ".tmp.<pid>"`, fsyncs, then renames onto `path`, so a reader (or a writer
 // killed midway) never leaves a half-written result at `path`. Creates missing parent
 // directories. Throws std::invalid_argument for an invalid record and std::runtime_error

@@ -10,6 +10,12 @@
 #include "common/relations/vocabulary.h"
 
 namespace tts::controllers::tts_loop {
+namespace {
+
+// The TCP this near the start pose (or a look pose) has reached it.
+constexpr double kPoseReachedM = 0.02;
+
+}  // namespace
 
 TtsController::TtsController(const TtsOptions& options) : options_(options), planning_(options.planning) {
   tracker_ = track::TrackPredictor::Load(config::ResolveDataPath(options_.track_checkpoint));
@@ -101,11 +107,8 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
   policy::PolicyInput in =
       policy::BuildPolicyInput(obs.views, instances, obs.robot, spec, net.image_px, track_in ? &*track_in : nullptr,
                                track_out ? &*track_out : nullptr, net.object_estimates);
-  const policy::HandPhase hand{follower_.closed(), obs.robot.gripper_width_m,
-                               obs.robot.base_T_tcp.translation().head<2>(), grip_changed_xy_,
-                               tcp_latch_.reached() - tcp_reached_at_change_};
-  const policy::PhaseMaskOptions phase{options_.phase_near_m, options_.phase_empty_below_m,
-                                       options_.phase_one_tcp_waypoint};
+  const policy::HandPhase hand = Hand(obs.robot);
+  const policy::PhaseMaskOptions phase = PhaseOptions();
   const bool anchored = net.output == "anchored";
   const bool phase_mask = anchored && options_.phase_mask;
   // Where the anchors are perceived now: every chunk step's waypoint is decoded against them.
@@ -202,7 +205,7 @@ Action TtsController::FollowWaypoint(const policy::PolicyAction& predicted, cons
     report->events.push_back(event);
   }
   if (recovering_) {
-    if ((tcp - home_.translation()).norm() < 0.02) {
+    if ((tcp - home_.translation()).norm() < kPoseReachedM) {
       recovering_ = false;
       stall_anchor_ = tcp;
       stall_since_ = steps_;
@@ -225,6 +228,15 @@ Action TtsController::FollowWaypoint(const policy::PolicyAction& predicted, cons
   return follower_.Step(w, robot);
 }
 
+policy::HandPhase TtsController::Hand(const robots::RobotState& robot) const {
+  return {follower_.closed(), robot.gripper_width_m, robot.base_T_tcp.translation().head<2>(), grip_changed_xy_,
+          tcp_latch_.reached() - tcp_reached_at_change_};
+}
+
+policy::PhaseMaskOptions TtsController::PhaseOptions() const {
+  return {options_.phase_near_m, options_.phase_empty_below_m, options_.phase_one_tcp_waypoint};
+}
+
 void TtsController::Approach(const robots::RobotState& robot, policy::PolicyAction* next) const {
   const int anchor = policy::AnchorOfClass(anchor_);
   // Down onto x with the hand open, onto y holding x; the lift and the retreat (the TCP) as given.
@@ -234,7 +246,7 @@ void TtsController::Approach(const robots::RobotState& robot, policy::PolicyActi
       robot.base_T_tcp.translation(), next->base_T_tcp_target.translation(), anchors_.position[anchor].z(), approach);
   next->base_T_tcp_target.translation() = target.position;
   // Not there yet: no grasp or release on the way.
-  if (!target.descending) next->gripper_width_m = follower_.closed() ? 0.0 : follower_.options().open_width_m;
+  if (!target.descending) next->gripper_width_m = follower_.held_opening();
 }
 
 void TtsController::RememberY(const robots::RobotState& robot) {
@@ -290,7 +302,8 @@ bool TtsController::LookAgain(const robots::RobotState& robot, StepReport* repor
   static const double kSide[] = {0.0, 1.0, -1.0};
   Eigen::Isometry3d pose = home_;
   pose.translation().y() += kSide[look_pose_] * options_.look_scan_m;
-  if ((robot.base_T_tcp.translation() - pose.translation()).norm() < 0.02 && look_since_ < 0) look_since_ = steps_;
+  if ((robot.base_T_tcp.translation() - pose.translation()).norm() < kPoseReachedM && look_since_ < 0)
+    look_since_ = steps_;
   if (look_since_ >= 0 &&
       static_cast<double>(steps_ - look_since_) / specs().control_rate_hz >= options_.look_again_s) {
     look_pose_ = (look_pose_ + 1) % poses;
@@ -301,7 +314,7 @@ bool TtsController::LookAgain(const robots::RobotState& robot, StepReport* repor
 }
 
 policy::PolicyAction TtsController::PoseStep(const robots::RobotState& robot, const Eigen::Isometry3d& pose) const {
-  policy::PolicyAction to{pose, follower_.closed() ? 0.0 : follower_.options().open_width_m};  // the gripper as it is
+  policy::PolicyAction to{pose, follower_.held_opening()};
   if (options_.approach_within_m > 0) {
     // Up first, then across: a straight line from low over the table pushes what lies on it
     // towards the robot (dpp_perturbed: snatched cubes pushed off the table).
@@ -354,8 +367,7 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
                  : ": perceived again"));
   }
   // Lost: y unseen, or x unseen and not in the hand (held, the fingers and the hand hide it).
-  const bool holding =
-      follower_started_ && follower_.closed() && obs.robot.gripper_width_m >= options_.phase_empty_below_m;
+  const bool holding = follower_started_ && policy::Holding(Hand(obs.robot), PhaseOptions());
   const bool lost = !seen_y || (!seen_x && !holding);
   if (lost != lost_) {
     lost_ = lost;

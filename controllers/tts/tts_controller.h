@@ -50,6 +50,9 @@ class TtsController final : public Controller {
   // A waypoint policy's action: the (averaged) waypoint, followed; or, after a stall, the way
   // back to the start pose.
   Action FollowWaypoint(const policy::PolicyAction& waypoint, const robots::RobotState& robot, StepReport* report);
+  // The hand's phase now (policy/phase_mask.h), from the follower's gripper state and the robot.
+  policy::HandPhase Hand(const robots::RobotState& robot) const;
+  policy::PhaseMaskOptions PhaseOptions() const;
   // approach_within_m: a waypoint against x (hand open) or y (holding) approached from above
   // (policy/approach.h), the gripper as it is until the descent.
   void Approach(const robots::RobotState& robot, policy::PolicyAction* next) const;

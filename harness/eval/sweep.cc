@@ -100,14 +100,15 @@ void RemoveHalfWritten(const std::vector<Job>& todo) {
   std::map<std::filesystem::path, std::set<std::string>> by_dir;
   for (const Job& job : todo) {
     const std::filesystem::path p(job.result_path);
-    by_dir[p.parent_path()].insert(p.filename().string() + ".tmp.");
+    by_dir[p.parent_path()].insert(p.filename().string() + metrics::kResultTemporaryInfix);
   }
+  const size_t infix = std::char_traits<char>::length(metrics::kResultTemporaryInfix);
   for (const auto& [dir, prefixes] : by_dir) {
-    std::error_code ec;
+    std::error_code ec;  // best effort: a leftover that cannot be removed is only clutter
     for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
       const std::string name = entry.path().filename().string();
-      const size_t dot = name.find(".tmp.");
-      if (dot != std::string::npos && prefixes.count(name.substr(0, dot + 5)))
+      const size_t at = name.find(metrics::kResultTemporaryInfix);
+      if (at != std::string::npos && prefixes.count(name.substr(0, at + infix)))
         std::filesystem::remove(entry.path(), ec);
     }
   }

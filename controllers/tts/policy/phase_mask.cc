@@ -6,8 +6,12 @@ bool HoldingNothing(const HandPhase& hand, const PhaseMaskOptions& options) {
   return hand.closed && hand.opening_m < options.empty_below_m;
 }
 
+bool Holding(const HandPhase& hand, const PhaseMaskOptions& options) {
+  return hand.closed && !HoldingNothing(hand, options);
+}
+
 std::vector<bool> PhaseAnchors(const Anchors& anchors, const HandPhase& hand, const PhaseMaskOptions& options) {
-  const bool holding = hand.closed && !HoldingNothing(hand, options);
+  const bool holding = Holding(hand, options);
   const bool near_y =
       anchors.seen[kAnchorY] && (hand.tcp_xy - anchors.position[kAnchorY].head<2>()).norm() < options.near_m;
   std::vector<bool> allowed(kNumAnchors);

@@ -33,6 +33,8 @@ struct HandPhase {
 
 // Closed with the measured opening below empty_below_m: the grasp missed or x slipped out.
 bool HoldingNothing(const HandPhase& hand, const PhaseMaskOptions& options);
+// Closed on something: the measured opening at least empty_below_m.
+bool Holding(const HandPhase& hand, const PhaseMaskOptions& options);
 
 // Per anchor (TCP, x, y): the TCP only near the last gripper change (the demos' lift or
 // retreat; with one_tcp_waypoint, for one waypoint after it); x unless holding; y while

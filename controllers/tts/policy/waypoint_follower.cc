@@ -18,7 +18,7 @@ void WaypointFollower::Reset(const robots::RobotState& robot) {
 controllers::Action WaypointFollower::Step(const PolicyAction& waypoint, const robots::RobotState& robot) {
   const double dt = options_.control_period_s;
   controllers::Action action;
-  action.gripper_width_m = closed_ ? 0.0 : options_.open_width_m;
+  action.gripper_width_m = held_opening();
   const double width_speed = std::abs(robot.gripper_width_m - last_width_m_) / dt;
   last_width_m_ = robot.gripper_width_m;
   if (waiting_) {
@@ -47,7 +47,7 @@ controllers::Action WaypointFollower::Step(const PolicyAction& waypoint, const r
     hold_ = robot.base_T_tcp;
     commanded_ = hold_.translation();
     action.base_T_tcp_target = hold_;
-    action.gripper_width_m = closed_ ? 0.0 : options_.open_width_m;
+    action.gripper_width_m = held_opening();
     return action;
   }
   const double step = options_.max_speed_mps * dt;

@@ -42,6 +42,8 @@ class WaypointFollower {
   controllers::Action Step(const PolicyAction& waypoint, const robots::RobotState& robot);
 
   bool closed() const { return closed_; }
+  // The opening to ask for to keep the gripper as it is (closed: 0, open: open_width_m).
+  double held_opening() const { return closed_ ? 0.0 : options_.open_width_m; }
   const WaypointFollowerOptions& options() const { return options_; }
   bool waiting_for_gripper() const { return waiting_; }
 
