@@ -49,6 +49,7 @@ phase_mask: true               # ... the anchors follow the hand's phase: the TC
 phase_near_m: 0.06             # ... near: within this (xy)
 phase_empty_below_m: 0.005     # ... closed with the measured opening below this: holding nothing (the hand opens)
 phase_one_tcp_waypoint: false  # ... the TCP for one waypoint after a gripper change only (tried: results/table1_tts_phase_once/)
+open_empty_here: true          # ... closed on nothing, the hand opens where it is (not at the next waypoint)
 grasp_across_long_above: 0.4   # ... a grasp of an x elongated this much (0: a square, 1: a line) turned to close across its long side (0: off)
 y_remember_near_m: 0.2         # ... holding x, y's top as perceived from farther than this (xy), used when nearer (x and the hand hide it; 0: off)
 approach_within_m: 0.02        # ... a waypoint against x (hand open) or y (holding) approached from above: farther than this (xy), rise first

@@ -55,8 +55,8 @@ void TtsController::Reset(const EpisodeInfo& episode, const GroundTruth* /*groun
   pursued_.reset();
   relation_from_ = 0;
   last_.reset();
-  unseen_ = lost_ = looking_ = false;
-  lost_since_ = 0;
+  unseen_ = false;
+  look_timer_ = policy::LookTimer(std::lround(options_.look_again_s * specs().control_rate_hz));
   look_pose_ = 0;
   look_since_ = -1;
   anchors_ = policy::Anchors{};
@@ -279,20 +279,12 @@ void TtsController::ReleaseBelow(const robots::RobotState& robot, policy::Policy
 }
 
 bool TtsController::LookAgain(const robots::RobotState& robot, StepReport* report) {
-  // lost_s: how long lost_ has held (lost or found); a look ends once found for half of
-  // look_again_s (perception flickers as the arm moves over what it looks for).
-  const double lost_s = static_cast<double>(steps_ - lost_since_) / specs().control_rate_hz;
-  const bool look = lost_ ? lost_s >= options_.look_again_s : looking_ && lost_s < 0.5 * options_.look_again_s;
-  if (!look || options_.look_again_s <= 0 || !follower_started_) {
-    looking_ = false;
-    return false;
-  }
-  if (!looking_) {
+  if (!look_timer_.looking() || !follower_started_) return false;
+  if (look_timer_.started()) {
     char event[128];
     std::snprintf(event, sizeof event, "perception: not perceived for %.1f s: back to the start pose to look again",
                   options_.look_again_s);
     report->events.push_back(event);
-    looking_ = true;
     look_pose_ = 0;
     look_since_ = -1;
   }
@@ -368,11 +360,7 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
   }
   // Lost: y unseen, or x unseen and not in the hand (held, the fingers and the hand hide it).
   const bool holding = follower_started_ && policy::Holding(Hand(obs.robot), PhaseOptions());
-  const bool lost = !seen_y || (!seen_x && !holding);
-  if (lost != lost_) {
-    lost_ = lost;
-    lost_since_ = steps_;
-  }
+  look_timer_.Step(!seen_y || (!seen_x && !holding));
   if (waypoints_) {
     if (follower_started_ && follower_.closed() != grip_closed_) {
       grip_closed_ = follower_.closed();
@@ -388,6 +376,9 @@ Action TtsController::Step(const Observation& obs, StepReport* report) {
     }
     if (anchor_ >= 0 && options_.approach_within_m > 0) Approach(obs.robot, &next);
     ReleaseBelow(obs.robot, &next);
+    if (options_.phase_mask && options_.open_empty_here && !follower_.waiting_for_gripper())
+      policy::OpenEmptyHandHere(Hand(obs.robot), PhaseOptions(), obs.robot.base_T_tcp.translation(),
+                                follower_.options().open_width_m, &next);
     last_ = FollowWaypoint(next, obs.robot, report);
     return *last_;
   }

@@ -21,6 +21,7 @@
 #include "controllers/controller.h"
 #include "controllers/tts/loop/planning_stack.h"
 #include "controllers/tts/policy/approach.h"
+#include "controllers/tts/policy/look_timer.h"
 #include "controllers/tts/policy/phase_mask.h"
 #include "controllers/tts/policy/policy_input.h"
 #include "controllers/tts/policy/policy_model.h"
@@ -96,11 +97,8 @@ class TtsController final : public Controller {
   int relation_from_ = 0;
   std::optional<Action> last_;
   bool unseen_ = false;  // the subgoal's x or y perceived in neither view (reported on change)
-  // look_again_s: y unseen, or x unseen and not held, since step lost_since_; looking_: on the
-  // way to (or at) the start pose.
-  bool lost_ = false;
-  long lost_since_ = 0;
-  bool looking_ = false;
+  // look_again_s: y unseen, or x unseen and not held (policy/look_timer.h).
+  policy::LookTimer look_timer_;
   int look_pose_ = 0;      // look_scan_m: which look pose (start, left, right)
   long look_since_ = -1;   // the step it was reached, -1 before
   policy::Anchors anchors_;  // output: anchored: where the anchors were perceived this step

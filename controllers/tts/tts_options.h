@@ -83,6 +83,11 @@ struct TtsOptions {
   // results/table1_tts_phase_once/ (a policy holding x no longer hovers against the TCP, ss_unseen
   // 8 -> 12 of 20, but ss_seen 12 -> 8 and dpp_unseen 10 -> 5).
   bool phase_one_tcp_waypoint = false;
+  // ... and closed on nothing, the hand opens where it is, not at the next waypoint: a missed
+  // grasp, or x taken out of the hand (dpp_perturbed), left the fingers closed, and the closed
+  // hand was led low across the table to x's waypoint, pushing x ahead of it (development seeds
+  // dpp_perturbed 71xx; evaluation seed 7006, where it was seen, pushed the cube off the table).
+  bool open_empty_here = true;
   // output: anchored: a waypoint against x (the hand open) or y (holding) approached from above
   // (policy/approach.h): more than approach_within_m (xy) from it, the TCP first rises to the
   // anchor's perceived top + approach_clear_m and moves across at that height; the gripper
@@ -134,6 +139,7 @@ void DescribeFields(TtsOptions& o, V& v) {
   v("phase_near_m", o.phase_near_m);
   v("phase_empty_below_m", o.phase_empty_below_m);
   v("phase_one_tcp_waypoint", o.phase_one_tcp_waypoint);
+  v("open_empty_here", o.open_empty_here);
   v("grasp_across_long_above", o.grasp_across_long_above);
   v("y_remember_near_m", o.y_remember_near_m);
   v("approach_within_m", o.approach_within_m);

@@ -22,6 +22,14 @@ std::vector<bool> PhaseAnchors(const Anchors& anchors, const HandPhase& hand, co
   return allowed;
 }
 
+bool OpenEmptyHandHere(const HandPhase& hand, const PhaseMaskOptions& options, const Eigen::Vector3d& tcp,
+                       double open_width_m, PolicyAction* next) {
+  if (!HoldingNothing(hand, options)) return false;
+  next->base_T_tcp_target.translation() = tcp;
+  next->gripper_width_m = open_width_m;
+  return true;
+}
+
 void KeepGripUnlessAtAnchor(int anchor, bool closed, double close_below_m, double open_width_m, PolicyAction* action) {
   const bool want_closed = action->gripper_width_m < close_below_m;
   if (want_closed == closed) return;

@@ -43,6 +43,13 @@ bool Holding(const HandPhase& hand, const PhaseMaskOptions& options);
 // stayed over x closed).
 std::vector<bool> PhaseAnchors(const Anchors& anchors, const HandPhase& hand, const PhaseMaskOptions& options);
 
+// Closed on nothing: `next` becomes the TCP's position (tcp) with the hand open, so that the
+// follower (which changes the opening only at its waypoint) opens it here and now. A missed
+// grasp or x taken out of the hand (dpp_perturbed) left the fingers closed; led on to x's
+// waypoint, the closed hand pushed x ahead of it, low across the table. Returns whether it did.
+bool OpenEmptyHandHere(const HandPhase& hand, const PhaseMaskOptions& options, const Eigen::Vector3d& tcp,
+                       double open_width_m, PolicyAction* next);
+
 // An opening change the anchor does not allow undone: the gripper closes only against x and
 // opens only against x or y; against the TCP it stays as it is. `open_width_m` is what an open
 // command reads.

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "controllers/tts/policy/waypoint_follower.h"
+
 namespace tts::policy {
 namespace {
 
@@ -82,6 +84,46 @@ TEST(KeepGrip, NoChangeAskedIsLeftAlone) {
   PolicyAction a = Opening(0.03);
   KeepGripUnlessAtAnchor(kAnchorTcp, /*closed=*/true, 0.04, 0.08, &a);
   EXPECT_DOUBLE_EQ(a.gripper_width_m, 0.03);
+}
+
+// dpp_perturbed: the cube taken out of the closed hand, lifted at (0.45, 0, 0.11); the policy's
+// next waypoint is the cube, on the table at the view's edge.
+TEST(OpenEmptyHand, ClosedOnNothingTheFollowerOpensWhereTheTcpIs) {
+  const Eigen::Vector3d tcp(0.45, 0.0, 0.11), cube(0.31, -0.19, 0.02);
+  robots::RobotState robot;
+  robot.base_T_tcp = Eigen::Isometry3d::Identity();
+  robot.base_T_tcp.translation() = tcp;
+  robot.gripper_width_m = 0.0;
+  PolicyAction next = Opening(0.08);
+  next.base_T_tcp_target.translation() = cube;
+
+  WaypointFollower unchanged;
+  unchanged.Reset(robot);
+  const controllers::Action led = unchanged.Step(next, robot);  // the closed hand led towards the cube
+  EXPECT_TRUE(unchanged.closed());
+  EXPECT_DOUBLE_EQ(led.gripper_width_m, 0.0);
+  EXPECT_LT(led.base_T_tcp_target.translation().z(), tcp.z());
+
+  ASSERT_TRUE(OpenEmptyHandHere(HandPhase{true, 0.0, tcp.head<2>(), std::nullopt}, PhaseMaskOptions{}, tcp, 0.08, &next));
+  EXPECT_TRUE(next.base_T_tcp_target.translation().isApprox(tcp));
+  WaypointFollower follower;
+  follower.Reset(robot);
+  const controllers::Action opened = follower.Step(next, robot);
+  EXPECT_FALSE(follower.closed());
+  EXPECT_TRUE(follower.waiting_for_gripper());
+  EXPECT_TRUE(opened.base_T_tcp_target.translation().isApprox(tcp));
+}
+
+TEST(OpenEmptyHand, HoldingSomethingOrOpenIsLeftAlone) {
+  const Eigen::Vector3d tcp(0.45, 0.0, 0.11), x(0.31, -0.19, 0.02);
+  for (const HandPhase& hand : {HandPhase{true, 0.04, tcp.head<2>(), std::nullopt},
+                                HandPhase{false, 0.0, tcp.head<2>(), std::nullopt}}) {
+    PolicyAction next = Opening(0.0);
+    next.base_T_tcp_target.translation() = x;
+    EXPECT_FALSE(OpenEmptyHandHere(hand, PhaseMaskOptions{}, tcp, 0.08, &next));
+    EXPECT_TRUE(next.base_T_tcp_target.translation().isApprox(x));
+    EXPECT_DOUBLE_EQ(next.gripper_width_m, 0.0);
+  }
 }
 
 }  // namespace
