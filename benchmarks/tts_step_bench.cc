@@ -57,7 +57,7 @@ void BM_TtsControlStep(benchmark::State& state) {
   const Recorder& rec = Recorded();
   auto made = controllers::MakeConfiguredController("tts", {"", {"torch_threads=1"}});
   controllers::Controller& tts = *made.controller;
-  const int check_every = tts.specs().check_every_steps;
+  const int check_every = made.settings["check_every_steps"].get<int>();  // the relation checks' cadence
   std::vector<double> ms;
   size_t i = 0;
   for (auto _ : state) {

@@ -74,7 +74,6 @@ struct ControllerSpecs {
   int camera_width = 0;
   int camera_height = 0;
   double control_rate_hz = 15.0;
-  int check_every_steps = 5;  // cadence of the controller's own relation checks
 };
 
 struct EpisodeInfo {

@@ -45,7 +45,6 @@ ControllerSpecs TtsController::specs() const {
   s.needs_segmentation = true;  // the perception stand-in
   s.camera_width = s.camera_height = policy_->config().network.image_px;
   s.control_rate_hz = 15.0;
-  s.check_every_steps = options_.planning.check_every_steps;
   return s;
 }
 

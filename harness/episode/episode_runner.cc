@@ -54,6 +54,10 @@ class Episode {
   void PerturbationStep();
   void ProgressCheck();
   void Finish(const std::string& outcome, const std::string& reason, const std::string& error = "");
+  // Writes which robot links began or ended touching which objects since the last check
+  // (sampled at the progress checks, once a control period); a beginning with where the link
+  // frame and the object were (world frame, mm).
+  void TraceContacts(const world::World& world);
   // Writes the safety layer's clips, refusals and stops since the last call to the trace.
   void TraceSafetyEvents();
   double t() const { return rig_->world().time_s(); }
@@ -90,6 +94,7 @@ class Episode {
   std::string current_subgoal_;
   std::vector<std::string> step_perturbations_;
   std::vector<Triplet> relations_;
+  std::vector<std::pair<int, int>> contacts_;  // (robot link, object) touching at the last check
   double goal_since_s_ = -1.0;
   bool done_ = false;
   metrics::ResultRecord record_;
@@ -243,6 +248,7 @@ void Episode::ProgressCheck() {
     trace_.Write(t(), "relations", {{"changes", changes}});
     relations_ = now;
   }
+  if (trace_.enabled()) TraceContacts(world);
   if (task_.GoalHolds(scene)) {
     if (goal_since_s_ < 0) goal_since_s_ = t();
     if (t() - goal_since_s_ >= spec_.success_hold_s - 1e-9) {
@@ -264,6 +270,26 @@ void Episode::ProgressCheck() {
     return;
   }
   queue_.Schedule(step_ + control_period_, EventKind::kProgressCheck);
+}
+
+void Episode::TraceContacts(const world::World& world) {
+  const std::vector<std::pair<int, int>> now = world.RobotObjectContacts();
+  if (now == contacts_) return;
+  const auto pairs = [&](const std::vector<std::pair<int, int>>& a, const std::vector<std::pair<int, int>>& b) {
+    ordered_json out = ordered_json::array();
+    for (const auto& c : a)
+      if (!std::binary_search(b.begin(), b.end(), c)) {
+        const Eigen::Vector3d link = 1000 * world.robot().LinkPose(c.first).translation();
+        const Eigen::Vector3d object = 1000 * world.ObjectPose(c.second).translation();
+        out.push_back({{"link", world.robot().description().links[c.first].name},
+                       {"object", world.object_spec(c.second).name},
+                       {"link_mm", {std::lround(link.x()), std::lround(link.y()), std::lround(link.z())}},
+                       {"object_mm", {std::lround(object.x()), std::lround(object.y()), std::lround(object.z())}}});
+      }
+    return out;
+  };
+  trace_.Write(t(), "contacts", {{"began", pairs(now, contacts_)}, {"ended", pairs(contacts_, now)}});
+  contacts_ = now;
 }
 
 void Episode::Finish(const std::string& outcome, const std::string& reason, const std::string& error) {

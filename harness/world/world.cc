@@ -1,11 +1,14 @@
 #include "harness/world/world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <unordered_map>
 
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletDynamics/ConstraintSolver/btHingeConstraint.h>
@@ -305,6 +308,32 @@ void World::SetObjectPose(int object, const Eigen::Isometry3d& world_T_object) {
   body->setLinearVelocity(btVector3(0, 0, 0));
   body->setAngularVelocity(btVector3(0, 0, 0));
   body->clearForces();
+}
+
+std::vector<std::pair<int, int>> World::RobotObjectContacts() const {
+  std::unordered_map<const btCollisionObject*, int> link_of, object_of;
+  for (int l = 0; l < static_cast<int>(robot_->description().links.size()); ++l)
+    if (const btCollisionObject* c = robot_->Collider(l)) link_of[c] = l;
+  for (int o = 0; o < num_objects(); ++o)
+    if (!removed_[o]) object_of[impl_->objects[o].get()] = o;
+  std::vector<std::pair<int, int>> out;
+  btCollisionDispatcher& dispatcher = impl_->dispatcher;
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+    bool touching = false;
+    for (int p = 0; p < manifold->getNumContacts() && !touching; ++p)
+      touching = manifold->getContactPoint(p).getDistance() <= 0.001;
+    if (!touching) continue;
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    if (link_of.count(b)) std::swap(a, b);
+    const auto link = link_of.find(a);
+    const auto object = object_of.find(b);
+    if (link != link_of.end() && object != object_of.end()) out.emplace_back(link->second, object->second);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 std::vector<VisualShape> World::VisualShapes() const {

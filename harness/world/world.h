@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -146,6 +147,11 @@ class World {
   // The scene now as plain data (poses, shapes, removed objects, hinge angles and the gripper's
   // hand_links poses): what relations and task conditions are computed from.
   scenarios::SceneState SceneSnapshot() const;
+
+  // Which robot links touch which objects after the last step: (link index into the robot
+  // description, object index) for every pair whose contact manifold has a point within 1 mm,
+  // sorted. The evaluator's record (the trace's `contacts`), never a controller's input.
+  std::vector<std::pair<int, int>> RobotObjectContacts() const;
 
   // Every visual shape at the current state.
   std::vector<VisualShape> VisualShapes() const;

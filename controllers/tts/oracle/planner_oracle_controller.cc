@@ -50,7 +50,6 @@ ControllerSpecs PlannerOracleController::specs() const {
   s.privileged = true;  // the oracle skills read the true state
   s.needs_segmentation = true;
   s.control_rate_hz = options_.expert.control_rate_hz;
-  s.check_every_steps = options_.planning.check_every_steps;
   return s;
 }
 

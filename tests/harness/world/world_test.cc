@@ -2,6 +2,9 @@
 
 #include "harness/world/world.h"
 
+#include <algorithm>
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include "tests/support/servoed_world.h"
@@ -134,6 +137,36 @@ TEST(World, AnObjectThroughTheTableIsAHealthProblem) {
   below.translation() << 0.5, 0.0, -0.2;
   w.SetObjectPose(b, below);
   EXPECT_NE(w.HealthProblem().find("through the table"), std::string::npos);
+}
+
+TEST(World, ContactsNameTheRobotLinkAndTheObjectTouchingIt) {
+  testing::ServoedWorld held;
+  World& w = held.world;
+  const auto& links = w.robot().description().links;
+  int hand = -1;
+  for (int l = 0; l < static_cast<int>(links.size()); ++l)
+    if (links[l].name == "panda_hand") hand = l;
+  ASSERT_GE(hand, 0);
+  // A block in the hand's body (its box lies 0.7-5.7 cm along the hand frame's z), and a ball
+  // on the table far from the arm.
+  const Eigen::Isometry3d hand_pose = w.robot().LinkPose(hand);
+  ObjectSpec block;
+  block.name = "block";
+  block.geometry.type = robots::Geometry::Type::kBox;
+  block.geometry.box_size_m = Eigen::Vector3d::Constant(0.02);
+  block.mass_kg = 0.05;
+  block.pose.translation() = hand_pose * Eigen::Vector3d(0, 0, 0.032);
+  const int in_hand = w.AddObject(block);
+  const int ball = w.AddObject(Ball("ball", {0.5, 0.4, 0.015}, 0.1));
+  EXPECT_TRUE(w.RobotObjectContacts().empty()) << "before any step";
+  w.Step();
+  const std::vector<std::pair<int, int>> contacts = w.RobotObjectContacts();
+  EXPECT_NE(std::find(contacts.begin(), contacts.end(), std::make_pair(hand, in_hand)), contacts.end());
+  for (const auto& c : contacts) EXPECT_NE(c.second, ball) << links[c.first].name << " touches the ball";
+  // Taken out of the world, it touches nothing.
+  w.RemoveObject(in_hand);
+  w.Step();
+  for (const auto& c : w.RobotObjectContacts()) EXPECT_NE(c.second, in_hand);
 }
 
 }  // namespace
