@@ -32,6 +32,12 @@ ordered_json TripletsJson(const std::vector<Triplet>& triplets) {
   return out;
 }
 
+// A position (m) as whole millimetres, [x, y, z].
+ordered_json Millimetres(const Eigen::Vector3d& m) {
+  const Eigen::Vector3d mm = 1000 * m;
+  return {std::lround(mm.x()), std::lround(mm.y()), std::lround(mm.z())};
+}
+
 // One episode's mutable state, driven by the event queue.
 class Episode {
  public:
@@ -55,8 +61,8 @@ class Episode {
   void ProgressCheck();
   void Finish(const std::string& outcome, const std::string& reason, const std::string& error = "");
   // Writes which robot links began or ended touching which objects since the last check
-  // (sampled at the progress checks, once a control period); a beginning with where the link
-  // frame and the object were (world frame, mm).
+  // (sampled at the progress checks, once a control period), each with where the link frame
+  // and the object were then (world frame, mm).
   void TraceContacts(const world::World& world);
   // Writes the safety layer's clips, refusals and stops since the last call to the trace.
   void TraceSafetyEvents();
@@ -278,14 +284,11 @@ void Episode::TraceContacts(const world::World& world) {
   const auto pairs = [&](const std::vector<std::pair<int, int>>& a, const std::vector<std::pair<int, int>>& b) {
     ordered_json out = ordered_json::array();
     for (const auto& c : a)
-      if (!std::binary_search(b.begin(), b.end(), c)) {
-        const Eigen::Vector3d link = 1000 * world.robot().LinkPose(c.first).translation();
-        const Eigen::Vector3d object = 1000 * world.ObjectPose(c.second).translation();
+      if (!std::binary_search(b.begin(), b.end(), c))
         out.push_back({{"link", world.robot().description().links[c.first].name},
                        {"object", world.object_spec(c.second).name},
-                       {"link_mm", {std::lround(link.x()), std::lround(link.y()), std::lround(link.z())}},
-                       {"object_mm", {std::lround(object.x()), std::lround(object.y()), std::lround(object.z())}}});
-      }
+                       {"link_mm", Millimetres(world.robot().LinkPose(c.first).translation())},
+                       {"object_mm", Millimetres(world.ObjectPose(c.second).translation())}});
     return out;
   };
   trace_.Write(t(), "contacts", {{"began", pairs(now, contacts_)}, {"ended", pairs(contacts_, now)}});
@@ -348,10 +351,7 @@ metrics::ResultRecord Episode::Run() {
     const scenarios::SceneState scene = rig_->world().SceneSnapshot();
     for (const Triplet& g : goal) record_.subgoals_reached += scenarios::Holds(scene, task_.relation_scene(), g);
     record_.sim_time_s = t();
-    for (const scenarios::ObjectState& o : scene.objects) {
-      const Eigen::Vector3d p = 1000 * o.world_T_object.translation();
-      final_mm[o.name] = {std::lround(p.x()), std::lround(p.y()), std::lround(p.z())};
-    }
+    for (const scenarios::ObjectState& o : scene.objects) final_mm[o.name] = Millimetres(o.world_T_object.translation());
   }
   record_.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   trace_.Write(record_.sim_time_s, "outcome",
