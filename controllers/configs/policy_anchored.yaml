@@ -18,6 +18,7 @@ network:
   track_horizon: 16
   image_pool: mean        # a view's CNN map averaged (flatten: every position; memorises scenes)
   object_estimates: true  # a token of where x's and y's tops are and how they are turned (perception/object_estimate.h)
+  y_estimate: third_person  # y's from the static view alone when it sees y (policy_config.h; docs/policy.md)
 augment:
   shift_px: 4
   proprio_noise: 0.01

@@ -49,9 +49,10 @@ phase_mask: true               # ... the anchors follow the hand's phase: the TC
 phase_near_m: 0.06             # ... near: within this (xy)
 phase_empty_below_m: 0.005     # ... closed with the measured opening below this: holding nothing (the hand opens)
 phase_one_tcp_waypoint: false  # ... the TCP for one waypoint after a gripper change only (tried: results/table1_tts_phase_once/)
+phase_one_lift: true           # ... or only holding x: one waypoint after the grasp (the lift), then on to y
 open_empty_here: true          # ... closed on nothing, the hand opens where it is (not at the next waypoint)
 grasp_across_long_above: 0.4   # ... a grasp of an x elongated this much (0: a square, 1: a line) turned to close across its long side (0: off)
-y_remember_near_m: 0.2         # ... holding x, y's top as perceived from farther than this (xy), used when nearer (x and the hand hide it; 0: off)
+y_remember_near_m: 0           # ... holding x, y's top as perceived from farther than this (xy), used when nearer (0: off; see tts_options.h)
 approach_within_m: 0.02        # ... a waypoint against x (hand open) or y (holding) approached from above: farther than this (xy), rise first
 approach_clear_m: 0.06         # ... to the anchor's perceived top + this, across at that height, then down (0 within_m: off)
 look_again_s: 1.0              # the subgoal's y, or x while not held, perceived in neither view this long: back to the start pose until it is (0: never)

@@ -105,7 +105,8 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
   }
   policy::PolicyInput in =
       policy::BuildPolicyInput(obs.views, instances, obs.robot, spec, net.image_px, track_in ? &*track_in : nullptr,
-                               track_out ? &*track_out : nullptr, net.object_estimates);
+                               track_out ? &*track_out : nullptr, net.object_estimates,
+                               net.y_estimate == "third_person");
   const policy::HandPhase hand = Hand(obs.robot);
   const policy::PhaseMaskOptions phase = PhaseOptions();
   const bool anchored = net.output == "anchored";
@@ -233,7 +234,8 @@ policy::HandPhase TtsController::Hand(const robots::RobotState& robot) const {
 }
 
 policy::PhaseMaskOptions TtsController::PhaseOptions() const {
-  return {options_.phase_near_m, options_.phase_empty_below_m, options_.phase_one_tcp_waypoint};
+  return {options_.phase_near_m, options_.phase_empty_below_m, options_.phase_one_tcp_waypoint,
+          options_.phase_one_lift};
 }
 
 void TtsController::Approach(const robots::RobotState& robot, policy::PolicyAction* next) const {

@@ -83,6 +83,11 @@ struct TtsOptions {
   // results/table1_tts_phase_once/ (a policy holding x no longer hovers against the TCP, ss_unseen
   // 8 -> 12 of 20, but ss_seen 12 -> 8 and dpp_unseen 10 -> 5).
   bool phase_one_tcp_waypoint = false;
+  // ... or only while holding x: one waypoint after the grasp (the lift), then on to y; after a
+  // release as phase_mask alone. Holding the weight after its lift, the retrained policy
+  // (y_estimate: third_person) switched between the TCP and y, or stayed against the TCP, to the
+  // time limit (development seeds dsb_seen 1106, dsb_perturbed 2100 and 2103).
+  bool phase_one_lift = true;
   // ... and closed on nothing, the hand opens where it is, not at the next waypoint: a missed
   // grasp, or x taken out of the hand (dpp_perturbed), left the fingers closed, and the closed
   // hand was led low across the table to x's waypoint, pushing x ahead of it (development seeds
@@ -99,8 +104,12 @@ struct TtsOptions {
   // output: anchored: while holding x, y's perceived top is remembered from where the TCP was
   // farther than this (xy) from it and used when nearer: over y, x and the hand hide part of it
   // (dsb_seen seed 1000: the right pan's top jumped 6 cm from step to step with the weight over
-  // it, and the release never came). 0: off.
-  double y_remember_near_m = 0.2;
+  // it, and the release never came). 0: off, the default since y's estimate comes from the
+  // third-person view (policy_anchored.yaml, y_estimate): that is steady close over y (7 mm from
+  // the pan's centre, median, in the DSB demos), remembered from 20 cm it was often the worst
+  // (the arm carrying x then hides the pan's near side: dsb_seen 1106, 4 cm off), and the
+  // network's offsets were learnt against the estimate of the step itself.
+  double y_remember_near_m = 0.0;
   double approach_within_m = 0.02;
   double approach_clear_m = 0.06;
   // The subgoal's y, or x while not held, perceived in neither view for look_again_s: back to
@@ -139,6 +148,7 @@ void DescribeFields(TtsOptions& o, V& v) {
   v("phase_near_m", o.phase_near_m);
   v("phase_empty_below_m", o.phase_empty_below_m);
   v("phase_one_tcp_waypoint", o.phase_one_tcp_waypoint);
+  v("phase_one_lift", o.phase_one_lift);
   v("open_empty_here", o.open_empty_here);
   v("grasp_across_long_above", o.grasp_across_long_above);
   v("y_remember_near_m", o.y_remember_near_m);

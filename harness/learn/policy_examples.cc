@@ -193,7 +193,7 @@ PolicyTrainingData LoadPolicyTrainingData(const policy::PolicyConfig& config, co
         ex.frame = t;
         ex.input = policy::BuildPolicyInput(frames.views[t], frames.instances[t], robot, *subgoal[t], net.image_px,
                                             tracker ? &track_in[i] : nullptr, tracker ? &track_out[i] : nullptr,
-                                            net.object_estimates);
+                                            net.object_estimates, net.y_estimate == "third_person");
         const int step = policy::StepSize(net);
         ex.target.resize(static_cast<size_t>(net.chunk) * step);
         for (int k = 0; k < net.chunk; ++k) {

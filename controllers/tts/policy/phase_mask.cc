@@ -15,7 +15,8 @@ std::vector<bool> PhaseAnchors(const Anchors& anchors, const HandPhase& hand, co
   const bool near_y =
       anchors.seen[kAnchorY] && (hand.tcp_xy - anchors.position[kAnchorY].head<2>()).norm() < options.near_m;
   std::vector<bool> allowed(kNumAnchors);
-  allowed[kAnchorTcp] = hand.last_change_xy && (!options.one_tcp_waypoint || hand.tcp_waypoints_since_change == 0) &&
+  const bool once = options.one_tcp_waypoint || (options.one_lift && holding);
+  allowed[kAnchorTcp] = hand.last_change_xy && (!once || hand.tcp_waypoints_since_change == 0) &&
                         (hand.tcp_xy - *hand.last_change_xy).norm() < options.near_m;
   allowed[kAnchorX] = !holding;
   allowed[kAnchorY] = holding || (!hand.closed && near_y);

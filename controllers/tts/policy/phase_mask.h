@@ -21,6 +21,7 @@ struct PhaseMaskOptions {
   double near_m = 0.06;          // "near" (xy): the last gripper change, y's top
   double empty_below_m = 0.005;  // closed with the measured opening below this: holding nothing
   bool one_tcp_waypoint = false; // the TCP for one waypoint after a gripper change only
+  bool one_lift = false;         // ... after a grasp only, while holding (the lift)
 };
 
 struct HandPhase {
@@ -38,7 +39,8 @@ bool Holding(const HandPhase& hand, const PhaseMaskOptions& options);
 
 // Per anchor (TCP, x, y): the TCP only near the last gripper change (the demos' lift or
 // retreat; with one_tcp_waypoint, for one waypoint after it); x unless holding; y while
-// holding, or with the hand open near y's perceived top (just released). Holding nothing, the
+// holding, or with the hand open near y's perceived top (just released); with one_lift, holding
+// x, for one waypoint after the grasp (then on to y). Holding nothing, the
 // controller opens the hand (the demos never show a closed empty hand: the policy, asked there,
 // stayed over x closed).
 std::vector<bool> PhaseAnchors(const Anchors& anchors, const HandPhase& hand, const PhaseMaskOptions& options);

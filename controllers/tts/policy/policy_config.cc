@@ -14,7 +14,8 @@ PolicyConfig PolicyConfigFromYaml(const std::string& text, const std::string& so
   if (root.Has("network")) {
     const auto n = root["network"];
     n.RequireOnlyKeys({"image_px", "width", "layers", "heads", "feedforward", "dropout", "chunk", "track_prior",
-                       "track_points", "track_horizon", "reference_frames", "image_pool", "output", "object_estimates", "grip_classes"});
+                       "track_points", "track_horizon", "reference_frames", "image_pool", "output", "object_estimates", "grip_classes",
+                       "y_estimate"});
     auto& w = c.network;
     w.image_px = n.Get("image_px", w.image_px);
     w.width = n.Get("width", w.width);
@@ -31,6 +32,7 @@ PolicyConfig PolicyConfigFromYaml(const std::string& text, const std::string& so
     w.output = n.Get("output", w.output);
     w.object_estimates = n.Get("object_estimates", w.object_estimates);
     w.grip_classes = n.Get("grip_classes", w.grip_classes);
+    w.y_estimate = n.Get("y_estimate", w.y_estimate);
     if (w.image_pool != "flatten" && w.image_pool != "mean") n["image_pool"].Fail("'flatten' or 'mean'");
     if (w.output != "chunk" && w.output != "waypoint" && w.output != "anchored")
       n["output"].Fail("'chunk', 'waypoint' or 'anchored'");
@@ -42,6 +44,10 @@ PolicyConfig PolicyConfigFromYaml(const std::string& text, const std::string& so
       n["output"].Fail("'chunk' or 'waypoint' without object_estimates (output: anchored is relative to their tops)");
     if (w.output == "anchored" && w.reference_frames)
       n["reference_frames"].Fail("false or left out with output: anchored (its anchors are the reference frames)");
+    if (w.y_estimate != "all_views" && w.y_estimate != "third_person")
+      n["y_estimate"].Fail("'all_views' or 'third_person'");
+    if (w.y_estimate != "all_views" && !w.object_estimates)
+      n["y_estimate"].Fail("'all_views' or left out without object_estimates (it says where that token's y comes from)");
     if (w.grip_classes && w.output != "anchored") n["grip_classes"].Fail("false or left out (only output: anchored has classes)");
     if (w.image_px < 32 || w.image_px % 16 != 0) n["image_px"].Fail("a multiple of 16, >= 32 (the encoder's stride)");
     if (w.width < 8) n["width"].Fail("an integer >= 8");
@@ -95,6 +101,7 @@ std::vector<int64_t> PolicyInputShape(const PolicyNetworkConfig& n) {
   if (n.object_estimates) shape.push_back(4);  // one more token
   if (n.output == "anchored") shape.push_back(5);  // a head of another size
   if (n.grip_classes) shape.push_back(6);  // and another
+  if (n.y_estimate == "third_person") shape.push_back(7);  // the same weights, another meaning
   return shape;
 }
 

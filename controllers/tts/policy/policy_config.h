@@ -45,6 +45,13 @@ struct PolicyNetworkConfig {
   // are turned, relative to the TCP); with reference_frames the references are those tops'
   // centres instead of the mean of the masks' pixels.
   bool object_estimates = false;
+  // Which views y's estimate in that token comes from: "all_views" (the union of both, as for
+  // x) or "third_person" (the static view alone when it sees y, else both). Close over y, x and
+  // the hand fill the eye-in-hand view; what it still sees of y is its nearest part, and the
+  // union's top follows it: over the demos' DSB frames with the weight held within 3 cm (xy) of
+  // the pan, y's estimate was 52 mm (median) from the pan's centre from both views and 7 mm from
+  // the third-person view alone (docs/policy.md, "y from the third-person view").
+  std::string y_estimate = "all_views";
 };
 
 struct PolicyAugmentConfig {

@@ -126,7 +126,7 @@ PolicyInput BuildPolicyInput(const std::vector<robots::CameraFrame>& views,
                              const std::vector<std::vector<perception::InstanceView>>& instances,
                              const robots::RobotState& robot, const SubgoalSpec& subgoal, int image_px,
                              const track::TrackInput* track_in, const track::TrackOutput* track_out,
-                             bool object_estimates) {
+                             bool object_estimates, bool y_third_person) {
   if (views.size() != kNumViews || instances.size() != kNumViews)
     throw std::invalid_argument("policy input: expected " + std::to_string(kNumViews) + " views, got " +
                                 std::to_string(views.size()));
@@ -191,7 +191,10 @@ PolicyInput BuildPolicyInput(const std::vector<robots::CameraFrame>& views,
   if (object_estimates) in.objects.assign(2 * kObjectFeatures, 0.0f);
   const double tcp_yaw = TcpYaw(robot.base_T_tcp.rotation());
   for (int i = 0; i < (object_estimates ? 2 : 0); ++i) {
-    const perception::ObjectEstimate e = perception::EstimateObject(views, instances, i == 0 ? subgoal.subject : subgoal.object);
+    const std::string& label = i == 0 ? subgoal.subject : subgoal.object;
+    perception::ObjectEstimate e;
+    if (i == 1 && y_third_person) e = perception::EstimateObject({views[0]}, {instances[0]}, label);
+    if (!e.seen) e = perception::EstimateObject(views, instances, label);
     if (!e.seen) continue;
     float* f = &in.objects[static_cast<size_t>(i) * kObjectFeatures];
     const Eigen::Vector3d d = e.top_centre - tcp;

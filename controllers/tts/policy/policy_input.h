@@ -91,13 +91,15 @@ track::TrackViewInput SeedTrackView(const robots::CameraFrame& frame, const perc
 // up by label (an instance not perceived in a view gives an empty mask and zero geometry there).
 // `track_in`/`track_out` (both or neither) are the Track Predictor's input and prediction for
 // this frame; with neither, `track` stays empty. `objects` is filled only with object_estimates
-// (a policy without the object token does not pay for them). Throws std::invalid_argument on a
+// (a policy without the object token does not pay for them); with `y_third_person` y's comes
+// from the third-person view (views[0]) alone when it sees y (PolicyNetworkConfig::y_estimate).
+// Throws std::invalid_argument on a
 // view count other than kNumViews or images of another size than image_px.
 PolicyInput BuildPolicyInput(const std::vector<robots::CameraFrame>& views,
                              const std::vector<std::vector<perception::InstanceView>>& instances,
                              const robots::RobotState& robot, const SubgoalSpec& subgoal, int image_px,
                              const track::TrackInput* track_in = nullptr, const track::TrackOutput* track_out = nullptr,
-                             bool object_estimates = false);
+                             bool object_estimates = false, bool y_third_person = false);
 
 // The proprioception numbers of a robot state.
 std::vector<float> ProprioOf(const robots::RobotState& robot);

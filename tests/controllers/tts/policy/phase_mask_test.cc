@@ -40,6 +40,15 @@ TEST(PhaseMask, HoldingXGoesToYOrLiftsNearTheGrasp) {
   PhaseMaskOptions once;
   once.one_tcp_waypoint = true;
   EXPECT_EQ(PhaseAnchors(Scene(), lifted, once), (std::vector<bool>{false, false, true}));
+  // one_lift: the same while holding; just released, the retreat stays allowed.
+  PhaseMaskOptions lift;
+  lift.one_lift = true;
+  EXPECT_EQ(PhaseAnchors(Scene(), lifted, lift), (std::vector<bool>{false, false, true}));
+  const HandPhase not_lifted{true, 0.04, {0.4, 0.1}, Eigen::Vector2d(0.4, 0.1), 0};
+  EXPECT_EQ(PhaseAnchors(Scene(), not_lifted, lift), (std::vector<bool>{true, false, true}));
+  const HandPhase retreated{false, 0.08, {0.61, -0.14}, Eigen::Vector2d(0.6, -0.15), 1};
+  EXPECT_EQ(PhaseAnchors(Scene(), retreated, lift), (std::vector<bool>{true, true, true}));
+  EXPECT_EQ(PhaseAnchors(Scene(), retreated, once), (std::vector<bool>{false, true, true}));
   // Lifted and carried away from the grasp: only y.
   EXPECT_EQ(Allowed(true, 0.04, {0.5, 0.0}, Eigen::Vector2d(0.4, 0.1)), (std::vector<bool>{false, false, true}));
 }

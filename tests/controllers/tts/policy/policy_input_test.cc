@@ -2,6 +2,7 @@
 // slots inside their masks, and the input carries the subgoal's masks and where x and y are
 // relative to the TCP (from depth and the camera pose).
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -122,6 +123,34 @@ TEST(PolicyInput, CarriesTheMasksAndWhereXAndYAreFromTheTcp) {
   EXPECT_TRUE(BuildPolicyInput(views, instances, robot, sg, 16).objects.empty());  // not asked for
   // Views of another size than the policy takes are refused.
   EXPECT_THROW(BuildPolicyInput(views, instances, robot, sg, 32), std::invalid_argument);
+}
+
+TEST(PolicyInput, YFromTheThirdPersonViewWhenItSeesY) {
+  // The eye-in-hand view (views[1]) sits 1 m further along x and sees blue 10 cm deeper (the
+  // cameras look up +z): the union's top is its part alone, 1 m off the third-person view's.
+  auto views = TwoBlockViews();
+  views[1].world_T_cam.translation().x() = 1.0;
+  for (int v = 10; v < 14; ++v)
+    for (int u = 10; u < 14; ++u) views[1].depth_m.at(u, v) = 2.2f;
+  auto instances = PerceiveTwoBlocks(views);
+  robots::RobotState robot;
+  const SubgoalSpec sg{"red_block", "blue_block", relations::Code(relations::kApart), relations::Code(relations::kOn)};
+  const PolicyInput both = BuildPolicyInput(views, instances, robot, sg, 16, nullptr, nullptr, true);
+  const PolicyInput third = BuildPolicyInput(views, instances, robot, sg, 16, nullptr, nullptr, true, true);
+  // Blue's pixels (u, v in [10, 14), f = 10, c = 8) are centred 0.4 m per metre of depth off
+  // the axis: x = 0.84 m from the third-person camera (2.1 m deep), 1 + 0.88 m from the other.
+  EXPECT_NEAR(both.objects[kObjectFeatures + 1], 18.8, 0.5);  // 10 cm units
+  EXPECT_NEAR(third.objects[kObjectFeatures + 1], 8.4, 0.5);
+  EXPECT_NEAR(third.objects[kObjectFeatures + 3], 71.0, 1e-3);  // 5 m + 2.1 m
+  // x's estimate is the union's either way.
+  for (int k = 0; k < kObjectFeatures; ++k) EXPECT_EQ(both.objects[k], third.objects[k]) << k;
+  // Not seen from the third-person view: from both views (here the other alone).
+  instances[0].erase(std::remove_if(instances[0].begin(), instances[0].end(),
+                                    [](const perception::InstanceView& i) { return i.label == "blue_block"; }),
+                     instances[0].end());
+  const PolicyInput hidden = BuildPolicyInput(views, instances, robot, sg, 16, nullptr, nullptr, true, true);
+  EXPECT_EQ(hidden.objects[kObjectFeatures], 1.0f);
+  EXPECT_NEAR(hidden.objects[kObjectFeatures + 1], 18.8, 0.5);
 }
 
 }  // namespace

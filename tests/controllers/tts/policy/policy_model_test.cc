@@ -128,6 +128,12 @@ TEST(PolicyConfig, RefusesWhatDoesNotFit) {
   EXPECT_NE(error("network: {output: anchored, object_estimates: true, reference_frames: true}").find("reference_frames"),
             std::string::npos);
   EXPECT_NE(error("network: {grip_classes: true}").find("grip_classes"), std::string::npos);
+  EXPECT_NE(error("network: {object_estimates: true, y_estimate: wrist}").find("y_estimate"), std::string::npos);
+  EXPECT_NE(error("network: {y_estimate: third_person}").find("object_estimates"), std::string::npos);
+  EXPECT_EQ(PolicyConfigFromYaml("network: {object_estimates: true, y_estimate: third_person}", "p.yaml").network.y_estimate,
+            "third_person");
+  EXPECT_NE(PolicyInputShape(PolicyConfigFromYaml("network: {object_estimates: true, y_estimate: third_person}", "p.yaml").network),
+            PolicyInputShape(PolicyConfigFromYaml("network: {object_estimates: true}", "p.yaml").network));
   EXPECT_NE(error("data: {anchor_radius_m: 0}").find("anchor_radius_m"), std::string::npos);
   EXPECT_NE(error("network: {colour: 1}").find("colour"), std::string::npos);
   EXPECT_NE(error("model: track").find("'policy'"), std::string::npos);
