@@ -52,6 +52,7 @@ phase_one_tcp_waypoint: false  # ... the TCP for one waypoint after a gripper ch
 phase_one_lift: true           # ... or only holding x: one waypoint after the grasp (the lift), then on to y
 open_empty_here: true          # ... closed on nothing, the hand opens where it is (not at the next waypoint)
 grasp_across_long_above: 0.4   # ... a grasp of an x elongated this much (0: a square, 1: a line) turned to close across its long side (0: off)
+release_clear_m: 0.05          # ... holding x, a waypoint against y (an elongated top) moved along its long centre line away from what lies in y, up to this far (0: off)
 y_remember_near_m: 0           # ... holding x, y's top as perceived from farther than this (xy), used when nearer (0: off; see tts_options.h)
 approach_within_m: 0.02        # ... a waypoint against x (hand open) or y (holding) approached from above: farther than this (xy), rise first
 approach_clear_m: 0.06         # ... to the anchor's perceived top + this, across at that height, then down (0 within_m: off)

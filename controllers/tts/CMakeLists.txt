@@ -68,6 +68,7 @@ tts_library(tts_track
 tts_library(tts_policy_base
   SRCS policy/policy_input.cc policy/policy_config.cc policy/waypoint_follower.cc policy/waypoint_latch.cc
        policy/anchored_waypoint.cc policy/phase_mask.cc policy/approach.cc policy/look_timer.cc
+       policy/release_spot.cc
   DEPS tts_relation_base tts_track_base tts_perception tts_vision tts_learning_base)
 
 tts_library(tts_policy

@@ -8,6 +8,8 @@
 
 #include "common/config/data_path.h"
 #include "common/relations/vocabulary.h"
+#include "controllers/tts/perception/object_estimate.h"
+#include "controllers/tts/policy/release_spot.h"
 
 namespace tts::controllers::tts_loop {
 namespace {
@@ -130,6 +132,8 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
       if (options_.release_open_above_m > 0 && policy::AnchorOfClass(cls) == policy::kAnchorY && follower_.closed() &&
           chunk.back().gripper_width_m > options_.release_open_above_m)
         chunk.back().gripper_width_m = follower_.options().open_width_m;
+      if (options_.release_clear_m > 0 && policy::AnchorOfClass(cls) == policy::kAnchorY && follower_.closed())
+        SpreadRelease(obs, spec, net.y_estimate == "third_person", &chunk.back());
       if (options_.grasp_below_top_m > 0 && policy::AnchorOfClass(cls) == policy::kAnchorX &&
           chunk.back().gripper_width_m < follower_.options().close_below_m) {
         double& z = chunk.back().base_T_tcp_target.translation().z();
@@ -277,6 +281,30 @@ void TtsController::ReleaseBelow(const robots::RobotState& robot, policy::Policy
   if ((tcp - w).head<2>().norm() <= std::max(options_.approach_within_m, options_.waypoint_gate_m) &&
       tcp.z() <= w.z() + options_.waypoint_gate_m)
     next->base_T_tcp_target.translation() = tcp;
+}
+
+void TtsController::SpreadRelease(const Observation& obs, const policy::SubgoalSpec& spec, bool y_third_person,
+                                  policy::PolicyAction* next) const {
+  const auto& instances = planning_.instances();
+  const perception::ObjectEstimate y = policy::EstimateY(obs.views, instances, spec.object, y_third_person);
+  if (!y.seen) return;
+  const policy::TopRectangle top{y.top_centre.head<2>(), y.yaw2_rad, y.half_long_m, y.half_short_m};
+  std::vector<std::string> labels;
+  for (const auto& view : instances)
+    for (const auto& inst : view)
+      if (inst.label != spec.subject && inst.label != spec.object && inst.label != relations::kGripper &&
+          std::find(labels.begin(), labels.end(), inst.label) == labels.end())
+        labels.push_back(inst.label);
+  std::vector<Eigen::Vector2d> others;
+  for (const std::string& label : labels) {
+    const perception::ObjectEstimate o = perception::EstimateObject(obs.views, instances, label);
+    if (o.seen) others.push_back(o.top_centre.head<2>());
+  }
+  const policy::ReleaseSpotOptions spot_options{options_.release_clear_m};
+  const perception::ObjectEstimate x = perception::EstimateObject(obs.views, instances, spec.subject);
+  const double x_half = x.seen ? std::clamp(x.half_long_m, 0.01, 0.05) : 0.02;
+  const auto spot = policy::ReleaseSpot(top, x_half, policy::Occupants(top, others, spot_options), spot_options);
+  if (spot) next->base_T_tcp_target.translation().head<2>() = *spot;
 }
 
 bool TtsController::LookAgain(const robots::RobotState& robot, StepReport* report) {

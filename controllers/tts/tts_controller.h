@@ -66,6 +66,10 @@ class TtsController final : public Controller {
   // release_open_above_m: a release asked for over y, with the TCP at or below its waypoint,
   // happens where the TCP is.
   void ReleaseBelow(const robots::RobotState& robot, policy::PolicyAction* next) const;
+  // release_clear_m: a waypoint against y while holding x moved along y's long centre line away
+  // from what is perceived in y (policy/release_spot.h).
+  void SpreadRelease(const Observation& obs, const policy::SubgoalSpec& spec, bool y_third_person,
+                     policy::PolicyAction* next) const;
   // The next waypoint on the way to `pose` (the start pose, a look pose): with
   // approach_within_m, straight up to its height first.
   policy::PolicyAction PoseStep(const robots::RobotState& robot, const Eigen::Isometry3d& pose) const;

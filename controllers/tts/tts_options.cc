@@ -30,6 +30,7 @@ TtsOptions ReadTtsOptions(const config::ConfigNode& node) {
           "a strength in [0, 1] (0: off)");
   fail_if(o.y_remember_near_m < 0 || o.y_remember_near_m > 0.5, "y_remember_near_m",
           "a distance in [0, 0.5] m (0: off)");
+  fail_if(o.release_clear_m < 0 || o.release_clear_m > 0.2, "release_clear_m", "a distance in [0, 0.2] m (0: off)");
   fail_if(o.approach_within_m < 0 || o.approach_within_m > 0.2, "approach_within_m",
           "a distance in [0, 0.2] m (0: off)");
   fail_if(o.approach_clear_m < 0 || o.approach_clear_m > 0.3, "approach_clear_m", "a height in [0, 0.3] m");

@@ -110,6 +110,14 @@ struct TtsOptions {
   // (the arm carrying x then hides the pan's near side: dsb_seen 1106, 4 cm off), and the
   // network's offsets were learnt against the estimate of the step itself.
   double y_remember_near_m = 0.0;
+  // output: anchored: holding x, a waypoint against y moves along y's long centre line to the
+  // point farthest (up to this, m) from the objects perceived in y, nearest y's centre among
+  // equals (policy/release_spot.h): the first two weights side by side along the beam filled
+  // the pan's 8 cm and the third fell off (development seeds dsb_perturbed 2100, 2103, 2104,
+  // 2106). Nothing perceived in y, or y's top not elongated (a square box): the policy's
+  // waypoint stands. Development split: 55 -> 59 of 70 (without the elongation gate 55 -> 45,
+  // cubes released beside dpp's boxes). 0: off.
+  double release_clear_m = 0.05;
   double approach_within_m = 0.02;
   double approach_clear_m = 0.06;
   // The subgoal's y, or x while not held, perceived in neither view for look_again_s: back to
@@ -152,6 +160,7 @@ void DescribeFields(TtsOptions& o, V& v) {
   v("open_empty_here", o.open_empty_here);
   v("grasp_across_long_above", o.grasp_across_long_above);
   v("y_remember_near_m", o.y_remember_near_m);
+  v("release_clear_m", o.release_clear_m);
   v("approach_within_m", o.approach_within_m);
   v("approach_clear_m", o.approach_clear_m);
   v("look_again_s", o.look_again_s);

@@ -109,6 +109,8 @@ ObjectEstimate EstimateObject(const std::vector<robots::CameraFrame>& views,
   e.strength4 = worst_area > 0 ? 1.0 - best_area / worst_area : 0.0;
   const double len_a = best.hi_a - best.lo_a, len_b = best.hi_b - best.lo_b;
   e.yaw2_rad = FoldAngle(len_a >= len_b ? best_angle : best_angle + M_PI / 2, M_PI);
+  e.half_long_m = 0.5 * std::max(len_a, len_b);
+  e.half_short_m = 0.5 * std::min(len_a, len_b);
   e.strength2 = std::max(len_a, len_b) > 0 ? 1.0 - std::min(len_a, len_b) / std::max(len_a, len_b) : 0.0;
   // The centre: the middle of that rectangle (unlike the mean it does not depend on how densely
   // each view sees each part).

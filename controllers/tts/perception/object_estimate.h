@@ -29,6 +29,7 @@ struct ObjectEstimate {
   double top_radius_m = 0;                       // RMS distance of the top's points from its centre
   double yaw4_rad = 0, strength4 = 0;            // in (-pi/4, pi/4]
   double yaw2_rad = 0, strength2 = 0;            // in (-pi/2, pi/2]
+  double half_long_m = 0, half_short_m = 0;      // that rectangle's half sides (long: along yaw2)
 };
 
 // `instances[k]` are the perceived instances of views[k]; the instance is looked up by label.

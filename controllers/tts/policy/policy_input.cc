@@ -122,6 +122,16 @@ track::TrackViewInput SeedTrackView(const robots::CameraFrame& frame, const perc
   return in;
 }
 
+perception::ObjectEstimate EstimateY(const std::vector<robots::CameraFrame>& views,
+                                     const std::vector<std::vector<perception::InstanceView>>& instances,
+                                     const std::string& label, bool third_person) {
+  if (third_person && !views.empty() && !instances.empty()) {
+    const perception::ObjectEstimate e = perception::EstimateObject({views[0]}, {instances[0]}, label);
+    if (e.seen) return e;
+  }
+  return perception::EstimateObject(views, instances, label);
+}
+
 PolicyInput BuildPolicyInput(const std::vector<robots::CameraFrame>& views,
                              const std::vector<std::vector<perception::InstanceView>>& instances,
                              const robots::RobotState& robot, const SubgoalSpec& subgoal, int image_px,
@@ -191,10 +201,8 @@ PolicyInput BuildPolicyInput(const std::vector<robots::CameraFrame>& views,
   if (object_estimates) in.objects.assign(2 * kObjectFeatures, 0.0f);
   const double tcp_yaw = TcpYaw(robot.base_T_tcp.rotation());
   for (int i = 0; i < (object_estimates ? 2 : 0); ++i) {
-    const std::string& label = i == 0 ? subgoal.subject : subgoal.object;
-    perception::ObjectEstimate e;
-    if (i == 1 && y_third_person) e = perception::EstimateObject({views[0]}, {instances[0]}, label);
-    if (!e.seen) e = perception::EstimateObject(views, instances, label);
+    const perception::ObjectEstimate e = i == 0 ? perception::EstimateObject(views, instances, subgoal.subject)
+                                                : EstimateY(views, instances, subgoal.object, y_third_person);
     if (!e.seen) continue;
     float* f = &in.objects[static_cast<size_t>(i) * kObjectFeatures];
     const Eigen::Vector3d d = e.top_centre - tcp;

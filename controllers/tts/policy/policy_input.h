@@ -23,6 +23,7 @@
 #include <Eigen/Geometry>
 
 #include "controllers/tts/perception/instance_view.h"
+#include "controllers/tts/perception/object_estimate.h"
 #include "controllers/tts/track/track_input.h"
 #include "robots/camera_frame.h"
 #include "robots/robot_backend.h"
@@ -100,6 +101,12 @@ PolicyInput BuildPolicyInput(const std::vector<robots::CameraFrame>& views,
                              const robots::RobotState& robot, const SubgoalSpec& subgoal, int image_px,
                              const track::TrackInput* track_in = nullptr, const track::TrackOutput* track_out = nullptr,
                              bool object_estimates = false, bool y_third_person = false);
+
+// y's estimate as the object token has it: with `third_person` from views[0] alone when that
+// view sees y, else from all views (PolicyNetworkConfig::y_estimate).
+perception::ObjectEstimate EstimateY(const std::vector<robots::CameraFrame>& views,
+                                     const std::vector<std::vector<perception::InstanceView>>& instances,
+                                     const std::string& label, bool third_person);
 
 // The proprioception numbers of a robot state.
 std::vector<float> ProprioOf(const robots::RobotState& robot);

@@ -26,4 +26,5 @@ tts_test(waypoint_latch_test SRCS policy/waypoint_latch_test.cc DEPS tts_policy_
 tts_test(phase_mask_test SRCS policy/phase_mask_test.cc DEPS tts_policy_base)
 tts_test(approach_test SRCS policy/approach_test.cc DEPS tts_policy_base)
 tts_test(look_timer_test SRCS policy/look_timer_test.cc DEPS tts_policy_base)
+tts_test(release_spot_test SRCS policy/release_spot_test.cc DEPS tts_policy_base)
 tts_test(tts_controller_test SRCS tts_controller_test.cc DEPS tts_controllers tts_episode tts_scenarios tts_config)

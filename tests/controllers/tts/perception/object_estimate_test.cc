@@ -77,6 +77,8 @@ TEST(ObjectEstimate, ABarGivesItsLongAxis) {
   ASSERT_TRUE(e.seen);
   EXPECT_NEAR(e.yaw2_rad, -30 * M_PI / 180, 3 * M_PI / 180);
   EXPECT_GT(e.strength2, 0.5);
+  EXPECT_NEAR(e.half_long_m, 0.04, 0.004);  // the 2nd to 98th percentile
+  EXPECT_NEAR(e.half_short_m, 0.01, 0.003);
 }
 
 TEST(ObjectEstimate, UnseenAndMissingDepthGiveNothing) {
