@@ -94,8 +94,8 @@ track::TrackViewInput SeedTrackView(const robots::CameraFrame& frame, const perc
 // this frame; with neither, `track` stays empty. `objects` is filled only with object_estimates
 // (a policy without the object token does not pay for them); with `y_third_person` y's comes
 // from the third-person view (views[0]) alone when it sees y (PolicyNetworkConfig::y_estimate).
-// Throws std::invalid_argument on a
-// view count other than kNumViews or images of another size than image_px.
+// Throws std::invalid_argument on a view count other than kNumViews or images of another size
+// than image_px.
 PolicyInput BuildPolicyInput(const std::vector<robots::CameraFrame>& views,
                              const std::vector<std::vector<perception::InstanceView>>& instances,
                              const robots::RobotState& robot, const SubgoalSpec& subgoal, int image_px,
