@@ -61,6 +61,7 @@ planner:
   smoothing_steps: 3
 
 human_style: false            # demonstrate like a person (the human-hand videos)
+scale_trial_probability: 0.0  # balancing (tts collect --scale-trial): every weight into the pan first, the unneeded ones out once the scale settles
 human_style_options:
   min_speed_scale: 0.6
   max_speed_scale: 1.3

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -43,7 +44,6 @@ ControllerSpecs ExpertController::specs() const {
 void ExpertController::Reset(const EpisodeInfo& episode, const GroundTruth* ground_truth) {
   if (!ground_truth) throw std::invalid_argument("expert: privileged, it needs the ground truth (got none)");
   truth_ = ground_truth;
-  logic_ = make_logic_ ? make_logic_(truth_->Goal()) : MakeTaskLogic(truth_->Goal());
   seed_ = episode.seed;
   queries_ = 0;
   // OMPL's generator is process-wide: seeded here from the episode seed, and again before
@@ -75,6 +75,9 @@ void ExpertController::Reset(const EpisodeInfo& episode, const GroundTruth* grou
     s << "human style: speed x" << std::round(k * 100) / 100 << ", hover " << Mm(options_.hover_m);
     style_events_ = {s.str()};
   }
+  std::mt19937_64 trial_draw(seed_ * 0xD1B54A32D192ED03ull + 0x94D049BB133111EBull);
+  const bool trial = static_cast<double>(trial_draw() >> 11) * 0x1.0p-53 < options_.scale_trial_probability;
+  logic_ = make_logic_ ? make_logic_(truth_->Goal()) : MakeTaskLogic(truth_->Goal(), trial);
 }
 
 Action ExpertController::Step(const Observation& obs, StepReport* report) {

@@ -67,6 +67,8 @@ ExpertOptions ReadExpertOptions(const config::ConfigNode& node) {
   Require(h.pause_probability >= 0 && h.pause_probability <= 1, node, "human_style_options.pause_probability",
           "a probability in [0, 1]");
   Require(h.noise_terms >= 0, node, "human_style_options.noise_terms", "a whole number >= 0");
+  Require(o.scale_trial_probability >= 0 && o.scale_trial_probability <= 1, node, "scale_trial_probability",
+          "a probability in [0, 1]");
   return o;
 }
 

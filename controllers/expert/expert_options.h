@@ -66,6 +66,11 @@ struct ExpertOptions {
 
   PlannerOptions planner;
   bool human_style = false;  // demonstrate like a person (expert_controller.h); for the human hand
+  // Balancing: with this probability (drawn once per episode from a stream of its own, so no
+  // other draw of the seed depends on it) the demonstrator does not go by the masses: it puts
+  // every weight into the pan first, watches the scale tip the other way, and takes the
+  // unneeded ones out again (scale_logic.cc, MakeScaleLogic's `trial`).
+  double scale_trial_probability = 0.0;
   HumanStyleOptions human_style_options;
 };
 
@@ -140,6 +145,7 @@ void DescribeFields(ExpertOptions& o, V& v) {
   v("segment_check_short_m", o.segment_check_short_m);
   v.Section("planner", o.planner);
   v("human_style", o.human_style);
+  v("scale_trial_probability", o.scale_trial_probability);
   v.Section("human_style_options", o.human_style_options);
 }
 

@@ -6,7 +6,9 @@
 // in the pan and the scale has settled but is not level (frogs off-centre, an unmodelled
 // tilt), the observed side bounds the total from then on (left lower: more weight is needed).
 // A change of the frogs' mass (perturbation) clears those bounds and re-plans, which may take
-// weights back out to the table.
+// weights back out to the table. With `trial` (a demonstrator not going by the masses; `tts
+// collect --scale-trial`) every weight goes in first, and the unneeded ones out again once the
+// scale has settled.
 
 #include <algorithm>
 #include <cmath>
@@ -27,9 +29,13 @@ bool InPan(const Box3& object, const ObjectTruth& pan) {
          c.z() > p.min.z() - 0.03 && c.z() < p.max.z() + 0.06;
 }
 
+// The trial keeps this far from the frogs' mass with every subset it puts in on the way, and
+// ends this much over it (the beam's level band is ~25 g wide each way).
+constexpr double kTrialExcessKg = 0.03;
+
 class ScaleLogic final : public TaskLogic {
  public:
-  explicit ScaleLogic(Triplet goal) : goal_(std::move(goal)) {}
+  ScaleLogic(Triplet goal, bool trial) : goal_(std::move(goal)), trial_(trial) {}
 
   std::optional<MoveDecision> Next(const GroundTruth& truth, double t_s) override {
     const std::vector<ObjectTruth> objects = truth.Objects();
@@ -90,8 +96,32 @@ class ScaleLogic final : public TaskLogic {
     std::string relation;
     for (const Triplet& t : truth.Relations())
       if (t.subject == goal_.subject && t.object == goal_.object) relation = t.relation;
-    if (relation == goal_.relation) return std::nullopt;  // level: hold still
-    const std::set<std::string> desired = Desired(names, masses, in_right);
+    std::set<std::string> desired = Desired(names, masses, in_right);
+    if (trial_) {
+      // Not going by the masses: every weight goes in, the scale is watched once all are in, and
+      // then the weights come out as the usual logic says.
+      if (!trial_started_) {
+        trial_started_ = true;
+        trial_order_ = TrialOrder(names, masses);
+        if (!in_right.empty() || trial_order_.empty()) {
+          trial_ = false;  // the pan not empty, or no order tips the scale clearly: as usual
+        } else {
+          events_.push_back("trial: every weight in first (masses unknown)");
+        }
+      }
+      if (trial_) {
+        for (const std::string& n : trial_order_)
+          if (!in_right.count(n)) return MoveDecision{n, goal_.object, "add " + n + " to " + goal_.object + " (trial)"};
+        desired = std::set<std::string>(names.begin(), names.end());
+        if (desired == in_right) {
+          if (t_s - changed_at_ < settle_s_) return std::nullopt;  // watch the scale tip
+          events_.push_back("trial: the left pan " + relation + " with every weight in");
+          trial_ = false;
+          desired = Desired(names, masses, in_right);
+        }
+      }
+    }
+    if (!trial_ && relation == goal_.relation) return std::nullopt;  // level: hold still
     if (desired == in_right) {
       if (t_s - changed_at_ < settle_s_) return std::nullopt;  // let it swing out
       // Settled, the planned set in the pan, and not level: what we saw bounds the total.
@@ -193,6 +223,32 @@ class ScaleLogic final : public TaskLogic {
     return best_cost < std::numeric_limits<double>::infinity() ? best : in_right;
   }
 
+  // An order to put every weight in such that no earlier subset levels the scale (each stays
+  // kTrialExcessKg from the frogs' mass) and all of them outweigh the frogs by that much; the
+  // first such in name order, empty if there is none.
+  std::vector<std::string> TrialOrder(const std::vector<std::string>& names, const std::vector<double>& masses) const {
+    std::vector<int> order(names.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    double all_kg = 0;
+    for (double m : masses) all_kg += m;
+    if (order.size() < 2 || all_kg < frog_kg_ + kTrialExcessKg) return {};
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return names[a] < names[b]; });
+    do {
+      double kg = 0;
+      bool clear = true;
+      for (std::size_t k = 0; k + 1 < order.size(); ++k) {
+        kg += masses[order[k]];
+        clear = clear && std::abs(kg - frog_kg_) > kTrialExcessKg;
+      }
+      if (clear) {
+        std::vector<std::string> out;
+        for (int i : order) out.push_back(names[i]);
+        return out;
+      }
+    } while (std::next_permutation(order.begin(), order.end(), [&](int a, int b) { return names[a] < names[b]; }));
+    return {};
+  }
+
   static Eigen::Vector3d FreeTableSpot(const std::vector<ObjectTruth>& objects, const std::string& self,
                                        const Eigen::Vector3d& home) {
     for (int ring = 0; ring < 6; ++ring) {
@@ -214,6 +270,9 @@ class ScaleLogic final : public TaskLogic {
   }
 
   Triplet goal_;
+  bool trial_ = false;          // the trial still to make or to watch
+  bool trial_started_ = false;  // whether it was decided
+  std::vector<std::string> trial_order_;
   bool initialised_ = false;
   std::set<std::string> known_, frogs_;
   std::map<std::string, Eigen::Vector3d> weights_;  // name -> where it started
@@ -226,6 +285,8 @@ class ScaleLogic final : public TaskLogic {
 
 }  // namespace
 
-std::unique_ptr<TaskLogic> MakeScaleLogic(const Triplet& goal) { return std::make_unique<ScaleLogic>(goal); }
+std::unique_ptr<TaskLogic> MakeScaleLogic(const Triplet& goal, bool trial) {
+  return std::make_unique<ScaleLogic>(goal, trial);
+}
 
 }  // namespace tts::controllers::expert

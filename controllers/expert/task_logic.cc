@@ -152,7 +152,7 @@ std::unique_ptr<TaskLogic> MakePickPlaceLogic(const std::vector<Triplet>& goal) 
   return std::make_unique<PickPlaceLogic>(goal);
 }
 
-std::unique_ptr<TaskLogic> MakeTaskLogic(const std::vector<Triplet>& full_goal) {
+std::unique_ptr<TaskLogic> MakeTaskLogic(const std::vector<Triplet>& full_goal, bool scale_trial) {
   // (gripper, not_grasped, x) parts of a goal hold by themselves once the object is let go.
   std::vector<Triplet> goal;
   for (const Triplet& t : full_goal)
@@ -164,7 +164,7 @@ std::unique_ptr<TaskLogic> MakeTaskLogic(const std::vector<Triplet>& full_goal) 
       throw std::invalid_argument("expert: a goal mixing relations ('" + r + "', '" + t.relation + "') is not handled");
   if (r == "on") return MakeStackingLogic(goal);
   if (r == "in") return MakePickPlaceLogic(goal);
-  if (r == "level" && goal.size() == 1) return MakeScaleLogic(goal.front());
+  if (r == "level" && goal.size() == 1) return MakeScaleLogic(goal.front(), scale_trial);
   throw std::invalid_argument("expert: no task logic for goals of relation '" + r + "'");
 }
 

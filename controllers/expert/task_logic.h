@@ -59,12 +59,16 @@ class TaskLogic {
 };
 
 // From the goal's shape; throws std::invalid_argument for a goal it cannot handle.
-std::unique_ptr<TaskLogic> MakeTaskLogic(const std::vector<Triplet>& goal);
+// `scale_trial`: balancing without going by the masses (ExpertOptions::scale_trial_probability).
+std::unique_ptr<TaskLogic> MakeTaskLogic(const std::vector<Triplet>& goal, bool scale_trial = false);
 
 // Logic of each goal shape (task_logic.cc, scale_logic.cc).
 std::unique_ptr<TaskLogic> MakeStackingLogic(const std::vector<Triplet>& goal);
 std::unique_ptr<TaskLogic> MakePickPlaceLogic(const std::vector<Triplet>& goal);
-std::unique_ptr<TaskLogic> MakeScaleLogic(const Triplet& goal);
+// `trial`: every weight goes into the pan first; once all are in and the scale has settled (the
+// left pan higher), the unneeded ones come out again. Not tried if no order of them keeps clear
+// of level on the way and ends clearly over the frogs' mass.
+std::unique_ptr<TaskLogic> MakeScaleLogic(const Triplet& goal, bool trial = false);
 
 // A free spot for an object of footprint radius `radius_m` inside the container `box` (world
 // box, yaw from its pose) away from `occupants` (their xy): interior assumed `wall_m` inside.

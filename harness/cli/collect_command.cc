@@ -25,6 +25,7 @@ struct CollectArgs {
   int size = 128;
   int record_every = 1;
   double action_noise_m = 0;
+  double scale_trial = 0;
 };
 
 }  // namespace
@@ -55,6 +56,11 @@ void AddCollectCommand(CLI::App& app) {
                   "robot demos: TCP target noise in m (DART; the clean targets are recorded), e.g. 0.01")
       ->check(FiniteRange(0.0, 0.05))
       ->capture_default_str();
+  cmd->add_option("--scale-trial", a->scale_trial,
+                  "balancing: the share of demos (robot or human) that put every weight in first, then take the "
+                  "unneeded ones out (ExpertOptions::scale_trial_probability)")
+      ->check(FiniteRange(0.0, 1.0))
+      ->capture_default_str();
   cmd->add_option("--record-every", a->record_every, "record every k-th control step (15 Hz)")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
@@ -72,6 +78,7 @@ void AddCollectCommand(CLI::App& app) {
     o.image_width = o.image_height = a->size;
     o.record_every = a->record_every;
     o.action_noise_m = a->action_noise_m;
+    o.scale_trial_probability = a->scale_trial;
     collect::CollectSummary s;
     try {
       s = collect::RunCollection(o);

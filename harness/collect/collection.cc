@@ -53,6 +53,7 @@ ordered_json Request(const CollectOptions& o, const scenarios::ScenarioSpec& spe
                     {"seed_offset", kCollectionSeedOffset}};
   // Only when there is any: a collection without noise keeps the request it always had.
   if (o.action_noise_m > 0) r["action_noise_m"] = o.action_noise_m;
+  if (o.scale_trial_probability > 0) r["scale_trial_probability"] = o.scale_trial_probability;
   return r;
 }
 
@@ -68,6 +69,7 @@ int RunAttempt(const CollectOptions& o, const scenarios::ScenarioSpec& spec, con
   const bool human = o.embodiment == dataset::Embodiment::kHuman;
   controllers::expert::ExpertOptions expert_options;
   expert_options.human_style = human;
+  expert_options.scale_trial_probability = o.scale_trial_probability;
   controllers::expert::ExpertController expert(expert_options);
   NoisyDemonstrator noisy(&expert, o.action_noise_m);
   const bool with_noise = o.action_noise_m > 0 && !human;

@@ -41,6 +41,8 @@ struct CollectOptions {
   // > 0: robot demos are run with this much TCP target noise (m), their clean targets recorded
   // (noisy_demonstrator.h, DART).
   double action_noise_m = 0;
+  // ExpertOptions::scale_trial_probability (balancing by trial; 0: never).
+  double scale_trial_probability = 0;
   TrackOptions tracks;
 };
 

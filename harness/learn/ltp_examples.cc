@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "common/relations/vocabulary.h"
+#include "harness/learn/pan_mirror.h"
 
 namespace tts::learn {
 
@@ -43,28 +44,42 @@ std::vector<int> GlobalCodes(const std::string& file, const dataset::DemoInfo& d
 }
 
 std::vector<relation::LtpExample> ExtractExamples(const dataset::DatasetReader& reader, const dataset::DemoInfo& demo,
-                                                  int stride, const relation::LtpFeatureConfig& features, int demo_id) {
+                                                  int stride, const relation::LtpFeatureConfig& features, int demo_id,
+                                                  bool mirror_pans) {
   const auto labels = LabelMapOf(demo);
   const auto codes = GlobalCodes(reader.path(), demo);
   perception::PerceptionStandIn perception({}, demo.spec.seed);
   std::vector<relation::LtpExample> out;
   dataset::Sample sample;
+  // One example of the frame's instances; `mirrored`: with the pans' nouns swapped (pan_mirror.h).
+  const auto add = [&](const std::vector<robots::CameraFrame>& frames,
+                       const std::vector<std::vector<perception::InstanceView>>& per_view, bool mirrored) {
+    relation::LtpExample ex;
+    ex.input = relation::BuildLtpInput(frames, per_view, sample.gripper_width_m, features);
+    ex.demo = demo_id;
+    for (size_t p = 0; p < demo.spec.relation_pairs.size(); ++p) {
+      const int local = sample.relations.at(p);
+      if (local < 0 || local >= static_cast<int>(codes.size())) continue;
+      const auto& pair = demo.spec.relation_pairs[p];
+      const LabelledPair l =
+          mirrored ? MirrorPair(pair.subject, pair.object, codes[local]) : LabelledPair{pair.subject, pair.object, codes[local]};
+      const int i = ex.input.index_of(l.subject);
+      const int j = ex.input.index_of(l.object);
+      if (i < 0 || j < 0) continue;
+      ex.labels.push_back({i, j, l.code});
+    }
+    out.push_back(std::move(ex));
+  };
   for (int t = 0; t < demo.num_samples; t += stride) {
     reader.ReadSample(demo, t, &sample);
     const auto frames = CameraFramesOf(demo, sample);
     std::vector<std::vector<perception::InstanceView>> per_view;
     for (const auto& f : frames) per_view.push_back(perception.Perceive(f, labels));
-    relation::LtpExample ex;
-    ex.input = relation::BuildLtpInput(frames, per_view, sample.gripper_width_m, features);
-    ex.demo = demo_id;
-    for (size_t p = 0; p < demo.spec.relation_pairs.size(); ++p) {
-      const int i = ex.input.index_of(demo.spec.relation_pairs[p].subject);
-      const int j = ex.input.index_of(demo.spec.relation_pairs[p].object);
-      const int local = sample.relations.at(p);
-      if (i < 0 || j < 0 || local < 0 || local >= static_cast<int>(codes.size())) continue;
-      ex.labels.push_back({i, j, codes[local]});
+    add(frames, per_view, false);
+    if (mirror_pans && PerceivesPan(per_view)) {
+      MirrorPanLabels(&per_view);
+      add(frames, per_view, true);
     }
-    out.push_back(std::move(ex));
   }
   return out;
 }
@@ -106,7 +121,8 @@ LtpTrainingData LoadTrainingData(const std::vector<std::string>& files, const re
       [&](const dataset::DatasetReader& reader, const dataset::DemoInfo& demo, int demo_id, bool validation) {
         (validation ? d.val_demos : d.train_demos) += 1;
         auto& dst = validation ? d.val : d.train;
-        for (auto& e : ExtractExamples(reader, demo, data.stride, features, demo_id)) dst.push_back(std::move(e));
+        const bool mirror = data.mirror_pans && !validation;  // validation: the frames as they are
+        for (auto& e : ExtractExamples(reader, demo, data.stride, features, demo_id, mirror)) dst.push_back(std::move(e));
       });
   return d;
 }

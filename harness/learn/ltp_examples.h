@@ -25,8 +25,10 @@ std::vector<robots::CameraFrame> CameraFramesOf(const dataset::DemoInfo& demo, c
 std::vector<int> GlobalCodes(const std::string& file, const dataset::DemoInfo& demo);
 
 // Examples from frames 0, stride, 2 stride, ... of `demo`; `demo_id` tags them for the split.
+// `mirror_pans`: each frame that perceives a pan gives a second example, mirrored (pan_mirror.h).
 std::vector<relation::LtpExample> ExtractExamples(const dataset::DatasetReader& reader, const dataset::DemoInfo& demo,
-                                                  int stride, const relation::LtpFeatureConfig& features, int demo_id);
+                                                  int stride, const relation::LtpFeatureConfig& features, int demo_id,
+                                                  bool mirror_pans = false);
 
 // The split every relation model trains on: the annotated demos of each file, by demo — the
 // last `validation_demos` of each file validate, the others train. Calls `visit` for each in
@@ -45,7 +47,8 @@ struct LtpTrainingData {
 };
 
 // Training and validation examples of the annotated demos of `files` (split by demo: the last
-// `validation_demos` annotated demos of each file validate). Throws std::runtime_error naming
+// `validation_demos` annotated demos of each file validate; data.mirror_pans mirrors training
+// frames only). Throws std::runtime_error naming
 // the file if it has fewer annotated demos than validation_demos + 1.
 LtpTrainingData LoadTrainingData(const std::vector<std::string>& files, const relation::LtpDataConfig& data,
                                  const relation::LtpFeatureConfig& features);

@@ -11,11 +11,12 @@
 
 namespace tts::learn {
 
-// Examples of every recorded, perceived pair in frames 0, stride, 2 stride, ... of `demo`.
+// Examples of every recorded, perceived pair in frames 0, stride, 2 stride, ... of `demo`;
+// `mirror_pans`: also those of each frame that perceives a pan, mirrored (pan_mirror.h).
 std::vector<relation::VerifierExample> ExtractVerifierExamples(const dataset::DatasetReader& reader,
                                                                const dataset::DemoInfo& demo, int stride,
                                                                const relation::VerifierFeatureConfig& features,
-                                                               int demo_id);
+                                                               int demo_id, bool mirror_pans = false);
 
 struct VerifierTrainingData {
   std::vector<relation::VerifierExample> train, val;

@@ -6,13 +6,14 @@ namespace tts::relation {
 
 LtpDataConfig LtpDataConfigFromNode(const config::ConfigNode& d) {
   LtpDataConfig data;
-  d.RequireOnlyKeys({"files", "stride", "validation_demos"});
+  d.RequireOnlyKeys({"files", "stride", "validation_demos", "mirror_pans"});
   if (d.Has("files")) {
     const auto files = d["files"];
     for (size_t i = 0; i < files.size(); ++i) data.files.push_back(files[i].AsString());
   }
   data.stride = d.Get("stride", data.stride);
   data.validation_demos = d.Get("validation_demos", data.validation_demos);
+  data.mirror_pans = d.Get("mirror_pans", data.mirror_pans);
   if (data.stride < 1) d["stride"].Fail("an integer >= 1");
   if (data.validation_demos < 0) d["validation_demos"].Fail("an integer >= 0");
   return data;

@@ -24,6 +24,9 @@ struct LtpDataConfig {
   std::vector<std::string> files;  // datasets; relative paths against --data-dir
   int stride = 3;                  // every stride-th frame of a demo is an example
   int validation_demos = 1;        // per file: the last annotated demos held out for validation
+  // Each training frame that perceives a pan also trains mirrored: the pans' nouns swapped, the
+  // scale's lower and higher with them (harness/learn/pan_mirror.h). Validation frames never.
+  bool mirror_pans = false;
 };
 
 struct LtpConfig {
@@ -36,7 +39,7 @@ struct LtpConfig {
 
 // Throws config::ConfigError naming the file and key.
 LtpConfig LtpConfigFromYaml(const std::string& text, const std::string& source);
-// The `data` section (files, stride, validation_demos), shared with the verifier's config.
+// The `data` section (files, stride, validation_demos, mirror_pans), shared with the verifier's config.
 LtpDataConfig LtpDataConfigFromNode(const config::ConfigNode& node);
 LtpConfig LoadLtpConfig(const std::string& path);
 

@@ -124,5 +124,37 @@ TEST(ScaleLogic, PlacesOnThePansCentreLineWithTheFingersAlongTheBeam) {
   EXPECT_NEAR(p->release_opening_m, 0.03 + 0.016, 1e-12);
 }
 
+TEST(ScaleLogic, ATrialPutsEveryWeightInWatchesAndTakesTheUnneededOut) {
+  // Frogs 0.1 kg; weights 0.05, 0.1, 0.06: the plan is w1 alone. As a person not knowing the
+  // masses: all three go in, in an order whose partial sums stay clear of 0.1 kg (w0 + w2 =
+  // 0.11 would level it on the way; w0, w1 = 0.15 does not), the scale is watched, then w0 and
+  // w2 come out.
+  Scale s({0.1}, {0.05, 0.1, 0.06});
+  const std::unique_ptr<TaskLogic> logic = MakeTaskLogic({kGoal}, /*scale_trial=*/true);
+  std::vector<std::string> in;
+  for (int k = 0; k < 3; ++k) {
+    std::optional<MoveDecision> next = logic->Next(s.truth, k);
+    ASSERT_TRUE(next) << k;
+    EXPECT_EQ(next->destination, "right_pan");
+    in.push_back(next->object);
+    s.IntoRightPan(next->object);
+  }
+  EXPECT_EQ(in, (std::vector<std::string>{"w0", "w1", "w2"}));
+  s.Say("higher");
+  EXPECT_FALSE(logic->Next(s.truth, 3.5)) << "all in: watch the scale settle";
+  std::optional<MoveDecision> next = logic->Next(s.truth, 10.0);
+  ASSERT_TRUE(next);
+  EXPECT_EQ(next->destination, "") << "out to the table";
+  EXPECT_NE(next->object, "w1") << "the planned weight stays";
+}
+
+TEST(ScaleLogic, NoTrialWhenEveryWeightIsNeeded) {
+  Scale s({0.1, 0.1}, {0.05, 0.15});
+  const std::unique_ptr<TaskLogic> logic = MakeTaskLogic({kGoal}, /*scale_trial=*/true);
+  std::optional<MoveDecision> next = logic->Next(s.truth, 0.0);
+  ASSERT_TRUE(next);
+  EXPECT_EQ(next->object, "w1") << "as without the trial: heaviest first";
+}
+
 }  // namespace
 }  // namespace tts::controllers::expert
