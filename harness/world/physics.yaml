@@ -1,6 +1,7 @@
 # Physics settings of every simulated world (harness/world/physics_config.h documents each
-# key; absent keys keep those defaults). Values follow pybullet's Panda grasping set-up
-# (FACTS.md); docs/physics.md records how they were checked.
+# key; absent keys keep those defaults). Values follow the defaults of pybullet's Panda grasp
+# examples (bullet3's examples/pybullet: dt 1/240, 50 solver iterations, contact ERP 0.08,
+# friction ERP 0.2); docs/physics.md records how they were checked here.
 time_step_s: 0.004166666666666667   # 240 Hz
 gravity_mps2: 9.81
 solver_iterations: 50
