@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include "common/relations/vocabulary.h"
-#include "harness/learn/pan_mirror.h"
 
 namespace tts::learn {
 
@@ -43,44 +42,54 @@ std::vector<int> GlobalCodes(const std::string& file, const dataset::DemoInfo& d
   return codes;
 }
 
-std::vector<relation::LtpExample> ExtractExamples(const dataset::DatasetReader& reader, const dataset::DemoInfo& demo,
-                                                  int stride, const relation::LtpFeatureConfig& features, int demo_id,
-                                                  bool mirror_pans) {
+void ForEachLabelledFrame(const dataset::DatasetReader& reader, const dataset::DemoInfo& demo, int stride,
+                          bool mirror_pans, const LabelledFrameVisitor& visit) {
   const auto labels = LabelMapOf(demo);
   const auto codes = GlobalCodes(reader.path(), demo);
   perception::PerceptionStandIn perception({}, demo.spec.seed);
-  std::vector<relation::LtpExample> out;
   dataset::Sample sample;
-  // One example of the frame's instances; `mirrored`: with the pans' nouns swapped (pan_mirror.h).
-  const auto add = [&](const std::vector<robots::CameraFrame>& frames,
-                       const std::vector<std::vector<perception::InstanceView>>& per_view, bool mirrored) {
-    relation::LtpExample ex;
-    ex.input = relation::BuildLtpInput(frames, per_view, sample.gripper_width_m, features);
-    ex.demo = demo_id;
-    for (size_t p = 0; p < demo.spec.relation_pairs.size(); ++p) {
-      const int local = sample.relations.at(p);
-      if (local < 0 || local >= static_cast<int>(codes.size())) continue;
-      const auto& pair = demo.spec.relation_pairs[p];
-      const LabelledPair l =
-          mirrored ? MirrorPair(pair.subject, pair.object, codes[local]) : LabelledPair{pair.subject, pair.object, codes[local]};
-      const int i = ex.input.index_of(l.subject);
-      const int j = ex.input.index_of(l.object);
-      if (i < 0 || j < 0) continue;
-      ex.labels.push_back({i, j, l.code});
-    }
-    out.push_back(std::move(ex));
-  };
+  std::vector<LabelledPair> pairs;
   for (int t = 0; t < demo.num_samples; t += stride) {
     reader.ReadSample(demo, t, &sample);
     const auto frames = CameraFramesOf(demo, sample);
     std::vector<std::vector<perception::InstanceView>> per_view;
     for (const auto& f : frames) per_view.push_back(perception.Perceive(f, labels));
-    add(frames, per_view, false);
-    if (mirror_pans && PerceivesPan(per_view)) {
-      MirrorPanLabels(&per_view);
-      add(frames, per_view, true);
+    for (const bool mirrored : {false, true}) {
+      if (mirrored) {
+        if (!mirror_pans || !PerceivesPan(per_view)) break;
+        MirrorPanLabels(&per_view);
+      }
+      pairs.clear();
+      for (size_t p = 0; p < demo.spec.relation_pairs.size(); ++p) {
+        const int local = sample.relations.at(p);
+        if (local < 0 || local >= static_cast<int>(codes.size())) continue;
+        const auto& pair = demo.spec.relation_pairs[p];
+        pairs.push_back(mirrored ? MirrorPair(pair.subject, pair.object, codes[local])
+                                 : LabelledPair{pair.subject, pair.object, codes[local]});
+      }
+      visit(frames, per_view, sample.gripper_width_m, pairs);
     }
   }
+}
+
+std::vector<relation::LtpExample> ExtractExamples(const dataset::DatasetReader& reader, const dataset::DemoInfo& demo,
+                                                  int stride, const relation::LtpFeatureConfig& features, int demo_id,
+                                                  bool mirror_pans) {
+  std::vector<relation::LtpExample> out;
+  ForEachLabelledFrame(reader, demo, stride, mirror_pans,
+                       [&](const std::vector<robots::CameraFrame>& frames,
+                           const std::vector<std::vector<perception::InstanceView>>& per_view, double gripper_width_m,
+                           const std::vector<LabelledPair>& pairs) {
+                         relation::LtpExample ex;
+                         ex.input = relation::BuildLtpInput(frames, per_view, gripper_width_m, features);
+                         ex.demo = demo_id;
+                         for (const LabelledPair& l : pairs) {
+                           const int i = ex.input.index_of(l.subject);
+                           const int j = ex.input.index_of(l.object);
+                           if (i >= 0 && j >= 0) ex.labels.push_back({i, j, l.code});
+                         }
+                         out.push_back(std::move(ex));
+                       });
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include "controllers/tts/perception/perception_stand_in.h"
 #include "controllers/tts/relation/ltp_model.h"
 #include "harness/dataset/dataset_reader.h"
+#include "harness/learn/pan_mirror.h"
 
 namespace tts::learn {
 
@@ -23,6 +24,17 @@ std::vector<robots::CameraFrame> CameraFramesOf(const dataset::DemoInfo& demo, c
 // The demo's recorded pair codes mapped to the global vocabulary (a demo stores its own).
 // Throws std::runtime_error naming the file and demo for a relation not in R.
 std::vector<int> GlobalCodes(const std::string& file, const dataset::DemoInfo& demo);
+
+// Frames 0, stride, 2 stride, ... of `demo` through the perception stand-in, each with the true
+// relations of the demo's recorded pairs (codes of the global vocabulary; pairs whose relation
+// is unrecorded left out). With `mirror_pans`, each frame that perceives a pan is visited a
+// second time mirrored: its instances' and pairs' nouns swapped (pan_mirror.h).
+using LabelledFrameVisitor =
+    std::function<void(const std::vector<robots::CameraFrame>& frames,
+                       const std::vector<std::vector<perception::InstanceView>>& per_view, double gripper_width_m,
+                       const std::vector<LabelledPair>& pairs)>;
+void ForEachLabelledFrame(const dataset::DatasetReader& reader, const dataset::DemoInfo& demo, int stride,
+                          bool mirror_pans, const LabelledFrameVisitor& visit);
 
 // Examples from frames 0, stride, 2 stride, ... of `demo`; `demo_id` tags them for the split.
 // `mirror_pans`: each frame that perceives a pan gives a second example, mirrored (pan_mirror.h).
