@@ -8,9 +8,11 @@
 // Why: the annotated demos show the scale almost only with the left pan lower (the frogs start
 // there) or level; the left pan higher, what an overshoot or DSB Perturbed's "fewer frogs"
 // leaves, is nearly absent, and both the LTP and the verifier read it as level though the
-// pans' centroids are 7 cm apart in height (docs/relation_predictor.md, "Mirrored pans").
-// Mirrored, each "lower" frame is also a "higher" one, and a model can tell them apart only by
-// the pans' geometry, not by which side of the image a pan is on.
+// pans' centroids are 7 cm apart in height (docs/relation_predictor.md, "The left pan higher").
+// Mirrored, each "lower" frame is also a "higher" one. Alone it is not enough: a mirrored frame
+// has its pans on the other side of the image too, and a model reads the side as well as the
+// height (on dsb_perturbed 2102 the LTP's `higher` rose from 0.19 to 0.29 only); it is meant to
+// go with demos that show the tilt (tts collect --scale-trial).
 
 #include <string>
 #include <vector>
