@@ -105,10 +105,10 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
       }
     }
   }
-  const bool y_third_person = net.y_estimate == "third_person";
   policy::PolicyInput in =
       policy::BuildPolicyInput(obs.views, instances, obs.robot, spec, net.image_px, track_in ? &*track_in : nullptr,
-                               track_out ? &*track_out : nullptr, net.object_estimates, y_third_person);
+                               track_out ? &*track_out : nullptr, net.object_estimates,
+                               net.y_estimate == "third_person");
   const policy::HandPhase hand = Hand(obs.robot);
   const policy::PhaseMaskOptions phase = PhaseOptions();
   const bool anchored = net.output == "anchored";
@@ -133,7 +133,7 @@ std::vector<policy::PolicyAction> TtsController::PredictChunk(const Observation&
           chunk.back().gripper_width_m > options_.release_open_above_m)
         chunk.back().gripper_width_m = follower_.options().open_width_m;
       if (options_.release_clear_m > 0 && policy::AnchorOfClass(cls) == policy::kAnchorY && follower_.closed())
-        SpreadRelease(obs, spec, y_third_person, &chunk.back());
+        SpreadRelease(obs, spec, in, &chunk.back());
       if (options_.grasp_below_top_m > 0 && policy::AnchorOfClass(cls) == policy::kAnchorX &&
           chunk.back().gripper_width_m < follower_.options().close_below_m) {
         double& z = chunk.back().base_T_tcp_target.translation().z();
@@ -283,10 +283,10 @@ void TtsController::ReleaseBelow(const robots::RobotState& robot, policy::Policy
     next->base_T_tcp_target.translation() = tcp;
 }
 
-void TtsController::SpreadRelease(const Observation& obs, const policy::SubgoalSpec& spec, bool y_third_person,
-                                  policy::PolicyAction* next) const {
+void TtsController::SpreadRelease(const Observation& obs, const policy::SubgoalSpec& spec,
+                                  const policy::PolicyInput& in, policy::PolicyAction* next) const {
   const auto& instances = planning_.instances();
-  const perception::ObjectEstimate y = policy::EstimateY(obs.views, instances, spec.object, y_third_person);
+  const perception::ObjectEstimate& y = in.estimates[1];
   if (!y.seen) return;
   const policy::TopRectangle top{y.top_centre.head<2>(), y.yaw2_rad, y.half_long_m, y.half_short_m};
   std::vector<std::string> labels;
@@ -303,7 +303,7 @@ void TtsController::SpreadRelease(const Observation& obs, const policy::SubgoalS
   const policy::ReleaseSpotOptions spot_options{options_.release_clear_m};
   // x's half side, as perceived in the hand (bounded: the eye-in-hand view close up can make it
   // look larger or smaller than any object of the three families; 2 cm, a weight's, unseen).
-  const perception::ObjectEstimate x = perception::EstimateObject(obs.views, instances, spec.subject);
+  const perception::ObjectEstimate& x = in.estimates[0];
   const double x_half = x.seen ? std::clamp(x.half_long_m, 0.01, 0.05) : 0.02;
   const auto spot = policy::ReleaseSpot(top, x_half, policy::Occupants(top, others, spot_options), spot_options);
   if (spot) next->base_T_tcp_target.translation().head<2>() = *spot;

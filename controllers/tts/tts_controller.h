@@ -67,8 +67,9 @@ class TtsController final : public Controller {
   // happens where the TCP is.
   void ReleaseBelow(const robots::RobotState& robot, policy::PolicyAction* next) const;
   // release_clear_m: a waypoint against y while holding x moved along y's long centre line away
-  // from what is perceived in y (policy/release_spot.h).
-  void SpreadRelease(const Observation& obs, const policy::SubgoalSpec& spec, bool y_third_person,
+  // from what is perceived in y (policy/release_spot.h); x and y as the policy input `in`
+  // estimated them.
+  void SpreadRelease(const Observation& obs, const policy::SubgoalSpec& spec, const policy::PolicyInput& in,
                      policy::PolicyAction* next) const;
   // The next waypoint on the way to `pose` (the start pose, a look pose): with
   // approach_within_m, straight up to its height first.

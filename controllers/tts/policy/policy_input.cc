@@ -22,6 +22,18 @@ const perception::InstanceView* Find(const std::vector<perception::InstanceView>
   return nullptr;
 }
 
+// y's estimate for the object token: with `third_person` from views[0] alone when that view
+// sees y, else from all views (PolicyNetworkConfig::y_estimate).
+perception::ObjectEstimate EstimateY(const std::vector<robots::CameraFrame>& views,
+                                     const std::vector<std::vector<perception::InstanceView>>& instances,
+                                     const std::string& label, bool third_person) {
+  if (third_person && !views.empty() && !instances.empty()) {
+    const perception::ObjectEstimate e = perception::EstimateObject({views[0]}, {instances[0]}, label);
+    if (e.seen) return e;
+  }
+  return perception::EstimateObject(views, instances, label);
+}
+
 }  // namespace
 
 int SubgoalSize() { return 2 * kNumViews * kGeometrySize + 2 * 3 + 2 + 2 * NumRelations(); }
@@ -122,16 +134,6 @@ track::TrackViewInput SeedTrackView(const robots::CameraFrame& frame, const perc
   return in;
 }
 
-perception::ObjectEstimate EstimateY(const std::vector<robots::CameraFrame>& views,
-                                     const std::vector<std::vector<perception::InstanceView>>& instances,
-                                     const std::string& label, bool third_person) {
-  if (third_person && !views.empty() && !instances.empty()) {
-    const perception::ObjectEstimate e = perception::EstimateObject({views[0]}, {instances[0]}, label);
-    if (e.seen) return e;
-  }
-  return perception::EstimateObject(views, instances, label);
-}
-
 PolicyInput BuildPolicyInput(const std::vector<robots::CameraFrame>& views,
                              const std::vector<std::vector<perception::InstanceView>>& instances,
                              const robots::RobotState& robot, const SubgoalSpec& subgoal, int image_px,
@@ -201,8 +203,9 @@ PolicyInput BuildPolicyInput(const std::vector<robots::CameraFrame>& views,
   if (object_estimates) in.objects.assign(2 * kObjectFeatures, 0.0f);
   const double tcp_yaw = TcpYaw(robot.base_T_tcp.rotation());
   for (int i = 0; i < (object_estimates ? 2 : 0); ++i) {
-    const perception::ObjectEstimate e = i == 0 ? perception::EstimateObject(views, instances, subgoal.subject)
-                                                : EstimateY(views, instances, subgoal.object, y_third_person);
+    const perception::ObjectEstimate& e = in.estimates[i] =
+        i == 0 ? perception::EstimateObject(views, instances, subgoal.subject)
+               : EstimateY(views, instances, subgoal.object, y_third_person);
     if (!e.seen) continue;
     float* f = &in.objects[static_cast<size_t>(i) * kObjectFeatures];
     const Eigen::Vector3d d = e.top_centre - tcp;

@@ -64,6 +64,9 @@ struct PolicyInput {
   // output: anchored, when running: the anchors (TCP, x, y) the controller allows besides the
   // perceived ones; empty: all. Not a network input.
   std::vector<bool> anchors_allowed;
+  // With object_estimates: the estimates of x and y `objects` was made from, for the
+  // controller's rules (tts_controller.cc). Not a network input.
+  std::array<perception::ObjectEstimate, 2> estimates;
 };
 
 // The subgoal a step pursues: (x, r -> r', y) with r the relation perceived when it was issued.
@@ -101,12 +104,6 @@ PolicyInput BuildPolicyInput(const std::vector<robots::CameraFrame>& views,
                              const robots::RobotState& robot, const SubgoalSpec& subgoal, int image_px,
                              const track::TrackInput* track_in = nullptr, const track::TrackOutput* track_out = nullptr,
                              bool object_estimates = false, bool y_third_person = false);
-
-// y's estimate as the object token has it: with `third_person` from views[0] alone when that
-// view sees y, else from all views (PolicyNetworkConfig::y_estimate).
-perception::ObjectEstimate EstimateY(const std::vector<robots::CameraFrame>& views,
-                                     const std::vector<std::vector<perception::InstanceView>>& instances,
-                                     const std::string& label, bool third_person);
 
 // The proprioception numbers of a robot state.
 std::vector<float> ProprioOf(const robots::RobotState& robot);
