@@ -6,6 +6,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "harness/dataset/h5_filters.h"
 #include "harness/dataset/h5_heap.h"
 
 namespace tts::dataset::h5 {
@@ -116,7 +117,9 @@ Handle OpenGroup(hid_t parent, const std::string& name, const Loc& loc) {
 Handle OpenDataset(hid_t parent, const std::string& name, const Loc& loc) {
   const Loc here{loc.file, loc.path + "/" + name};
   if (!LinkExists(parent, name)) Fail(here.file, here.path, "missing dataset");
-  return Check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, here, "cannot open dataset");
+  Handle ds = Check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, here, "cannot open dataset");
+  CheckFilters(ds.get(), here);
+  return ds;
 }
 
 Handle BoolType() {

@@ -65,6 +65,7 @@ Handle OpenForReading(const std::string& path);
 void CheckStatus(herr_t status, const Loc& loc, const char* what);
 
 Handle OpenGroup(hid_t parent, const std::string& name, const Loc& loc);
+// An existing dataset, its filter pipeline checked before anything is read (h5_filters.h).
 Handle OpenDataset(hid_t parent, const std::string& name, const Loc& loc);
 bool LinkExists(hid_t parent, const std::string& name);
 bool AttrExists(hid_t obj, const std::string& name);

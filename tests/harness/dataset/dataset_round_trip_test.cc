@@ -445,5 +445,38 @@ TEST(DatasetErrors, CorruptGlobalHeapIsRefusedNotTrusted) {
   EXPECT_EQ(r.demos()[0].transitions, MakeTransitions(0));
 }
 
+// The depth datasets' scale-offset parameters as stored: element count N, class 1 (float), size
+// 4, sign 0, byte order 0 (little-endian), each a little-endian uint32 after the scale type 0 and
+// the decimals. A size the type does not have made libhdf5 1.10's decoder write past its buffer.
+TEST(DatasetErrors, FilterParametersThatDisagreeWithTheTypeAreRefused) {
+  const fs::path good = WriteTwoDemos("filters.h5");
+  const fs::path bad = TempPath("filters_bad_size.h5");
+  fs::copy_file(good, bad, fs::copy_options::overwrite_existing);
+  const std::string b = Bytes(good);
+  int patched = 0;
+  for (size_t at = 8; at + 20 <= b.size(); at += 4) {
+    if (Le(b, at - 8, 4) != 0 || Le(b, at, 4) == 0 || Le(b, at + 4, 4) != 1 || Le(b, at + 8, 4) != 4 ||
+        Le(b, at + 12, 4) != 0 || Le(b, at + 16, 4) != 0)
+      continue;
+    Patch(bad, at + 8, 0x6d657466, 4);
+    ++patched;
+  }
+  ASSERT_GT(patched, 0);
+  try {
+    DatasetReader r(bad.string());
+    for (const auto& d : r.demos())
+      for (int t = 0; t < d.num_samples; ++t) r.ReadSample(d, t);
+    ADD_FAILURE() << "no error reading " << bad;
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(bad.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("depth"), std::string::npos) << what;
+    EXPECT_NE(what.find("scale-offset"), std::string::npos) << what;
+  }
+  DatasetReader r(good.string());
+  Sample s;
+  for (const auto& d : r.demos()) r.ReadSample(d, 0, &s);
+}
+
 }  // namespace
 }  // namespace tts::dataset
