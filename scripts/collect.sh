@@ -4,6 +4,11 @@
 # family's human setting (every order, object and frog pile), into $OUT (default data/):
 # {dsb,ss,dpp}_{robot,human}.h5, and the robot demos again with DART noise into dart/ (what the
 # Action Policy trains on), then prints `tts dataset info` of each. Rerunning resumes.
+# The clean balancing demos and videos are scale trials (`--scale-trial 1`, docs/dataset.md):
+# every weight goes in first, the scale settles tipped, the unneeded ones come out, so the
+# relation predictor, the temporal graph and the Track Predictor see the left pan higher and the
+# take-outs (docs/relation_predictor.md, "The left pan higher"). The DART demos are not: a policy
+# trained on trial DART demos did worse (same section). DSB_SCALE_TRIAL changes that share.
 # ROBOT_EPISODES / HUMAN_EPISODES change the counts, JOBS the worker processes (default: one
 # per core).
 set -euo pipefail
@@ -15,10 +20,12 @@ jobs="${JOBS:-$(nproc)}"
 mkdir -p "$out"
 start=$(date +%s)
 for family in dsb ss dpp; do
+  trial=()
+  [ "$family" = dsb ] && trial=(--scale-trial "${DSB_SCALE_TRIAL:-1}")
   $tts collect --scenario "${family}_seen" --embodiment robot --episodes "${ROBOT_EPISODES:-30}" \
-    --jobs "$jobs" --out "$out/${family}_robot.h5"
+    "${trial[@]}" --jobs "$jobs" --out "$out/${family}_robot.h5"
   $tts collect --scenario "${family}_human" --embodiment human --episodes "${HUMAN_EPISODES:-50}" \
-    --jobs "$jobs" --out "$out/${family}_human.h5"
+    "${trial[@]}" --jobs "$jobs" --out "$out/${family}_human.h5"
   # The same 30 robot demos' scenes with DART noise (1 cm): what the Action Policy trains on
   # (docs/policy.md); the clean ones train everything else.
   mkdir -p "$out/dart"

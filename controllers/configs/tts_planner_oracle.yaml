@@ -5,7 +5,7 @@
 # Paths are relative to the data root (the source tree, or $TTS_DATA_DIR). Unknown keys are refused.
 
 variant: full                  # full | no_graph (Table III: no temporal graph) | timer (no relation predictor)
-relation_mode: only_ltp        # only_ltp | cascade (LTP flags, the verifier confirms) | only_verifier (Table II)
+relation_mode: cascade         # only_ltp | cascade (LTP flags, the verifier confirms) | only_verifier (Table II)
 checkpoint: controllers/checkpoints/ltp.pt            # the LTP
 verifier_checkpoint: controllers/checkpoints/verifier.pt   # the learned verifier (cascade, only_verifier)
 graphs:                        # temporal graphs from the human videos (controllers/checkpoints/README.md, "Temporal graphs")

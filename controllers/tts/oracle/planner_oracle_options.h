@@ -11,7 +11,13 @@
 namespace tts::controllers::oracle {
 
 struct PlannerOracleOptions {
-  loop::PlanningOptions planning;  // its keys at the top level of the YAML
+  // Its keys at the top level of the YAML. The relation monitor is the cascade (LTP flags, the
+  // verifier confirms), as in the full TTS planner (issue 11 item 8).
+  loop::PlanningOptions planning = [] {
+    loop::PlanningOptions p;
+    p.relation_mode = "cascade";
+    return p;
+  }();
   expert::ExpertOptions expert;    // the oracle skills' motions (the expert's settings)
 };
 
