@@ -17,7 +17,7 @@ data:
   files: [dsb_robot.h5, dsb_human.h5, ss_robot.h5, ss_human.h5, dpp_robot.h5, dpp_human.h5]
   stride: 3
   validation_demos: 1
-  mirror_pans: true   # each training frame with a pan also mirrored: the pans' nouns swapped, lower <-> higher (harness/learn/pan_mirror.h)
+  mirror_pans: false  # each training frame with a pan also mirrored: the pans' nouns swapped, lower <-> higher (harness/learn/pan_mirror.h)
 training:
   epochs: 4
   batch_size: 32

@@ -29,7 +29,7 @@ data:
   validation_demos: 2
   labels: ltp
   anchor_radius_m: 0.04  # a waypoint this near (xy) x's or y's top is labelled against it
-  ltp_checkpoint: controllers/checkpoints/ltp_labels.pt
+  ltp_checkpoint: controllers/checkpoints/ltp.pt
   track_checkpoint: controllers/checkpoints/track.pt
 training:
   epochs: 8

@@ -26,7 +26,7 @@ data:
   stride: 2
   validation_demos: 2
   labels: ltp
-  ltp_checkpoint: controllers/checkpoints/ltp_labels.pt
+  ltp_checkpoint: controllers/checkpoints/ltp.pt
   track_checkpoint: controllers/checkpoints/track.pt
 training:
   epochs: 5

@@ -6,12 +6,12 @@
 
 variant: full                  # full | no_graph (Table III: no temporal graph) | timer (no relation predictor)
 relation_mode: cascade         # only_ltp | cascade (LTP flags, the verifier confirms) | only_verifier (Table II)
-checkpoint: controllers/checkpoints/ltp.pt            # the LTP
-verifier_checkpoint: controllers/checkpoints/verifier.pt   # the learned verifier (cascade, only_verifier)
+checkpoint: controllers/checkpoints/ltp_trial.pt      # the LTP of the scale trials (ltp_trial.yaml; tts.yaml keeps ltp.pt)
+verifier_checkpoint: controllers/checkpoints/verifier_trial.pt   # the learned verifier of the scale trials (cascade, only_verifier)
 graphs:                        # temporal graphs from the human videos (controllers/checkpoints/README.md, "Temporal graphs")
-  dsb: controllers/checkpoints/graphs/dsb_human_perceived.json
-  ss: controllers/checkpoints/graphs/ss_human_perceived.json
-  dpp: controllers/checkpoints/graphs/dpp_human_perceived.json
+  dsb: controllers/checkpoints/graphs/trial/dsb_human_perceived.json
+  ss: controllers/checkpoints/graphs/trial/ss_human_perceived.json
+  dpp: controllers/checkpoints/graphs/trial/dpp_human_perceived.json
 check_every_steps: 5           # a relation check every 5 control steps (3 per second at 15 Hz)
 flag_window: 2                 # checks the LTP's windowed argmax needs to accept a change (only_ltp)
 cascade_flag_window: 1         # the same in cascade mode (the verifier filters false flags)

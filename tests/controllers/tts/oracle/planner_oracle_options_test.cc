@@ -48,7 +48,7 @@ TEST(PlannerOracleOptions, TheRegistryMakesItPrivilegedWithThePerceptionStandIn)
   EXPECT_TRUE(s.privileged);
   EXPECT_TRUE(s.needs_segmentation);
   EXPECT_EQ(made.settings["lookahead"], 2);
-  EXPECT_EQ(made.settings["graphs"]["ss"], "controllers/checkpoints/graphs/ss_human_perceived.json");
+  EXPECT_EQ(made.settings["graphs"]["ss"], "controllers/checkpoints/graphs/trial/ss_human_perceived.json");
   // A graph file that does not exist is named.
   try {
     MakeConfiguredController("tts_planner_oracle", {"", {"graphs.dsb=nowhere.json"}});
