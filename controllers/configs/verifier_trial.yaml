@@ -1,9 +1,11 @@
 # The verifier of verifier.yaml trained on the balancing scale trials (docs/relation_predictor.md, "The left
 # pan higher"): the dsb robot demos and human videos of data/trial/ (scripts/collect.sh collects
-# them with `--scale-trial 1`: every weight in first, the scale tipped, the unneeded ones out),
-# and each frame with a pan also mirrored. It reads the left pan higher, which the default one
-# does not; `tts_planner_oracle` uses it. The `tts` controller keeps the default: with this one its
-# policy, which never learned to take a weight out, did worse (docs/relation_predictor.md).
+# them with `--scale-trial 1`: every weight in first, the scale tipped, the unneeded ones out).
+# It reads the left pan higher, which the default one does not; `tts_planner_oracle` uses it.
+# (With `mirror_pans: true` as well, the planner oracle's development split fell from 69 to 66
+# of 70: mirrored frames blur which pan is which.) The `tts` controller keeps the default: with
+# this one its policy, which never learned to take a weight out, did worse
+# (docs/relation_predictor.md).
 # `tts train verifier --config controllers/configs/verifier_trial.yaml --out out/verifier_trial`.
 model: verifier
 features:
@@ -18,7 +20,7 @@ data:
   files: [trial/dsb_robot.h5, trial/dsb_human.h5, ss_robot.h5, ss_human.h5, dpp_robot.h5, dpp_human.h5]
   stride: 6
   validation_demos: 1
-  mirror_pans: true   # each training frame with a pan also mirrored: the pans' nouns swapped, lower <-> higher (harness/learn/pan_mirror.h)
+  mirror_pans: false  # each training frame with a pan also mirrored: the pans' nouns swapped, lower <-> higher (harness/learn/pan_mirror.h)
 training:
   epochs: 6
   batch_size: 64
