@@ -454,7 +454,7 @@ TEST(DatasetErrors, FilterParametersThatDisagreeWithTheTypeAreRefused) {
   fs::copy_file(good, bad, fs::copy_options::overwrite_existing);
   const std::string b = Bytes(good);
   int patched = 0;
-  for (size_t at = 8; at + 20 <= b.size(); at += 4) {
+  for (size_t at = 8; at + 20 <= b.size(); ++at) {
     if (Le(b, at - 8, 4) != 0 || Le(b, at, 4) == 0 || Le(b, at + 4, 4) != 1 || Le(b, at + 8, 4) != 4 ||
         Le(b, at + 12, 4) != 0 || Le(b, at + 16, 4) != 0)
       continue;
