@@ -21,6 +21,12 @@
 namespace tts {
 namespace {
 
+// An output path no earlier command wrote: these commands are refused before they write, and a
+// file some other program left at a fixed path (say /tmp/x) must not change what they say.
+std::string Unwritten() {
+  return (std::filesystem::temp_directory_path() / ("tts_cli_unwritten_" + std::to_string(::getpid()))).string();
+}
+
 using tts::testing::CliRun;
 using tts::testing::Tts;
 
@@ -71,15 +77,15 @@ TEST(TtsCli, BadInputIsOneLineAndExitCode2) {
   for (const std::string& args :
        {std::string("robot fk --joints 1,2,x,4,5,6,7"), std::string("robot fk --joints 1,2"),
         std::string("robot fk --joints 0,0,0,0,0,0,0 --bogus"), std::string("robot ik --pose 0.5,0,0.3,2,0,0,0"),
-        std::string("render --scene /nonexistent.yaml --out /tmp/x"), std::string("nosuchcommand"),
+        std::string("render --scene /nonexistent.yaml --out ") + Unwritten(), std::string("nosuchcommand"),
         std::string("run --scenario nosuch --controller idle"),
         std::string("run --scenario ss_seen --controller nosuch"),
-        std::string("eval --scenario ss_seen --controller idle --config /etc/hostname --out /tmp/x"),
-        std::string("eval --scenario ss_seen --controller idle --episodes 0 --out /tmp/x"),
+        std::string("eval --scenario ss_seen --controller idle --config /etc/hostname --out ") + Unwritten(),
+        std::string("eval --scenario ss_seen --controller idle --episodes 0 --out ") + Unwritten(),
         std::string("report /nonexistent_dir"),
-        std::string("tracks eval --checkpoint /etc/hostname --data /etc/hostname --out /tmp/x"),
-        std::string("tracks show --checkpoint /etc/hostname --data /etc/hostname --demo 0 --out /tmp/x.mp4"),
-        std::string("train track --config /nonexistent.yaml --out /tmp/x")}) {
+        std::string("tracks eval --checkpoint /etc/hostname --data /etc/hostname --out ") + Unwritten(),
+        std::string("tracks show --checkpoint /etc/hostname --data /etc/hostname --demo 0 --out ") + Unwritten() + ".mp4",
+        std::string("train track --config /nonexistent.yaml --out ") + Unwritten()}) {
     const CliRun r = Tts(args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
@@ -89,13 +95,13 @@ TEST(TtsCli, BadInputIsOneLineAndExitCode2) {
 TEST(TtsCli, RelationEvalNeedsTheVerifierForItsModes) {
   const std::string ltp = config::ResolveDataPath("controllers/checkpoints/ltp.pt");
   for (const char* mode : {"cascade", "only_verifier"}) {
-    const CliRun r = Tts("relation eval --checkpoint " + ltp + " --data " + ltp + " --mode " + mode + " --out /tmp/x");
+    const CliRun r = Tts("relation eval --checkpoint " + ltp + " --data " + ltp + " --mode " + mode + " --out " + Unwritten());
     EXPECT_EQ(r.exit_code, 2) << r.out;
     EXPECT_NE(r.out.find("--verifier: needed for modes only_verifier and cascade"), std::string::npos) << r.out;
   }
-  const CliRun bad = Tts("relation eval --checkpoint " + ltp + " --data " + ltp + " --mode both --out /tmp/x");
+  const CliRun bad = Tts("relation eval --checkpoint " + ltp + " --data " + ltp + " --mode both --out " + Unwritten());
   EXPECT_EQ(bad.exit_code, 2) << bad.out;
-  const CliRun train = Tts("train verifier --config /nonexistent.yaml --out /tmp/x");
+  const CliRun train = Tts("train verifier --config /nonexistent.yaml --out " + Unwritten());
   EXPECT_EQ(train.exit_code, 2) << train.out;
   EXPECT_NE(train.out.find("/nonexistent.yaml"), std::string::npos) << train.out;
 }
@@ -137,7 +143,7 @@ TEST(TtsCli, ReportWritesTable2NextToTable1WhenRelationResultsAreThere) {
 TEST(TtsCli, UnknownControllerSettingIsRefusedNamingTheKey) {
   for (const std::string& args : {std::string("run --scenario ss_seen --controller expert --set hover_mm=0.1"),
                                   std::string("eval --scenario ss_seen --controller expert --set planner.hover_mm=1 "
-                                              "--out /tmp/x")}) {
+                                              "--out ") + Unwritten()}) {
     const CliRun r = Tts(args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
     EXPECT_NE(r.out.find("unknown key '"), std::string::npos) << r.out;
